@@ -7,7 +7,6 @@
 #include "popcard/segment.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <deque>
 #include <numeric>
@@ -61,22 +60,16 @@ class Segmenter {
  public:
   Segmenter(const Maps45& maps, const SegmentOptions& options)
       : maps_(maps), options_(options), cells_(maps.depthMm.size()),
-        tauP_(options.positionJumpPitches * maps.pitchMm) {
-    point_.resize(cells_);
+        tauP2_(options.positionJumpPitches * maps.pitchMm * options.positionJumpPitches * maps.pitchMm) {
     phi_.resize(cells_);
     kind_.resize(cells_);
     const double sideCos = std::cos(options.sideFacingDeg * kPi / 180);
-    for (int j = 0; j < maps.rows; ++j) {
-      for (int i = 0; i < maps.columns; ++i) {
-        const size_t c = index(i, j);
-        const double s = maps.depthMm[c], u = maps.cellU(j);
-        point_[c] = {maps.cellX(i), u + s, s};
-        const double nx = maps.normals[3 * c], ny = maps.normals[3 * c + 1], nz = maps.normals[3 * c + 2];
-        phi_[c] = std::clamp(std::atan2(ny, nz) * 180 / kPi, 0.0, 90.0);
-        if (maps.triangle[c] == Maps45::kBack) kind_[c] = CellKind::Back;
-        else if (maps.triangle[c] == Maps45::kFloor) kind_[c] = CellKind::Floor;
-        else kind_[c] = std::fabs(nx) > sideCos ? CellKind::Side : CellKind::Model;
-      }
+    for (size_t c = 0; c < cells_; ++c) {
+      const double nx = maps.normals[3 * c], ny = maps.normals[3 * c + 1], nz = maps.normals[3 * c + 2];
+      phi_[c] = std::clamp(std::atan2(ny, nz) * 180 / kPi, 0.0, 90.0);
+      if (maps.triangle[c] == Maps45::kBack) kind_[c] = CellKind::Back;
+      else if (maps.triangle[c] == Maps45::kFloor) kind_[c] = CellKind::Floor;
+      else kind_[c] = std::fabs(nx) > sideCos ? CellKind::Side : CellKind::Model;
     }
   }
 
@@ -92,15 +85,18 @@ class Segmenter {
   }
 
  private:
-  size_t index(int i, int j) const { return size_t(j) * size_t(maps_.columns) + size_t(i); }
-
-  double distance(size_t a, size_t b) const {
-    const auto& p = point_[a];
-    const auto& q = point_[b];
-    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-                     (p[2] - q[2]) * (p[2] - q[2]));
+  // Squared 3D distance between the points two 4-neighbour cells show, (x, u + s, s), from
+  // their depths alone: storing the points cost more in memory traffic than this arithmetic.
+  // Squared, since only comparisons are needed.
+  double neighbourSquaredDistance(size_t a, size_t b) const {
+    const double ds = double(maps_.depthMm[b]) - double(maps_.depthMm[a]);
+    const double p = maps_.pitchMm;
+    const bool sameRow = maps_.columns > 1 && (b == a + 1 || a == b + 1);
+    if (sameRow) return p * p + 2 * ds * ds;  // x differs by p
+    const double dy = (b > a ? -p : p) + ds;                  // next row down: u drops by p
+    return dy * dy + ds * ds;
   }
-  bool continuous(size_t a, size_t b) const { return distance(a, b) < tauP_; }
+  bool continuous(size_t a, size_t b) const { return neighbourSquaredDistance(a, b) < tauP2_; }
   bool isBase(size_t c) const { return kind_[c] == CellKind::Back || kind_[c] == CellKind::Floor; }
 
   bool joins(size_t a, size_t b) const {
@@ -113,11 +109,23 @@ class Segmenter {
 
   template <typename F>
   void forNeighbours(size_t c, F&& f) const {
-    const int i = int(c % size_t(maps_.columns)), j = int(c / size_t(maps_.columns));
+    const size_t j = c / size_t(maps_.columns), i = c - j * size_t(maps_.columns);
     if (i > 0) f(c - 1);
-    if (i + 1 < maps_.columns) f(c + 1);
+    if (i + 1 < size_t(maps_.columns)) f(c + 1);
     if (j > 0) f(c - size_t(maps_.columns));
-    if (j + 1 < maps_.rows) f(c + size_t(maps_.columns));
+    if (j + 1 < size_t(maps_.rows)) f(c + size_t(maps_.columns));
+  }
+
+  // Each pair of 4-neighbours once, as (left or upper cell, right or lower cell).
+  template <typename F>
+  void forNeighbourPairs(F&& f) const {
+    const size_t columns = size_t(maps_.columns), rows = size_t(maps_.rows);
+    for (size_t j = 0, c = 0; j < rows; ++j) {
+      for (size_t i = 0; i < columns; ++i, ++c) {
+        if (i + 1 < columns) f(c, c + 1);
+        if (j + 1 < rows) f(c, c + columns);
+      }
+    }
   }
 
   // Flood fill from every unlabelled seed cell; `join` is tested on each (inside, outside) pair.
@@ -159,8 +167,8 @@ class Segmenter {
       if (label_[c] != kNone) continue;
       double best = HUGE_VAL;
       forNeighbours(c, [&](size_t n) {
-        if (labelledModel(n) && distance(c, n) < best) {
-          best = distance(c, n);
+        if (labelledModel(n) && neighbourSquaredDistance(c, n) < best) {
+          best = neighbourSquaredDistance(c, n);
           label_[c] = label_[n];
         }
       });
@@ -171,15 +179,24 @@ class Segmenter {
   }
 
   // Median phi per label (all cells have the same area, so the area-weighted median is plain).
+  // The cells' phi are bucketed by label in one array (a counting sort) to avoid a vector per
+  // label: this runs once per merge pass.
   std::vector<double> medianPhi(const std::vector<int32_t>& labels, int32_t count) const {
-    std::vector<std::vector<double>> values(static_cast<size_t>(count));
-    for (size_t c = 0; c < cells_; ++c) values[size_t(labels[c])].push_back(phi_[c]);
+    std::vector<size_t> start(size_t(count) + 1, 0);
+    for (size_t c = 0; c < cells_; ++c) ++start[size_t(labels[c]) + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<double>& bucketed = phiScratch_;  // reused: fresh pages cost more than the sort
+    bucketed.resize(cells_);
+    std::vector<size_t> fill(start.begin(), start.end() - 1);
+    for (size_t c = 0; c < cells_; ++c) bucketed[fill[size_t(labels[c])]++] = phi_[c];
     std::vector<double> median(static_cast<size_t>(count), 0);
-    for (size_t k = 0; k < values.size(); ++k) {
-      auto& v = values[k];
-      if (v.empty()) continue;
-      std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-      median[k] = v[v.size() / 2];
+    for (size_t k = 0; k < median.size(); ++k) {
+      const auto first = bucketed.begin() + std::ptrdiff_t(start[k]);
+      const auto last = bucketed.begin() + std::ptrdiff_t(start[k + 1]);
+      if (first == last) continue;
+      const auto middle = first + (last - first) / 2;
+      std::nth_element(first, middle, last);
+      median[k] = *middle;
     }
     return median;
   }
@@ -207,13 +224,11 @@ class Segmenter {
           target[size_t(from)] = to;
         }
       };
-      for (size_t c = 0; c < cells_; ++c) {
-        forNeighbours(c, [&](size_t n) {
-          if (n < c || label_[n] == label_[c] || !continuous(c, n)) return;
-          consider(label_[c], label_[n]);
-          consider(label_[n], label_[c]);
-        });
-      }
+      forNeighbourPairs([&](size_t c, size_t n) {
+        if (label_[n] == label_[c] || !continuous(c, n)) return;
+        consider(label_[c], label_[n]);
+        consider(label_[n], label_[c]);
+      });
       UnionFind sets(static_cast<size_t>(nextLabel_));
       bool merged = false;
       for (int32_t s = 0; s < nextLabel_; ++s) {
@@ -259,24 +274,22 @@ class Segmenter {
                        : segment.angleDeg > options_.upAngleDeg  ? SurfaceFacing::Up
                                                                  : SurfaceFacing::Slanted;
     }
-    for (size_t c = 0; c < cells_; ++c) {
-      forNeighbours(c, [&](size_t n) {
-        if (n < c || out.segmentOfCell[n] == out.segmentOfCell[c]) return;
-        out.contours.push_back({int32_t(c), int32_t(n),
-                                continuous(c, n) ? ContourEdge::Kind::Crease : ContourEdge::Kind::Occlusion});
-      });
-    }
+    forNeighbourPairs([&](size_t c, size_t n) {
+      if (out.segmentOfCell[n] == out.segmentOfCell[c]) return;
+      out.contours.push_back({int32_t(c), int32_t(n),
+                              continuous(c, n) ? ContourEdge::Kind::Crease : ContourEdge::Kind::Occlusion});
+    });
     return out;
   }
 
   const Maps45& maps_;
   const SegmentOptions& options_;
   size_t cells_;
-  double tauP_;
-  std::vector<std::array<double, 3>> point_;
+  double tauP2_;
   std::vector<double> phi_;
   std::vector<CellKind> kind_;
   std::vector<int32_t> label_;
+  mutable std::vector<double> phiScratch_;
   int32_t nextLabel_ = 0;
 };
 
