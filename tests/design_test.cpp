@@ -153,6 +153,44 @@ TEST_CASE("the torus keeps its hole and supports are reported", "[design]") {
   CHECK(holes == d.report.holeCount);
 }
 
+TEST_CASE("the torus' hole outlines follow the model's contours, not the cell grid", "[design]") {
+  MapOptions mapOptions;
+  mapOptions.pitchMm = kPitchMm;
+  const Card card;
+  auto maps = render45(test::placeSharedModel("torus.glb", card), card, mapOptions);
+  REQUIRE(maps.isOk());
+  const Design d = designOk("torus.glb");
+  requireValid(d);
+  REQUIRE(!d.plan.holes.empty());
+  // Distance from a plan point to the nearest vector contour.
+  const auto toContour = [&](PlanPoint p) {
+    double best = HUGE_VAL;
+    for (const PlanPolyline& line : maps.value().contours)
+      for (size_t k = 2; k + 1 < line.points.size(); k += 2) {
+        const double ax = line.points[k - 2], au = line.points[k - 1], bx = line.points[k], bu = line.points[k + 1];
+        const double dx = bx - ax, du = bu - au, len2 = dx * dx + du * du;
+        const double t = len2 > 0 ? std::clamp(((p.x - ax) * dx + (p.u - au) * du) / len2, 0.0, 1.0) : 0;
+        best = std::min(best, std::hypot(p.x - ax - t * dx, p.u - au - t * du));
+      }
+    return best;
+  };
+  size_t slanted = 0, vertices = 0, onContour = 0;
+  for (const PlanPolygon& hole : d.plan.holes) {
+    const PlanRing& ring = hole.outer;
+    for (size_t k = 0; k < ring.size(); ++k) {
+      const PlanPoint a = ring[k], b = ring[(k + 1) % ring.size()];
+      slanted += a.x != b.x && a.u != b.u;
+      ++vertices;
+      onContour += toContour(a) < 1e-6;
+    }
+  }
+  // A staircase has no slanted edge and its corners sit off the contour by up to 0.7 pitch.
+  CHECK(slanted * 2 > vertices);
+  CHECK(onContour * 4 > vertices * 3);
+  // The hole's cuts are its ring's edges, and the cut count is what the report says.
+  CHECK(d.report.cutCount == d.plan.cuts.size());
+}
+
 TEST_CASE("without support rounds the stairs fall back to boxes and stay valid", "[design]") {
   DesignOptions options;
   options.maxSupportRounds = 1;

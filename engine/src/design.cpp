@@ -237,7 +237,13 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       strengthened = std::move(added).value();
     }
     const detail::Patches& patches = built.value().patches;
-    Plan plan = std::move(built.value().plan);
+    size_t smoothedHoles = 0;
+    Plan plan = detail::smoothHoleOutlines(built.value().plan, maps, checks, smoothedHoles);
+    if (smoothedHoles > 0) {  // the strength of the plan returned, to the letter
+      auto again = analyseStrength(plan, card.paper, options.strength);
+      if (!again.isOk()) return again.status();
+      strength = std::move(again).value();
+    }
 
     Design design;
     DesignReport& r = design.report;

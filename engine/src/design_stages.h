@@ -98,6 +98,13 @@ struct Hole {
 };
 std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm);
 
+/// Spec 3.5, the vector part (smooth_holes.cpp): each hole's cell-staircase outline moves onto
+/// the model's vector contours where they run within 0.75 pitch of it, simplified within 0.2
+/// pitch, in the hole's ring, its patch's inner ring and the cuts. A hole whose new outline
+/// would come within half a pitch of another edge of its patch keeps its staircase. The result
+/// is returned only if it passes both checks; else `plan` unchanged. `smoothed` counts holes.
+Plan smoothHoleOutlines(const Plan& plan, const Maps45& maps, const CheckOptions& checks, size_t& smoothed);
+
 /// Spec 3.10: legs and beams until 1-/2-path propagation from {B, F} proves every patch rigid,
 /// or maxRounds rounds. Changes grid (sliced from these strips) in place, only ever turning a
 /// column into another monotonic staircase, and never leaving a patch piece narrower than

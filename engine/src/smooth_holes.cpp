@@ -1,0 +1,215 @@
+// Hole outlines on the model's contours (spec 3.5): cutHoles removes whole cells, so a hole's
+// outline is a staircase of cell edges, off the model's true outline by up to ~0.7 pitch and
+// drawn as dozens of tiny cuts. Here every staircase point near a vector contour (Maps45::
+// contours, exact projections of mesh edges) moves onto it, and the outline is simplified
+// within a fraction of a pitch. Only the hole's own ring changes; it stays clear of every other
+// edge of its patch, and the exact checks decide at the end.
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "design_stages.h"
+#include "plan_geometry.h"
+
+namespace popcard::detail {
+
+namespace {
+
+// Snap radius: a staircase corner lies within sqrt(2)/2 pitch of the curve it steps along.
+constexpr double kSnapPitches = 0.75;
+// Simplification tolerance: below what the cell grid could ever show.
+constexpr double kSimplifyPitches = 0.2;
+// Clearance kept from the patch's other edges; cutHoles leaves at least w_min (>= 1 pitch).
+constexpr double kClearancePitches = 0.5;
+
+struct ContourIndex {
+  std::vector<Edge> edges;
+  BoxGrid grid;
+
+  ContourIndex(const Maps45& maps, const Box& bounds)
+      : grid(bounds, [&] {
+          size_t n = 0;
+          for (const PlanPolyline& line : maps.contours) n += line.points.size() / 2;
+          return n;
+        }()) {
+    for (const PlanPolyline& line : maps.contours)
+      for (size_t k = 2; k + 1 < line.points.size(); k += 2) {
+        const Edge e{{line.points[k - 2], line.points[k - 1]}, {line.points[k], line.points[k + 1]}};
+        grid.insert(edges.size(), Box::of(e.a, e.b, 0));
+        edges.push_back(e);
+      }
+  }
+
+  // The nearest contour point within radius of p, or p itself.
+  PlanPoint snap(PlanPoint p, double radius) const {
+    PlanPoint best = p;
+    double bestDistance = radius;
+    for (size_t k : grid.query(Box::of(p, p, radius))) {
+      const Edge& e = edges[k];
+      const PlanPoint d = sub(e.b, e.a);
+      const double len2 = dot(d, d);
+      const double t = len2 > 0 ? std::clamp(dot(sub(p, e.a), d) / len2, 0.0, 1.0) : 0.0;
+      const PlanPoint q = addScaled(e.a, d, t);
+      const double distance = length(sub(q, p));
+      if (distance < bestDistance) bestDistance = distance, best = q;
+    }
+    return best;
+  }
+};
+
+// Corners and edge midpoints of a cell-staircase ring, every point a cell edge's length apart.
+PlanRing densify(const PlanRing& ring, double pitch) {
+  PlanRing out;
+  for (size_t k = 0; k < ring.size(); ++k) {
+    const PlanPoint a = ring[k], b = ring[(k + 1) % ring.size()];
+    const PlanPoint d = sub(b, a);
+    const int steps = std::max(1, int(std::lround(length(d) / pitch)));
+    out.push_back(a);
+    for (int s = 0; s < steps; ++s) out.push_back(addScaled(a, d, (s + 0.5) / steps));
+  }
+  return out;
+}
+
+// Douglas-Peucker on the open chain points[first..last], keeping the ends.
+void simplifyChain(const PlanRing& points, size_t first, size_t last, double tol, std::vector<bool>& keep) {
+  if (last <= first + 1) return;
+  double worst = -1;
+  size_t worstAt = first;
+  for (size_t k = first + 1; k < last; ++k) {
+    const double d = pointSegmentDistance(points[k], points[first], points[last]);
+    if (d > worst) worst = d, worstAt = k;
+  }
+  if (worst <= tol) return;
+  keep[worstAt] = true;
+  simplifyChain(points, first, worstAt, tol, keep);
+  simplifyChain(points, worstAt, last, tol, keep);
+}
+
+PlanRing simplifyRing(const PlanRing& ring, double tol) {
+  // Split the closed ring at its first point and the point farthest from it.
+  size_t far = 0;
+  for (size_t k = 1; k < ring.size(); ++k)
+    if (length(sub(ring[k], ring[0])) > length(sub(ring[far], ring[0]))) far = k;
+  PlanRing closed = ring;
+  closed.push_back(ring[0]);
+  std::vector<bool> keep(closed.size(), false);
+  keep[0] = keep[far] = true;
+  simplifyChain(closed, 0, far, tol, keep);
+  simplifyChain(closed, far, closed.size() - 1, tol, keep);
+  PlanRing out;
+  for (size_t k = 0; k + 1 < closed.size(); ++k)
+    if (keep[k]) out.push_back(closed[k]);
+  return out;
+}
+
+bool segmentsCross(PlanPoint a, PlanPoint b, PlanPoint c, PlanPoint d) {
+  const double d1 = cross(sub(b, a), sub(c, a)), d2 = cross(sub(b, a), sub(d, a));
+  const double d3 = cross(sub(d, c), sub(a, c)), d4 = cross(sub(d, c), sub(b, c));
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
+}
+
+double segmentDistance(PlanPoint a, PlanPoint b, PlanPoint c, PlanPoint d) {
+  if (segmentsCross(a, b, c, d)) return 0;
+  return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d), pointSegmentDistance(c, a, b),
+                   pointSegmentDistance(d, a, b)});
+}
+
+bool isSimple(const PlanRing& ring) {
+  const size_t n = ring.size();
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // neighbours through the closing edge
+      if (segmentDistance(ring[i], ring[(i + 1) % n], ring[j], ring[(j + 1) % n]) < 1e-9) return false;
+    }
+  return true;
+}
+
+bool sameRing(const PlanRing& a, const PlanRing& b) {
+  if (a.size() != b.size()) return false;
+  for (const PlanPoint& p : a)
+    if (std::none_of(b.begin(), b.end(), [&](PlanPoint q) { return q.x == p.x && q.u == p.u; })) return false;
+  return true;
+}
+
+bool onRing(const PlanRing& ring, PlanPoint p) {
+  for (size_t k = 0; k < ring.size(); ++k)
+    if (pointSegmentDistance(p, ring[k], ring[(k + 1) % ring.size()]) < 1e-9) return true;
+  return false;
+}
+
+// The smoothed ring for `hole`, or an empty ring when it would not stay clear of the rest of
+// its patch (`others`: the patch's outer ring and its other holes).
+PlanRing smoothedRing(const PlanRing& hole, const std::vector<PlanRing>& others, const ContourIndex& contours,
+                      double pitch) {
+  PlanRing points = densify(hole, pitch);
+  for (PlanPoint& p : points) p = contours.snap(p, kSnapPitches * pitch);
+  PlanRing distinct;
+  for (const PlanPoint& p : points)
+    if (distinct.empty() || length(sub(p, distinct.back())) > 1e-6) distinct.push_back(p);
+  while (distinct.size() > 1 && length(sub(distinct.front(), distinct.back())) <= 1e-6) distinct.pop_back();
+  if (distinct.size() < 3) return {};
+  PlanRing ring = simplifyRing(distinct, kSimplifyPitches * pitch);
+  if (ring.size() < 3 || std::fabs(ringAreaMm2(ring)) < pitch * pitch || !isSimple(ring)) return {};
+  if ((ringAreaMm2(ring) > 0) != (ringAreaMm2(hole) > 0)) std::reverse(ring.begin(), ring.end());
+  for (const PlanRing& other : others)
+    for (size_t i = 0; i < ring.size(); ++i)
+      for (size_t j = 0; j < other.size(); ++j)
+        if (segmentDistance(ring[i], ring[(i + 1) % ring.size()], other[j], other[(j + 1) % other.size()]) <
+            kClearancePitches * pitch)
+          return {};
+  // Clear of every other edge: inside the outer ring iff one point is, and no other hole
+  // inside it iff none of their points is.
+  if (!others.empty() && !contain({others.front()}, ring.front()).inside) return {};
+  for (size_t k = 1; k < others.size(); ++k)
+    if (contain({ring}, others[k].front()).inside) return {};
+  return ring;
+}
+
+}  // namespace
+
+Plan smoothHoleOutlines(const Plan& plan, const Maps45& maps, const CheckOptions& checks, size_t& smoothed) {
+  smoothed = 0;
+  if (plan.holes.empty() || maps.contours.empty()) return plan;
+  const double pitch = maps.pitchMm;
+  const ContourIndex contours(maps, Box{0, -plan.floorDepthMm, plan.widthMm, plan.backHeightMm});
+  Plan out = plan;
+  for (PlanPolygon& hole : out.holes) {
+    // The patch whose inner ring this hole is.
+    Patch* owner = nullptr;
+    size_t inner = 0;
+    for (Patch& patch : out.patches)
+      for (size_t k = 0; k < patch.polygon.holes.size() && !owner; ++k)
+        if (sameRing(patch.polygon.holes[k], hole.outer)) owner = &patch, inner = k;
+    if (!owner) continue;
+    std::vector<PlanRing> others{owner->polygon.outer};
+    for (size_t k = 0; k < owner->polygon.holes.size(); ++k)
+      if (k != inner) others.push_back(owner->polygon.holes[k]);
+    PlanRing ring = smoothedRing(hole.outer, others, contours, pitch);
+    if (ring.empty()) continue;
+    const PlanRing original = hole.outer;
+    std::vector<Cut> cuts;
+    for (const Cut& cut : out.cuts) {
+      const bool onHole = std::all_of(cut.points.begin(), cut.points.end(), [&](PlanPoint p) { return onRing(original, p); }) &&
+                          cut.points.size() == 2 &&
+                          onRing(original, addScaled(cut.points[0], sub(cut.points[1], cut.points[0]), 0.5));
+      if (!onHole) cuts.push_back(cut);
+    }
+    for (size_t k = 0; k < ring.size(); ++k) cuts.push_back({{ring[k], ring[(k + 1) % ring.size()]}});
+    out.cuts = std::move(cuts);
+    PlanRing reversed(ring.rbegin(), ring.rend());
+    const bool sameOrientation = (ringAreaMm2(owner->polygon.holes[inner]) > 0) == (ringAreaMm2(ring) > 0);
+    owner->polygon.holes[inner] = sameOrientation ? ring : reversed;
+    hole.outer = std::move(ring);
+    ++smoothed;
+  }
+  if (smoothed == 0) return plan;
+  auto fold = checkFoldability(out, checks);
+  auto stab = checkStability(out, checks);
+  if (!fold.isOk() || !stab.isOk() || !fold.value().foldable() || !stab.value().stable) {
+    smoothed = 0;
+    return plan;
+  }
+  return out;
+}
+
+}  // namespace popcard::detail
