@@ -6,9 +6,9 @@ import { execFileSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
+import { cli } from '../js/cli.mjs';
 import { openPage, outputDir, repoRoot, withServedApp } from './browser.mjs';
 
-const cli = process.env.POPCARD_CLI ?? path.join(repoRoot, 'build', 'bin', 'popcard');
 const validator = createRequire(path.join(repoRoot, 'web', 'package.json'))('gltf-validator');
 const house = path.join(repoRoot, 'tests', 'data', 'models', 'house.glb');
 const app = withServedApp();

@@ -8,20 +8,13 @@ import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { popcard, repoRoot } from './cli.mjs';
 
-const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-const cli = process.env.POPCARD_CLI ?? path.join(repoRoot, 'build', 'bin', 'popcard');
 const requireFromWeb = createRequire(path.join(repoRoot, 'web', 'package.json'));
 const validator = requireFromWeb('gltf-validator');
 const out = fs.mkdtempSync(path.join(os.tmpdir(), 'popcard-exports-'));
 const house = path.join(repoRoot, 'tests', 'data', 'models', 'house.glb');
 const golden = (name) => path.join(repoRoot, 'tests', 'golden', `plan_${name}.fold`);
-
-function popcard(...args) {
-  const run = spawnSync(cli, args, { encoding: 'utf8' });
-  return { status: run.status, stdout: run.stdout, stderr: run.stderr };
-}
 
 function files(prefix) {
   const names = { pdf: 'card.pdf', svg: 'card.svg', 'cut-svg': 'cut.svg', dxf: 'card.dxf', fold: 'card.fold', gltf: 'card.glb', report: 'report.json' };
