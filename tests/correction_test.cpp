@@ -37,11 +37,13 @@ Mesh boxesMesh(const std::vector<Box>& boxes) {
 // Boxes against the back give roofs clamped only at the back and at the front wall; a roof
 // 550 mm deep sags ~32 mm. Coarse pitches keep the suite fast under sanitizers.
 Result<Design> designBoxes(const std::vector<Box>& boxes, WeakPatchMode mode,
-                           CorrectionStrategy strategy = CorrectionStrategy::MultiRelief) {
+                           CorrectionStrategy strategy = CorrectionStrategy::MultiRelief,
+                           double stiffnessScale = 1) {
   Card card;
   card.widthMm = 1200;
   card.backHeightMm = card.floorDepthMm = 600;
   card.paper = paperPreset("cardstock-160").value();
+  card.paper.bendingStiffnessNm *= stiffnessScale;
   DesignFromMeshOptions o;
   o.placement.scale = 1;  // the boxes are in card mm already
   o.placement.offsetXMm = o.placement.offsetYMm = o.placement.offsetZMm = 0;
@@ -121,18 +123,22 @@ TEST_CASE("warnOnly leaves the weak roof as designed and reports it", "[correcti
   requireChecksPass(design.value().plan);
 }
 
-TEST_CASE("multi-relief adds no more supports than the thesis' one-at-a-time", "[correction]") {
-  // Two neighbouring deep roofs at different heights: two weak patches.
-  const std::vector<Box> boxes = {{60, 420, 0, 40, 0, 550}, {420, 780, 0, 60, 0, 530}};
-  auto multi = designBoxes(boxes, WeakPatchMode::Correct, CorrectionStrategy::MultiRelief);
-  auto single = designBoxes(boxes, WeakPatchMode::Correct, CorrectionStrategy::OneAtATime);
+TEST_CASE("multi-relief corrects stacked roofs that the thesis' one-at-a-time leaves weak", "[correction]") {
+  // A tall block with a deep roof in front of a low, deeper one, on paper 16 times softer (weak
+  // spans halve): the upper roof, the wall between them and the lower roof are all weak. Every
+  // wall under the upper roof is itself a tall, weak wall over the roof's cells, so the
+  // weakest-patch-alone rule sees no gain there and gives up; scoring all weak patches at once
+  // accepts it and props the new wall in the next round.
+  const std::vector<Box> boxes = {{300, 900, 0, 300, 0, 290}, {300, 900, 0, 40, 0, 560}};
+  auto multi = designBoxes(boxes, WeakPatchMode::Correct, CorrectionStrategy::MultiRelief, 1.0 / 16);
+  auto single = designBoxes(boxes, WeakPatchMode::Correct, CorrectionStrategy::OneAtATime, 1.0 / 16);
   REQUIRE(multi.isOk());
   REQUIRE(single.isOk());
   const DesignReport &m = multi.value().report, &s = single.value().report;
-  CHECK(m.weakBeforeCorrection == 2);
-  CHECK(s.weakBeforeCorrection == 2);
-  CHECK(m.weakCount <= s.weakCount);
-  CHECK(m.strengthenedCount <= s.strengthenedCount);
+  CHECK(m.weakBeforeCorrection == 3);
+  CHECK(s.weakBeforeCorrection == 3);
+  CHECK(m.weakCount == 0);
+  CHECK(s.weakCount >= 2);
   WARN("multi-relief: " << m.strengthenedCount << " supports, " << m.strengthenedCells << " cells, "
                         << m.weakCount << " weak left; one-at-a-time: " << s.strengthenedCount << " supports, "
                         << s.strengthenedCells << " cells, " << s.weakCount << " weak left");

@@ -39,7 +39,9 @@ enum class CorrectionStrategy : uint8_t {
   /// cell of the sheet it changes, so one support may relieve several weak patches.
   MultiRelief,
   /// The thesis' method: each round takes the weakest patch alone and adds the support that
-  /// relieves it most per cell changed. Kept for comparison; it can add more supports.
+  /// relieves it most per cell changed. Kept for comparison: it gives up on a patch whose every
+  /// support is itself weak over the patch's cells (a tall wall under a deep roof), which
+  /// MultiRelief accepts and props in the next round (tests/correction_test.cpp).
   OneAtATime,
 };
 
