@@ -24,6 +24,7 @@
 #include "popcard/mesh.h"
 #include "popcard/placement.h"
 #include "popcard/segment.h"
+#include "popcard/strength.h"
 
 namespace {
 
@@ -130,6 +131,11 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
       continue;
     }
     row(name, triangles, pitch, "design", cells, designMs);
+    // Included in design already; timed alone because the page re-runs it for the heat map.
+    const double strengthMs = medianMs(runs, [&] {
+      (void)popcard::analyseStrength(design.value().plan, card.paper);
+    });
+    row(name, triangles, pitch, "strength", cells, strengthMs);
     popcard::FidelityOptions fidelity;
     fidelity.pitchMm = pitch;  // as fine as the design
     popcard::Result<popcard::FidelityReport> ours = popcard::Status(popcard::ErrorCode::Internal, "not run");
