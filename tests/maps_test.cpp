@@ -170,19 +170,15 @@ TEST_CASE("geometry behind the back or under the floor is ignored", "[maps]") {
 }
 
 TEST_CASE("the house shows its front wall and front roof slope; the back slope is edge-on", "[maps]") {
-  MapOptions options;
-  options.pitchMm = 1;
-  const Card card;
-  const PlacedMesh mesh = test::placeSharedModel("house.glb", card);
-  auto rendered = render45(mesh, card, options);
-  REQUIRE(rendered.isOk());
-  const Maps45& maps = rendered.value();
+  const test::RenderedModel house = test::renderPlacedSharedModel("house.glb", 1);
+  const PlacedMesh& mesh = house.mesh;
+  const Maps45& maps = house.maps;
   // Model frame: front wall z = 0.06 m, y 0..0.05; roof slope from (y, z) = (0.05, 0.065) to
   // (0.08, 0.035); placement shifts z by -0.005 m (the eave) and scales.
   const double k = mesh.scale;
   auto cellAt = [&](double yModel, double zModel) {
     const double u = k * yModel - k * (zModel - 0.005);
-    const int i = int(card.widthMm / 2 / maps.pitchMm);
+    const int i = int(Card{}.widthMm / 2 / maps.pitchMm);
     const int j = int((maps.uTopMm - u) / maps.pitchMm);
     return cellIndex(maps, i, j);
   };

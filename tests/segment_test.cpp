@@ -127,13 +127,12 @@ void checkGolden(const std::string& model) {
 }  // namespace
 
 TEST_CASE("house: front wall is Front, front roof slope Slanted at 45 degrees, bases split", "[segment]") {
+  const Card card;
   MapOptions options;
   options.pitchMm = 1;
-  const Card card;
-  const PlacedMesh mesh = test::placeSharedModel("house.glb", card);
-  auto rendered = render45(mesh, card, options);
-  REQUIRE(rendered.isOk());
-  const Maps45& maps = rendered.value();
+  const test::RenderedModel house = test::renderPlacedSharedModel("house.glb", options.pitchMm);
+  const PlacedMesh& mesh = house.mesh;
+  const Maps45& maps = house.maps;
   const Segmentation seg = segmentOk(maps);
   const double k = mesh.scale;
   auto segmentAt = [&](double yModel, double zModel) -> const Segment& {

@@ -39,4 +39,21 @@ inline Maps45 renderSharedModel(const std::string& file, const MapOptions& mapOp
   return std::move(maps).value();
 }
 
+/// A shared model placed on the default card and rendered at `pitchMm`, both kept.
+struct RenderedModel {
+  PlacedMesh mesh;
+  Maps45 maps;
+};
+inline RenderedModel renderPlacedSharedModel(const std::string& file, double pitchMm) {
+  const Card card;
+  RenderedModel out{placeSharedModel(file, card), {}};
+  MapOptions options;
+  options.pitchMm = pitchMm;
+  auto maps = render45(out.mesh, card, options);
+  INFO(file << ": " << maps.status().message());
+  REQUIRE(maps.isOk());
+  out.maps = std::move(maps).value();
+  return out;
+}
+
 }  // namespace popcard::test
