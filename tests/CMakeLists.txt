@@ -15,6 +15,7 @@ set(POPCARD_TEST_SUITES
   plan checks
   exports
   design
+  progress
   fidelity
 )
 

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "convert.h"
@@ -93,14 +94,26 @@ val segmentsValue(const popcard::Segmentation& segmentation) {
   return list;
 }
 
+val analyseMesh(const popcard::Result<popcard::LoadedMesh>& loaded, const val& options);
+
 // The 45-degree maps and segmentation of a model placed on the card (the page's debug view).
 val analyseModel(const val& bytes, const val& options) {
-  auto loaded = popcard::loadGltf(emscripten::convertJSArrayToNumberVector<uint8_t>(bytes));
+  return analyseMesh(popcard::loadGltf(emscripten::convertJSArrayToNumberVector<uint8_t>(bytes)), options);
+}
+
+val analyseArrays(const val& positions, const val& indices, const val& options) {
+  return analyseMesh(popcard::meshFromArrays(emscripten::convertJSArrayToNumberVector<float>(positions),
+                                             emscripten::convertJSArrayToNumberVector<uint32_t>(indices)),
+                     options);
+}
+
+val analyseMesh(const popcard::Result<popcard::LoadedMesh>& loaded, const val& options) {
   if (!loaded.isOk()) return errorValue(loaded.status());
-  const popcard::Card card = popcard::wasm::readCard(options);
-  auto placed = popcard::placeOnCard(loaded.value().mesh, card, popcard::wasm::readPlacement(options));
+  const auto card = popcard::wasm::readCard(options);
+  if (!card.isOk()) return errorValue(card.status());
+  auto placed = popcard::placeOnCard(loaded.value().mesh, card.value(), popcard::wasm::readPlacement(options));
   if (!placed.isOk()) return errorValue(placed.status());
-  auto maps = popcard::render45(placed.value(), card, popcard::wasm::readMapOptions(options));
+  auto maps = popcard::render45(placed.value(), card.value(), popcard::wasm::readMapOptions(options));
   if (!maps.isOk()) return errorValue(maps.status());
   auto segmentation = popcard::segment(maps.value());
   if (!segmentation.isOk()) return errorValue(segmentation.status());
@@ -141,20 +154,47 @@ popcard::Result<std::string> exportText(const popcard::Plan& plan, const std::st
                          "unknown export format '" + format + "' (pdf, svg, cut-svg, dxf, fold, glb)");
 }
 
+// The share of a design run spent reading the model before the engine's own stages start.
+constexpr double kLoadShare = 0.02;
+
+// Calls the JS function onProgress(stage, fraction), if one was given; index.mjs wraps it so
+// that it never throws into the engine.
+class JsProgress {
+ public:
+  explicit JsProgress(const val& onProgress) : onProgress_(onProgress) {}
+  bool wanted() const { return onProgress_.typeOf().as<std::string>() == "function"; }
+  void loading() const {
+    if (wanted()) onProgress_(std::string("load"), 0.0);
+  }
+  popcard::DesignProgress engineStages() const {
+    if (!wanted()) return {};
+    return [onProgress = onProgress_](std::string_view stage, double fraction) {
+      onProgress(std::string(stage), kLoadShare + (1 - kLoadShare) * fraction);
+    };
+  }
+
+ private:
+  val onProgress_;
+};
+
 // Keeps the last design so that exports and re-posing need no second design run.
 class Session {
  public:
-  val design(const val& bytes, const val& options) {
+  val design(const val& bytes, const val& options, const val& onProgress) {
+    const JsProgress progress(onProgress);
+    progress.loading();
     auto loaded = popcard::loadGltf(emscripten::convertJSArrayToNumberVector<uint8_t>(bytes));
     if (!loaded.isOk()) return errorValue(loaded.status());
-    return designMesh(loaded.value(), options);
+    return designMesh(loaded.value(), options, progress);
   }
 
-  val designArrays(const val& positions, const val& indices, const val& options) {
+  val designArrays(const val& positions, const val& indices, const val& options, const val& onProgress) {
+    const JsProgress progress(onProgress);
+    progress.loading();
     auto loaded = popcard::meshFromArrays(emscripten::convertJSArrayToNumberVector<float>(positions),
                                           emscripten::convertJSArrayToNumberVector<uint32_t>(indices));
     if (!loaded.isOk()) return errorValue(loaded.status());
-    return designMesh(loaded.value(), options);
+    return designMesh(loaded.value(), options, progress);
   }
 
   val exportFile(const std::string& format, const val& options) {
@@ -169,13 +209,26 @@ class Session {
     return text.isOk() ? okValue(bytesValue(text.value())) : errorValue(text.status());
   }
 
+  // The deflection fields of the last design on its card's paper (the report has the maxima only).
+  val strength() {
+    if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
+    auto report = popcard::analyseStrength(design_->plan, paper_, strengthOptions_);
+    if (!report.isOk()) return errorValue(report.status());
+    return okValue(popcard::wasm::strengthValue(report.value(), paper_));
+  }
+
  private:
-  val designMesh(const popcard::LoadedMesh& loaded, const val& options) {
+  val designMesh(const popcard::LoadedMesh& loaded, const val& options, const JsProgress& progress) {
     design_.reset();
-    auto design = popcard::designFromMesh(loaded.mesh, popcard::wasm::readCard(options),
-                                          popcard::wasm::readDesignOptions(options));
+    const auto card = popcard::wasm::readCard(options);
+    if (!card.isOk()) return errorValue(card.status());
+    auto designOptions = popcard::wasm::readDesignOptions(options);
+    designOptions.progress = progress.engineStages();
+    auto design = popcard::designFromMesh(loaded.mesh, card.value(), designOptions);
     if (!design.isOk()) return errorValue(design.status());
     design_ = std::move(design).value();
+    paper_ = card.value().paper;
+    strengthOptions_ = designOptions.design.strength;
     val out = val::object();
     out.set("stats", statsValue(loaded));
     out.set("report", popcard::wasm::reportValue(design_->report));
@@ -184,6 +237,8 @@ class Session {
   }
 
   std::optional<popcard::Design> design_;
+  popcard::Paper paper_;
+  popcard::StrengthOptions strengthOptions_;
 };
 
 }  // namespace
@@ -193,8 +248,10 @@ EMSCRIPTEN_BINDINGS(popcard) {
       .constructor<>()
       .function("design", &Session::design)
       .function("designArrays", &Session::designArrays)
-      .function("exportFile", &Session::exportFile);
+      .function("exportFile", &Session::exportFile)
+      .function("strength", &Session::strength);
   emscripten::function("analyse", &analyseModel);
+  emscripten::function("analyseArrays", &analyseArrays);
   emscripten::function("loadGltf", &loadGltfStats);
   emscripten::function("meshFromArrays", &meshFromArraysStats);
 }

@@ -28,12 +28,20 @@ inline val section(const val& options, const char* name) {
   return options[name];
 }
 
-inline Card readCard(const val& options) {
+/// The card's size and, from card.paper, its paper preset (paperPresets(); default the thesis'
+/// 250 g/m^2 card). InvalidArgument for a paper that is not a preset name.
+inline Result<Card> readCard(const val& options) {
   Card card;
   const val c = section(options, "card");
   readNumber(c, "widthMm", card.widthMm);
   readNumber(c, "backHeightMm", card.backHeightMm);
   readNumber(c, "floorDepthMm", card.floorDepthMm);
+  if (c.isUndefined() || c.isNull() || c["paper"].isUndefined()) return card;
+  if (c["paper"].typeOf().as<std::string>() != "string")
+    return Status(ErrorCode::InvalidArgument, "options.card.paper must be a paper preset name such as \"cardstock-250\"");
+  auto paper = paperPreset(c["paper"].as<std::string>());
+  if (!paper.isOk()) return paper.status();
+  card.paper = paper.value();
   return card;
 }
 
@@ -64,6 +72,7 @@ val copyToJs(const std::vector<T>& values) {
 #include "popcard/design.h"
 #include "popcard/exports.h"
 #include "popcard/plan.h"
+#include "popcard/strength.h"
 
 namespace popcard::wasm {
 
@@ -159,6 +168,46 @@ inline const char* changeKindName(DesignChange::Kind kind) {
     case DesignChange::Kind::Strengthened: return "strengthened";
   }
   return "other";
+}
+
+inline val paperValue(const Paper& paper) {
+  val out = val::object();
+  out.set("name", paper.name);
+  out.set("thicknessMm", paper.thicknessMm);
+  out.set("weightGsm", paper.weightGsm);
+  out.set("bendingStiffnessNm", paper.bendingStiffnessNm);
+  out.set("poissonRatio", paper.poissonRatio);
+  return out;
+}
+
+inline val patchStrengthValue(const PatchStrength& patch) {
+  val out = val::object();
+  out.set("patchId", patch.patchId);
+  out.set("standingMaxMm", patch.standingMaxMm);
+  out.set("lyingMaxMm", patch.lyingMaxMm);
+  out.set("weak", patch.weak);
+  out.set("unsupported", patch.unsupported);
+  out.set("originXMm", patch.originXMm);
+  out.set("originUMm", patch.originUMm);
+  out.set("pitchMm", patch.pitchMm);
+  out.set("columns", patch.columns);
+  out.set("rows", patch.rows);
+  out.set("deflectionMm", copyToJs(patch.deflectionMm));
+  return out;
+}
+
+/// {paper, thresholdMm, weakCount, worstDeflectionMm, patches: [{patchId, standingMaxMm,
+/// lyingMaxMm, weak, unsupported, originXMm, originUMm, pitchMm, columns, rows, deflectionMm}]}
+inline val strengthValue(const StrengthReport& report, const Paper& paper) {
+  val out = val::object();
+  out.set("paper", paperValue(paper));
+  out.set("thresholdMm", report.thresholdMm);
+  out.set("weakCount", double(report.weakCount));
+  out.set("worstDeflectionMm", report.worstDeflectionMm);
+  val patches = val::array();
+  for (size_t k = 0; k < report.patches.size(); ++k) patches.set(k, patchStrengthValue(report.patches[k]));
+  out.set("patches", patches);
+  return out;
 }
 
 inline val changesValue(const std::vector<DesignChange>& changes) {

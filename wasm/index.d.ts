@@ -21,7 +21,8 @@ export interface MeshStats {
 
 /** Every field is optional; omitted fields keep the engine defaults. Lengths in mm. */
 export interface Options {
-  card?: { widthMm?: number; backHeightMm?: number; floorDepthMm?: number };
+  /** paper: a preset name ('cardstock-160', '-200', '-250' (default), '-300') */
+  card?: { widthMm?: number; backHeightMm?: number; floorDepthMm?: number; paper?: string };
   placement?: { yawDeg?: number; tiltDeg?: number; scale?: number; fitMargin?: number };
   maps?: { pitchMm?: number };
   design?: { minPatchWidthMm?: number; gapMm?: number; minFoldLengthMm?: number; supportWidthMm?: number };
@@ -81,14 +82,56 @@ export interface DesignReport {
   changes: { kind: string; xMinMm: number; xMaxMm: number; reason: string }[];
 }
 
+export interface Paper {
+  name: string;
+  thicknessMm: number;
+  weightGsm: number;
+  bendingStiffnessNm: number;
+  poissonRatio: number;
+}
+
+/** One structure patch's bending; the field is the worse of standing and lying, mm. */
+export interface PatchStrength {
+  patchId: number;
+  standingMaxMm: number;
+  lyingMaxMm: number;
+  weak: boolean;
+  /** no fold holds it (always weak) */
+  unsupported: boolean;
+  /** node (c, r) at plan (originXMm + c * pitchMm, originUMm + r * pitchMm), index r * columns + c */
+  originXMm: number;
+  originUMm: number;
+  pitchMm: number;
+  columns: number;
+  rows: number;
+  /** NaN off the patch */
+  deflectionMm: Float32Array;
+}
+
+export interface StrengthReport {
+  paper: Paper;
+  thresholdMm: number;
+  weakCount: number;
+  worstDeflectionMm: number;
+  patches: PatchStrength[];
+}
+
+/** A design stage that starts now and the share of the run before it (0..1, growing; 'done' is 1). */
+export interface DesignProgress {
+  stage: 'load' | 'place' | 'maps' | 'segment' | 'slice' | 'stabilise' | 'checks' | 'strength' | 'done';
+  fraction: number;
+}
+
 export type ExportFormat = 'pdf' | 'svg' | 'cut-svg' | 'dxf' | 'fold' | 'glb';
 
 export interface Popcard {
   loadGltf(bytes: Uint8Array | ArrayBuffer): MeshStats;
   meshFromArrays(positions: Float32Array, indices?: Uint32Array): MeshStats;
   analyse(bytes: Uint8Array | ArrayBuffer, options?: Options): Maps;
-  design(bytes: Uint8Array | ArrayBuffer, options?: Options): { stats: MeshStats; report: DesignReport; plan: Plan };
-  designArrays(positions: Float32Array, indices: Uint32Array, options?: Options): { stats: MeshStats; report: DesignReport; plan: Plan };
+  analyseArrays(positions: Float32Array, indices: Uint32Array, options?: Options): Maps;
+  design(bytes: Uint8Array | ArrayBuffer, options?: Options, onProgress?: (progress: DesignProgress) => void): { stats: MeshStats; report: DesignReport; plan: Plan };
+  designArrays(positions: Float32Array, indices: Uint32Array, options?: Options, onProgress?: (progress: DesignProgress) => void): { stats: MeshStats; report: DesignReport; plan: Plan };
+  strength(): StrengthReport;
   exportFile(format: ExportFormat, options?: { title?: string; page?: 'a4' | 'letter'; angleDeg?: number }): Uint8Array;
   dispose(): void;
 }

@@ -86,27 +86,48 @@ class Popcard {
     return unwrap(this.#module.analyse(data, options));
   }
 
+  /** analyse() for a mesh given as arrays, as designArrays takes them. */
+  analyseArrays(positions, indices, options = {}) {
+    if (!(positions instanceof Float32Array)) throw invalid('positions must be a Float32Array of xyz coordinates');
+    if (!(indices instanceof Uint32Array)) throw invalid('indices must be a Uint32Array');
+    checkOptions(options);
+    return unwrap(this.#module.analyseArrays(positions, indices, options));
+  }
+
   /**
    * Designs a pop-up card from a glTF model: {stats, report, plan}. report holds foldable and
    * stable (the engine's exact checks), counts and lengths, and the changes made; plan holds
    * patches ({id, role, frame: {origin, xAxis, uAxis}, outer: Float64Array of x,u pairs in mm,
    * holes}), folds ({a, b, patchA, patchB, kind}) and cuts. options as for analyse, plus
    * design: {minPatchWidthMm, gapMm, minFoldLengthMm, supportWidthMm}. The design is kept for
-   * exportFile().
+   * exportFile(). onProgress({stage, fraction}), if given, is called as each stage starts
+   * (load, place, maps, segment, slice, stabilise, checks, strength, done) with the share of
+   * the run before it, growing from 0 to 1.
    */
-  design(bytes, options = {}) {
+  design(bytes, options = {}, onProgress = undefined) {
     const data = asBytes(bytes, 'bytes');
     if (data.byteLength === 0) throw invalid('bytes is empty: no model data was given');
     checkOptions(options);
-    return unwrap(this.#session.design(data, options));
+    return withProgress(onProgress, (report) => this.#session.design(data, options, report));
   }
 
   /** design() for a mesh given as arrays (from three.js loaders: OBJ, STL, PLY, Draco). */
-  designArrays(positions, indices, options = {}) {
+  designArrays(positions, indices, options = {}, onProgress = undefined) {
     if (!(positions instanceof Float32Array)) throw invalid('positions must be a Float32Array of xyz coordinates');
     if (!(indices instanceof Uint32Array)) throw invalid('indices must be a Uint32Array');
     checkOptions(options);
-    return unwrap(this.#session.designArrays(positions, indices, options));
+    return withProgress(onProgress, (report) => this.#session.designArrays(positions, indices, options, report));
+  }
+
+  /**
+   * The bending of the last design's structure patches on its card's paper (options.card.paper):
+   * {paper, thresholdMm, weakCount, worstDeflectionMm, patches: [{patchId, standingMaxMm,
+   * lyingMaxMm, weak, unsupported, originXMm, originUMm, pitchMm, columns, rows, deflectionMm}]}.
+   * deflectionMm (Float32Array, mm, the worse pose) holds node (c, r) at r * columns + c, at plan
+   * point (originXMm + c * pitchMm, originUMm + r * pitchMm); NaN off the patch.
+   */
+  strength() {
+    return unwrap(this.#session.strength());
   }
 
   /**
@@ -118,6 +139,24 @@ class Popcard {
       throw invalid(`format must be one of ${EXPORT_FORMATS.join(', ')}, got '${format}'`);
     return unwrap(this.#session.exportFile(format, options));
   }
+}
+
+// An exception thrown through the engine's frames would skip its destructors, so the engine gets a
+// callback that cannot throw; the first error of onProgress is thrown once the engine is done.
+function withProgress(onProgress, run) {
+  if (onProgress === undefined) return unwrap(run(undefined));
+  if (typeof onProgress !== 'function') throw invalid('onProgress must be a function');
+  let failure = null;
+  const result = run((stage, fraction) => {
+    if (failure) return;
+    try {
+      onProgress({ stage, fraction });
+    } catch (error) {
+      failure = { error };
+    }
+  });
+  if (failure) throw failure.error;
+  return unwrap(result);
 }
 
 // Options are plain objects of plain objects of finite numbers; anything else is named.

@@ -32,6 +32,28 @@ bool inRange(double v, double lo, double hi) { return std::isfinite(v) && v >= l
 
 int cellsFor(double mm, double pitch) { return std::max(1, int(std::ceil(mm / pitch - 1e-9))); }
 
+// Shares of the run's time spent before a stage, the mean over the five shared models at the
+// default options natively (0.15-0.37 s each): designParallel's own stages, then
+// designFromMesh's, whose designParallel part starts at kSegmentedShare.
+constexpr double kSlicedShare = 0.35, kStabilisedShare = 0.7, kCheckedShare = 0.85;
+constexpr double kPlacedShare = 0.01, kMappedShare = 0.14, kSegmentedShare = 0.5;
+
+// Passes a stage on only when it lies further on than the last one, so the fallback attempts
+// that repeat stages keep the reported fractions growing.
+class StageReporter {
+ public:
+  explicit StageReporter(const DesignProgress& progress) : progress_(progress) {}
+  void operator()(std::string_view stage, double fraction) {
+    if (!progress_ || fraction <= last_) return;
+    last_ = fraction;
+    progress_(stage, fraction);
+  }
+
+ private:
+  const DesignProgress& progress_;
+  double last_ = -1;
+};
+
 Status validate(const Maps45& maps, const Segmentation& segmentation, const Card& card, const DesignOptions& o) {
   if (Status s = validateCard(card); !s.isOk()) return s;
   if (!(maps.pitchMm > 0 && std::isfinite(maps.pitchMm))) return invalid("Maps45.pitchMm must be positive");
@@ -174,6 +196,8 @@ Result<Built> buildChecked(const PlaneGrid& grid, const CheckOptions& checks) {
 Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
                               const DesignOptions& options) {
   if (Status s = validate(maps, segmentation, card, options); !s.isOk()) return s;
+  StageReporter reached(options.progress);
+  reached("slice", 0);
   const double p = maps.pitchMm;
   GridShape shape;
   shape.columns = maps.columns;
@@ -195,6 +219,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
 
   for (int attempt = 0; attempt < 3; ++attempt) {
     PlaneGrid grid = detail::sliceStrips(maps, shape, strips, box, slice);
+    reached("stabilise", kSlicedShare);
     const detail::StabiliseOutcome outcome = detail::stabilise(grid, strips, support);
     if (!outcome.proven && attempt < 2) {
       bool more = false;
@@ -207,6 +232,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     // checks disagree all the same, the solid design is tried before any fallback.
     const PlaneGrid solid = grid;
     std::vector<detail::Hole> holes = detail::cutHoles(grid, maps, options.gapMm);
+    reached("checks", kStabilisedShare);
     Result<detail::Built> built = detail::buildChecked(grid, checks);
     if (!built.isOk()) return built.status();
     if (!built.value().valid && !holes.empty()) {
@@ -224,6 +250,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       return Status(ErrorCode::Internal, "the box fallback failed the checks: " + built.value().why);
     }
     // Thesis 5.2.2: weak patches get supports; the result is analysed again either way.
+    reached("strength", kCheckedShare);
     auto analysis = analyseStrength(built.value().plan, card.paper, options.strength);
     if (!analysis.isOk()) return analysis.status();
     StrengthReport strength = std::move(analysis).value();
@@ -300,19 +327,29 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       return a.kind != b.kind ? a.kind < b.kind : a.xMinMm < b.xMinMm;
     });
     design.plan = std::move(plan);
+    reached("done", 1);
     return design;
   }
   return Status(ErrorCode::Internal, "the designer ran out of fallbacks");
 }
 
 Result<Design> designFromMesh(const Mesh& mesh, const Card& card, const DesignFromMeshOptions& options) {
+  StageReporter reached(options.progress);
+  reached("place", 0);
   auto placed = placeOnCard(mesh, card, options.placement);
   if (!placed.isOk()) return placed.status();
+  reached("maps", kPlacedShare);
   auto maps = render45(placed.value(), card, options.maps);
   if (!maps.isOk()) return maps.status();
+  reached("segment", kMappedShare);
   auto segments = segment(maps.value(), options.segment);
   if (!segments.isOk()) return segments.status();
-  return designParallel(maps.value(), segments.value(), card, options.design);
+  DesignOptions design = options.design;
+  if (options.progress)
+    design.progress = [&reached](std::string_view stage, double fraction) {
+      reached(stage, kSegmentedShare + (1 - kSegmentedShare) * fraction);
+    };
+  return designParallel(maps.value(), segments.value(), card, design);
 }
 
 }  // namespace popcard

@@ -13,7 +13,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "popcard/card.h"
@@ -44,6 +46,11 @@ enum class CorrectionStrategy : uint8_t {
   /// MultiRelief accepts and props in the next round (tests/correction_test.cpp).
   OneAtATime,
 };
+
+/// Told when a stage of a design starts: its name and the share of a typical run's time spent
+/// before it, in [0, 1]. Within one run the fractions only grow; the last call is ("done", 1).
+/// Called on the designing thread; it must not throw.
+using DesignProgress = std::function<void(std::string_view stage, double fraction)>;
 
 struct DesignOptions {
   /// w_min: the smallest extent of a patch band along u and of a strip along x, mm; at least
@@ -79,6 +86,9 @@ struct DesignOptions {
   /// Cap on correction rounds (one support each, then the checks and the analysis again);
   /// 0..1000, default 20. 0 behaves like WarnOnly.
   int maxCorrectionRounds = 20;
+  /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength", with
+  /// fractions of designParallel's own run. Empty (default): no reports.
+  DesignProgress progress;
 };
 
 /// What the designer changed or gave up, with where (plan x-range, mm) and why.
@@ -164,6 +174,10 @@ struct DesignFromMeshOptions {
   MapOptions maps;
   SegmentOptions segment;
   DesignOptions design;
+  /// Stage reports of the whole run: "place", "maps" (the 45-degree maps), "segment", then
+  /// designParallel's stages with fractions scaled into the rest of the run, then ("done", 1)
+  /// on success. It replaces design.progress. Empty (default): no reports.
+  DesignProgress progress;
 };
 
 /// placeOnCard -> render45 -> segment -> designParallel, returning the first failing stage's
