@@ -24,22 +24,30 @@ function ringPoints(flat) {
   return points;
 }
 
-/** Positions (mm, 90 degrees) of a patch's triangles and outline segments. */
-function patchGeometry(patch) {
+/**
+ * Positions (mm, 90 degrees) of a patch's triangles and outline segments, and texture
+ * coordinates of the triangles on the whole sheet (u = back top at v = 1), so one image of the
+ * plan can colour every patch (the overlays).
+ */
+function patchGeometry(patch, plan) {
   const outer = ringPoints(patch.outer);
   const holes = (patch.holes ?? []).map(ringPoints);
   const triangles = THREE.ShapeUtils.triangulateShape(outer, holes);
   const all = outer.concat(...holes);
-  const open = [];
+  const open = [], uv = [];
+  const sheetHeight = plan.backHeightMm + plan.floorDepthMm;
   for (const triangle of triangles)
-    for (const index of triangle) open.push(...mapFrame(patch.frame, all[index].x, all[index].y));
+    for (const index of triangle) {
+      open.push(...mapFrame(patch.frame, all[index].x, all[index].y));
+      uv.push(all[index].x / plan.widthMm, (all[index].y + plan.floorDepthMm) / sheetHeight);
+    }
   const outline = [];
   for (const ring of [outer, ...holes])
     for (let k = 0; k < ring.length; k++) {
       const a = ring[k], b = ring[(k + 1) % ring.length];
       outline.push(...mapFrame(patch.frame, a.x, a.y), ...mapFrame(patch.frame, b.x, b.y));
     }
-  return { open: new Float32Array(open), outline: new Float32Array(outline) };
+  return { open: new Float32Array(open), uv: new Float32Array(uv), outline: new Float32Array(outline) };
 }
 
 /** Writes M_angle(open) into `target` (both xyz mm arrays), scaled to scene units. */
@@ -57,6 +65,8 @@ export class CardView {
   #group = null;
   #parts = [];  // {open, attribute, geometry}
   #angleDeg = 90;
+  #materials = [];
+  #surface = null;  // a CanvasTexture of the plan drawn over the paper, or null
 
   constructor(canvas) {
     this.#view = new OrbitScene(canvas, 0xeee9df,
@@ -70,14 +80,17 @@ export class CardView {
     this.#parts = [];
     const front = new THREE.MeshStandardMaterial({ color: FRONT_COLOUR, roughness: 0.9, side: THREE.FrontSide });
     const back = new THREE.MeshStandardMaterial({ color: BACK_COLOUR, roughness: 0.9, side: THREE.BackSide });
+    this.#materials = [[front, FRONT_COLOUR], [back, BACK_COLOUR]];
+    this.#applySurface();
     const outlineMaterial = new THREE.LineBasicMaterial({ color: LINE_COLOURS.outline });
     for (const patch of plan.patches) {
-      const { open, outline } = patchGeometry(patch);
+      const { open, uv, outline } = patchGeometry(patch, plan);
       // Triangles wind counter-clockwise in plan coordinates, so the front face is the side
       // the plan's u x x normal points to; flip the winding when that is not the printed side.
       const geometry = new THREE.BufferGeometry();
       const attribute = new THREE.BufferAttribute(new Float32Array(open.length), 3);
       geometry.setAttribute('position', attribute);
+      geometry.setAttribute('uv', new THREE.BufferAttribute(uv, 2));
       const mesh = new THREE.Group();
       mesh.add(new THREE.Mesh(geometry, front), new THREE.Mesh(geometry, back));
       this.#parts.push({ open, attribute, geometry });
@@ -103,6 +116,35 @@ export class CardView {
     this.#frame(plan);
   }
 
+  /**
+   * Paints the paper with an image of the whole flat sheet (x right, u up, edge to edge), e.g.
+   * the overlays' plan canvas; null restores plain card stock. Call again after repainting it.
+   */
+  setSurface(canvas) {
+    // A texture's storage keeps the size of its first upload: a resized canvas needs a new one.
+    const surface = this.#surface;
+    if (surface && surface.image === canvas && surface.userData.size === `${canvas.width}x${canvas.height}`) {
+      surface.needsUpdate = true;
+    } else {
+      surface?.dispose();
+      this.#surface = canvas ? new THREE.CanvasTexture(canvas) : null;
+      if (this.#surface) {
+        this.#surface.colorSpace = THREE.SRGBColorSpace;
+        this.#surface.userData.size = `${canvas.width}x${canvas.height}`;
+      }
+    }
+    this.#applySurface();
+  }
+
+  #applySurface() {
+    for (const [material, colour] of this.#materials) {
+      material.map = this.#surface;
+      material.color.set(this.#surface ? 0xffffff : colour);
+      material.needsUpdate = true;
+    }
+    this.#view.invalidate();
+  }
+
   /** Opening angle in degrees: 0 closed, 90 standing, 180 flat. */
   setAngle(angleDeg) {
     this.#angleDeg = angleDeg;
@@ -112,6 +154,7 @@ export class CardView {
       part.geometry.computeBoundingSphere();
       if (part.geometry.index === null && part.open.length % 9 === 0) part.geometry.computeVertexNormals();
     }
+    this.#view.invalidate();
   }
 
   // Frames the pop-up structure rather than the whole sheet: a small model on a wide card

@@ -6,8 +6,12 @@ const enginePromise = createPopcard();
 const methods = {
   loadGltf: (engine, [bytes]) => engine.loadGltf(new Uint8Array(bytes)),
   analyse: (engine, [bytes, options]) => engine.analyse(new Uint8Array(bytes), options),
-  design: (engine, [bytes, options]) => engine.design(new Uint8Array(bytes), options),
+  analyseArrays: (engine, [positions, indices, options]) => engine.analyseArrays(positions, indices, options),
+  design: (engine, [bytes, options], onProgress) => engine.design(new Uint8Array(bytes), options, onProgress),
+  designArrays: (engine, [positions, indices, options], onProgress) =>
+    engine.designArrays(positions, indices, options, onProgress),
   exportFile: (engine, [format, options]) => engine.exportFile(format, options),
+  strength: (engine) => engine.strength(),
 };
 
 self.onmessage = async (event) => {
@@ -16,7 +20,8 @@ self.onmessage = async (event) => {
     const engine = await enginePromise;
     const run = methods[method];
     if (!run) throw { code: 'InvalidArgument', message: `unknown engine method '${method}'` };
-    const value = run(engine, args);
+    // Stage reports go out while the (synchronous) engine call runs; the page sees them at once.
+    const value = run(engine, args, (progress) => self.postMessage({ id, progress }));
     self.postMessage({ id, ok: true, value }, value instanceof Uint8Array ? [value.buffer] : []);
   } catch (error) {
     self.postMessage({

@@ -2,17 +2,17 @@
 // (in a worker) designs the card, the views show the model, the card at any opening angle and
 // the flat template, and the templates download from the same engine.
 import { CardView } from './card-view.js';
+import { DesignProgress } from './design-progress.js';
 import { EngineClient } from './engine-client.js';
+import { fillList, Findings } from './findings.js';
 import { drawMaps } from './maps-view.js';
+import { decodeWithThree, fetchSameOrigin, formatOfName, needsThreeDecoding } from './model-input.js';
+import { engineOptions, readOptions } from './options-form.js';
 import { ModelViewer } from './viewer.js';
+import { rememberModel, restoreSavedWork, watchOptionState } from './work-state.js';
 
-const SAMPLE_URL = 'samples/bunny.glb';
+const FIRST_SAMPLE = 'bunny.glb';
 const MAX_FILE_BYTES = 512 * 1024 * 1024;
-const CARD_SIZES = {
-  a4: { widthMm: 277, backHeightMm: 95, floorDepthMm: 95 },
-  letter: { widthMm: 257, backHeightMm: 97, floorDepthMm: 97 },
-  small: { widthMm: 150, backHeightMm: 75, floorDepthMm: 75 },
-};
 const FILE_TYPES = {
   pdf: ['application/pdf', '.pdf'], svg: ['image/svg+xml', '.svg'], 'cut-svg': ['image/svg+xml', '-cut.svg'],
   dxf: ['application/dxf', '.dxf'], fold: ['application/json', '.fold'], glb: ['model/gltf-binary', '.glb'],
@@ -22,15 +22,17 @@ const $ = (id) => document.getElementById(id);
 const engine = new EngineClient(new URL('./engine-worker.js', import.meta.url));
 const viewer = new ModelViewer($('view'));
 const cardView = new CardView($('card-view'));
+const progress = new DesignProgress($('progress-bar'), $('progress'));
+const findings = new Findings(engine, cardView);
 
-let currentModel = null;  // {name, buffer}
+let currentModel = null;  // {name, buffer, mesh: three.js-decoded {object, positions, indices} or null}
 let currentMaps = null;
 let templateUrl = null;
 let designRun = 0;
 
 // What to tell a visitor for each engine error code: what is wrong and what to try.
 const ADVICE = {
-  BadMagic: 'This is not a glTF model. Choose a .glb or .gltf file.',
+  BadMagic: 'This is not a glTF model. Choose a .glb, .gltf, .obj, .stl or .ply file.',
   BadVersion: 'This glTF file is from an old version of the format. Re-export it as glTF 2.0.',
   Truncated: 'The file is incomplete, perhaps an interrupted download. Download or export it again.',
   ParseError: 'The file is damaged or not valid glTF. Re-export it from your 3D program.',
@@ -46,6 +48,7 @@ const ADVICE = {
 };
 
 function showError(fileName, error) {
+  if (error?.code === 'Cancelled') return;  // a newer run replaced this one
   const box = $('error');
   box.hidden = false;
   box.replaceChildren();
@@ -54,20 +57,10 @@ function showError(fileName, error) {
   const what = document.createElement('p');
   what.textContent = error.message ?? String(error);
   const advice = document.createElement('p');
-  advice.textContent = ADVICE[error.code] ?? 'Try another file.';
+  advice.textContent = error.advice ?? ADVICE[error.code] ?? 'Try another file.';
   box.append(title, what, advice);
-  $('progress').textContent = '';
+  progress.hide();
   document.body.dataset.status = 'error';
-}
-
-function fillList(list, rows) {
-  list.replaceChildren(...rows.flatMap(([term, value]) => {
-    const dt = document.createElement('dt');
-    dt.textContent = term;
-    const dd = document.createElement('dd');
-    dd.textContent = value;
-    return [dt, dd];
-  }));
 }
 
 function showStats(stats) {
@@ -109,11 +102,7 @@ function showReport(report) {
 }
 
 function currentOptions() {
-  return {
-    card: CARD_SIZES[$('card-size').value],
-    placement: { yawDeg: Number($('yaw').value) },
-    maps: { pitchMm: Number($('pitch').value) },
-  };
+  return engineOptions(readOptions());
 }
 
 // Templates carry the model's file name, as the CLI's do, so both give the same files.
@@ -132,26 +121,51 @@ function setDownloadsEnabled(enabled) {
   for (const button of $('downloads').querySelectorAll('button')) button.disabled = !enabled;
 }
 
-/** Designs the current model with the current options; a newer run supersedes older ones. */
+// glTF goes to the engine as it is; what the engine cannot read (Draco, meshopt) is decoded
+// with three.js once and designed from arrays, like OBJ, STL and PLY.
+async function designModel(model, run) {
+  const onProgress = (report) => { if (run === designRun) progress.show(report); };
+  if (!model.mesh) {
+    try {
+      return await engine.call('design', [model.buffer.slice(0), currentOptions()], [], onProgress);
+    } catch (error) {
+      if (!needsThreeDecoding(error)) throw error;
+    }
+    onProgress({ stage: 'decode', fraction: 0 });
+    model.mesh = await decodeWithThree('gltf', model.buffer);
+    // A newer run started while three.js decoded: its design must stay the engine's last one.
+    if (run !== designRun) throw { code: 'Cancelled', message: 'a newer run replaced this one' };
+  }
+  return engine.call('designArrays', [model.mesh.positions, model.mesh.indices, currentOptions()], [], onProgress);
+}
+
+/**
+ * Designs the current model with the current options; a newer run cancels older ones (the
+ * engine cannot stop part-way, so its worker is replaced). True when this run's card is shown.
+ */
 async function design() {
   const run = ++designRun;
+  engine.cancel();
   document.body.dataset.status = 'designing';
-  $('progress').textContent = 'Designing the card…';
+  progress.show({ stage: 'load', fraction: 0 });
   setDownloadsEnabled(false);
   try {
-    const result = await engine.call('design', [currentModel.buffer.slice(0), currentOptions()]);
-    if (run !== designRun) return;
+    const result = await designModel(currentModel, run);
+    if (run !== designRun) return false;
     cardView.show(result.plan);
     showReport(result.report);
+    findings.show(result);
     showStats(result.stats);
     await showTemplate();
-    if (run !== designRun) return;
+    if (run !== designRun) return false;
     setDownloadsEnabled(true);
-    $('progress').textContent = '';
+    progress.hide();
     $('error').hidden = true;
     document.body.dataset.status = 'ready';
+    return true;
   } catch (error) {
     if (run === designRun) showError(currentModel.name, error);
+    return false;
   }
 }
 
@@ -160,22 +174,42 @@ async function loadModel(fileName, buffer) {
     showError(fileName, { code: 'TooLarge', message: `The file has ${(buffer.byteLength / 2 ** 20).toFixed(0)} MiB; the limit is 512 MiB.` });
     return;
   }
+  const format = formatOfName(fileName);
+  let mesh = null;
+  if (format !== 'gltf') {
+    progress.show({ stage: 'decode', fraction: 0 });
+    try {
+      mesh = await decodeWithThree(format, buffer);
+    } catch (error) {
+      showError(fileName, error);
+      return;
+    }
+  }
   const previous = currentModel;
-  currentModel = { name: fileName, buffer };
+  const model = { name: fileName, buffer, mesh };
+  currentModel = model;
   currentMaps = null;
-  await design();
-  if (document.body.dataset.status !== 'ready') {
+  const designed = await design();
+  if (currentModel !== model) return;  // a newer model replaced this one
+  if (!designed && document.body.dataset.status === 'error') {
     currentModel = previous;  // keep the last good model for option changes
     return;
   }
-  await viewer.show(buffer);
+  rememberModel(fileName, buffer);
+  if (model.mesh) viewer.showObject(model.mesh.object);
+  else await viewer.show(buffer);
   $('model-name').textContent = fileName;
   if ($('maps-debug').open) await showMaps();
 }
 
 async function showMaps() {
   if (!currentModel) return;
-  if (!currentMaps) currentMaps = await engine.call('analyse', [currentModel.buffer.slice(0), currentOptions()]);
+  if (!currentMaps) {
+    const { mesh } = currentModel;
+    currentMaps = mesh
+      ? await engine.call('analyseArrays', [mesh.positions, mesh.indices, currentOptions()])
+      : await engine.call('analyse', [currentModel.buffer.slice(0), currentOptions()]);
+  }
   drawMaps($('maps-canvas'), currentMaps, $('maps-mode').value);
   const structure = currentMaps.segments.filter((segment) => !segment.isBase).length;
   $('maps-caption').textContent = `${currentMaps.columns} × ${currentMaps.rows} cells at ` +
@@ -189,7 +223,7 @@ async function download(format) {
   const bytes = await engine.call('exportFile', [format, { title: templateTitle(), page }]);
   const link = document.createElement('a');
   link.href = URL.createObjectURL(new Blob([bytes], { type }));
-  link.download = templateTitle().replace(/\.(glb|gltf)$/i, '') + suffix;
+  link.download = templateTitle().replace(/\.(glb|gltf|obj|stl|ply)$/i, '') + suffix;
   link.click();
   setTimeout(() => URL.revokeObjectURL(link.href), 10000);
 }
@@ -222,9 +256,7 @@ $('play').addEventListener('click', () => {
   playing = requestAnimationFrame(step);
 });
 
-for (const id of ['card-size', 'pitch']) $(id).addEventListener('change', () => { currentMaps = null; if (currentModel) design(); });
-$('yaw').addEventListener('input', () => { $('yaw-value').textContent = `${$('yaw').value}°`; });
-$('yaw').addEventListener('change', () => { currentMaps = null; if (currentModel) design(); });
+watchOptionState(() => { currentMaps = null; if (currentModel) design(); });
 $('downloads').addEventListener('click', (event) => {
   const format = event.target.closest('button')?.dataset.format;
   if (format) download(format).catch((error) => showError(currentModel.name, error));
@@ -260,10 +292,24 @@ $('maps-debug').addEventListener('toggle', () => {
 });
 $('maps-mode').addEventListener('change', () => showMaps());
 
-fetch(SAMPLE_URL)
-  .then((response) => {
-    if (!response.ok) throw { code: 'MissingBuffer', message: `the sample is missing (${response.status})` };
-    return response.arrayBuffer();
-  })
-  .then((buffer) => loadModel('bunny.glb (sample)', buffer))
-  .catch((error) => showError('the sample model', error));
+function loadSample(file) {
+  return fetch(`samples/${file}`)
+    .then((response) => {
+      if (!response.ok) throw { code: 'MissingBuffer', message: `the sample is missing (${response.status})` };
+      return response.arrayBuffer();
+    })
+    .then((buffer) => loadModel(`${file} (sample)`, buffer))
+    .catch((error) => showError(`the sample ${file}`, error));
+}
+for (const button of document.querySelectorAll('[data-sample]'))
+  button.addEventListener('click', () => loadSample(button.dataset.sample));
+
+// ?model=URL (same site only) comes first, then the saved work, then the first sample.
+const requestedModel = new URLSearchParams(location.search).get('model');
+const savedModel = await restoreSavedWork();  // the options now; the model instead of the sample
+if (requestedModel) {
+  fetchSameOrigin(requestedModel)
+    .then(({ name, buffer }) => loadModel(name, buffer))
+    .catch((error) => showError(requestedModel, error));
+} else if (savedModel) loadModel(savedModel.name, savedModel.bytes);
+else loadSample(FIRST_SAMPLE);

@@ -16,8 +16,13 @@ export class ModelViewer {
   /** Shows a glTF/GLB model given as an ArrayBuffer; resolves once it is in the scene. */
   async show(buffer) {
     const gltf = await this.#loader.parseAsync(buffer, '');
+    this.showObject(gltf.scene);
+  }
+
+  /** Shows a model already decoded into three.js objects (OBJ, STL, PLY, compressed glTF). */
+  showObject(object) {
     if (this.#model) this.#view.scene.remove(this.#model);
-    this.#model = gltf.scene;
+    this.#model = object;
     this.#model.traverse((node) => {
       if (node.isMesh && !node.material?.map) {
         node.material = new THREE.MeshStandardMaterial({ color: 0xc98a4b, roughness: 0.75, side: THREE.DoubleSide });

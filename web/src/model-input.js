@@ -1,0 +1,160 @@
+// Turning a model file into what the engine designs from. glTF goes to the engine as it is (its
+// own loader is exact and fast); OBJ, STL, PLY and compressed glTF (Draco, meshopt), which the
+// engine does not read, are decoded with three.js's loaders and handed over as world-space
+// triangle arrays for designArrays. Every failure is an error value {code, message, advice}
+// that says what is wrong and what to try.
+import * as THREE from 'three';
+import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
+import { PLYLoader } from 'three/addons/loaders/PLYLoader.js';
+import { STLLoader } from 'three/addons/loaders/STLLoader.js';
+import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
+
+const COMPRESSION_EXTENSIONS = ['KHR_draco_mesh_compression', 'EXT_meshopt_compression', 'KHR_meshopt_compression'];
+
+const FORMAT_NAMES = { gltf: 'glTF', obj: 'OBJ', stl: 'STL', ply: 'PLY' };
+
+// What to try when a file of each format cannot be read.
+const REREAD_ADVICE = {
+  gltf: 'Re-export it from your 3D program as a .glb file, or without mesh compression.',
+  obj: 'Re-export it as OBJ with faces (f lines), or as .glb.',
+  stl: 'Export it again as STL (ASCII or binary); if it was downloaded, download it again.',
+  ply: 'Export it again as PLY with its faces, or as .glb.',
+};
+
+/** The format a file name stands for; anything else is given to the engine's glTF loader. */
+export function formatOfName(fileName) {
+  const extension = /\.([a-z0-9]+)$/i.exec(fileName)?.[1]?.toLowerCase();
+  return ['obj', 'stl', 'ply'].includes(extension) ? extension : 'gltf';
+}
+
+/** True for the engine's refusal of Draco or meshopt geometry: three.js must decode it. */
+export function needsThreeDecoding(error) {
+  return error?.code === 'UnsupportedFeature' &&
+    (COMPRESSION_EXTENSIONS.some((name) => error.message?.includes(name)) ||
+     /Draco-compressed|meshopt-compressed/.test(error.message ?? ''));
+}
+
+let gltfLoader = null;
+/** A GLTFLoader that also reads Draco (decoder served from draco/ beside the page) and meshopt. */
+export function compressedGltfLoader() {
+  if (!gltfLoader) {
+    const draco = new DRACOLoader();
+    draco.setDecoderPath(new URL('draco/', document.baseURI).href);
+    gltfLoader = new GLTFLoader();
+    gltfLoader.setDRACOLoader(draco);
+    gltfLoader.setMeshoptDecoder(MeshoptDecoder);
+  }
+  return gltfLoader;
+}
+
+function unreadable(format, detail) {
+  return {
+    code: 'ParseError',
+    message: `This ${FORMAT_NAMES[format]} file could not be read: ${detail}.`,
+    advice: REREAD_ADVICE[format],
+  };
+}
+
+async function parseWithThree(format, buffer) {
+  switch (format) {
+    case 'obj': return new OBJLoader().parse(new TextDecoder().decode(buffer));
+    case 'stl': {
+      const geometry = new STLLoader().parse(buffer);
+      geometry.deleteAttribute('normal');  // many exporters write zero facet normals; computed below
+      return new THREE.Mesh(geometry);
+    }
+    case 'ply': {
+      const geometry = new PLYLoader().parse(buffer);
+      // PLYLoader gives an unindexed geometry when the file has no faces: a point cloud.
+      if (!geometry.index) geometry.deleteAttribute('position');
+      return new THREE.Mesh(geometry);
+    }
+    default: return (await compressedGltfLoader().parseAsync(buffer, '')).scene;
+  }
+}
+
+/** Every triangle of the meshes under `root`, in world space, as engine arrays. */
+export function flattenTriangles(root) {
+  root.updateMatrixWorld(true);
+  const meshes = [];
+  root.traverse((node) => {
+    if (node.isMesh && node.geometry?.getAttribute('position')) meshes.push(node);
+  });
+  let vertexCount = 0, indexCount = 0;
+  for (const { geometry } of meshes) {
+    const count = geometry.getAttribute('position').count;
+    vertexCount += count;
+    indexCount += geometry.index ? geometry.index.count : count - (count % 3);
+  }
+  const positions = new Float32Array(vertexCount * 3);
+  const indices = new Uint32Array(indexCount);
+  const point = new THREE.Vector3();
+  let vertexBase = 0, indexAt = 0;
+  for (const { geometry, matrixWorld } of meshes) {
+    const position = geometry.getAttribute('position');  // fromBufferAttribute reads quantized and interleaved data too
+    for (let i = 0; i < position.count; i++) {
+      point.fromBufferAttribute(position, i).applyMatrix4(matrixWorld);
+      const at = (vertexBase + i) * 3;
+      positions[at] = point.x;
+      positions[at + 1] = point.y;
+      positions[at + 2] = point.z;
+    }
+    const { index } = geometry;
+    const count = index ? index.count : position.count - (position.count % 3);
+    for (let k = 0; k < count; k++) indices[indexAt++] = vertexBase + (index ? index.getX(k) : k);
+    vertexBase += position.count;
+  }
+  return { positions, indices };
+}
+
+/**
+ * Decodes a file with three.js: {object (for the model view), positions, indices}. Rejects
+ * with {code, message, advice} when the file cannot be read or holds no triangles.
+ */
+export async function decodeWithThree(format, buffer) {
+  let object;
+  try {
+    object = await parseWithThree(format, buffer);
+  } catch (error) {
+    throw unreadable(format, error?.message ?? String(error));
+  }
+  object.traverse((node) => {
+    if (node.isMesh && node.geometry.getAttribute('position') && !node.geometry.getAttribute('normal'))
+      node.geometry.computeVertexNormals();  // for the model view's shading
+  });
+  const { positions, indices } = flattenTriangles(object);
+  if (indices.length === 0) {
+    throw {
+      code: 'NoTriangles',
+      message: `This ${FORMAT_NAMES[format]} file holds no triangles (only points or lines, or nothing Popcard can read).`,
+      advice: REREAD_ADVICE[format],
+    };
+  }
+  return { object, positions, indices };
+}
+
+/** The name and bytes of a model at a same-origin URL (?model=); other sites are refused. */
+export async function fetchSameOrigin(address) {
+  let url;
+  try {
+    url = new URL(address, document.baseURI);
+  } catch {
+    throw { code: 'InvalidArgument', message: `"${address}" is not a web address.`, advice: 'Check the ?model= part of the page address.' };
+  }
+  if (url.origin !== location.origin) {
+    throw {
+      code: 'CrossOrigin',
+      message: `The page only opens models from its own site (${location.origin}), not from ${url.origin}.`,
+      advice: 'Download the model and drop it on the page, or choose it with "Choose a model…".',
+    };
+  }
+  const response = await fetch(url).catch((error) => {
+    throw { code: 'MissingBuffer', message: `${url.pathname} could not be fetched: ${error.message}.`, advice: 'Check the address and your connection.' };
+  });
+  if (!response.ok) {
+    throw { code: 'MissingBuffer', message: `${url.pathname} was not found (HTTP ${response.status}).`, advice: 'Check the ?model= part of the page address.' };
+  }
+  return { name: decodeURIComponent(url.pathname.split('/').pop() || 'model'), buffer: await response.arrayBuffer() };
+}
