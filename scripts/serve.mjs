@@ -5,6 +5,7 @@ import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { parseAllowList } from '../web/src/embed-origins.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(process.argv[2] ?? path.join(here, '..', 'web', 'dist'));
@@ -24,6 +25,13 @@ const CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; " +
   "worker-src 'self' blob:; img-src 'self' data: blob:; connect-src 'self' data: blob:; " +
   "style-src 'self'; object-src 'none'; base-uri 'self'";
 
+// Only /embed.html may be framed by other sites, and only by the origins its ?allow= names
+// (the origins it answers); every other page may be framed by this origin alone.
+function frameAncestors(url) {
+  if (url.pathname !== '/embed.html') return "frame-ancestors 'self'";
+  return ["frame-ancestors 'self'", ...parseAllowList(url.searchParams.get('allow')).listed].join(' ');
+}
+
 const server = http.createServer((request, response) => {
   const url = new URL(request.url, 'http://localhost');
   let file = path.normalize(path.join(root, decodeURIComponent(url.pathname)));
@@ -39,7 +47,7 @@ const server = http.createServer((request, response) => {
     }
     response.writeHead(200, {
       'Content-Type': TYPES[path.extname(file)] ?? 'application/octet-stream',
-      'Content-Security-Policy': CSP,
+      'Content-Security-Policy': `${CSP}; ${frameAncestors(url)}`,
       'Cache-Control': 'no-cache',
     });
     response.end(data);

@@ -24,8 +24,8 @@ async function freePort() {
   });
 }
 
-/** Starts scripts/serve.mjs on a free port; resolves to {url, stop()}. */
-export async function startServer(dir = path.join(repoRoot, 'web', 'dist')) {
+/** Starts scripts/serve.mjs on a free port (web/dist, or POPCARD_DIST_DIR); resolves to {url, stop()}. */
+export async function startServer(dir = process.env.POPCARD_DIST_DIR ?? path.join(repoRoot, 'web', 'dist')) {
   const port = await freePort();
   const child = spawn(process.execPath, [path.join(repoRoot, 'scripts', 'serve.mjs'), dir], {
     env: { ...process.env, PORT: String(port) },

@@ -1,5 +1,6 @@
 // A canvas with a lit three.js scene, an orbit camera that follows the canvas size, and a
-// render loop: what the model view and the card view share.
+// render loop that draws when the camera moved or invalidate() was called: what the model
+// view and the card view share. Whoever changes the scene calls invalidate().
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
@@ -8,6 +9,7 @@ export class OrbitScene {
   #renderer;
   #camera = new THREE.PerspectiveCamera(35, 1, 0.001, 100);
   #controls;
+  #stale = true;  // the canvas does not show the scene as it is
 
   /** lights: {sky, ground, hemisphere, sun, sunPosition: [x, y, z]} */
   constructor(canvas, background, lights) {
@@ -20,15 +22,26 @@ export class OrbitScene {
     this.scene.add(sun);
     this.#controls = new OrbitControls(this.#camera, canvas);
     this.#controls.enableDamping = true;
+    this.#controls.addEventListener('change', () => this.invalidate());
     new ResizeObserver(() => this.#resize()).observe(canvas);
     this.#resize();
+    // Draw only when something changed: a software-rendered frame costs tens of milliseconds,
+    // and two views redrawing an unchanged scene at the display rate starve everything else.
     this.#renderer.setAnimationLoop(() => {
-      this.#controls.update();
+      this.#controls.update();  // fires 'change' while the camera moves or damping settles
+      if (!this.#stale) return;
+      this.#stale = false;
       this.#renderer.render(this.scene, this.#camera);
     });
   }
 
+  /** Asks for a redraw on the next frame, after the scene has changed. */
+  invalidate() {
+    this.#stale = true;
+  }
+
   #resize() {
+    this.invalidate();
     const canvas = this.#renderer.domElement;
     const width = canvas.clientWidth || 1, height = canvas.clientHeight || 1;
     this.#renderer.setSize(width, height, false);
@@ -44,5 +57,6 @@ export class OrbitScene {
     this.#camera.updateProjectionMatrix();
     this.#controls.target.copy(centre);
     this.#controls.update();
+    this.invalidate();
   }
 }
