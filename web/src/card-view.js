@@ -1,7 +1,8 @@
 // The designed card in 3D at any opening angle. Patches are triangulated once in plan
-// coordinates; each frame maps their 90-degree points through the closed-form fold motion of
-// spec 1.2, M(x, y, z) = (x, y + z cos t, z sin t), the same formula as the engine's poseAt,
-// and updates the position buffers in place.
+// coordinates and placed at 90 degrees; the closed-form fold motion of spec 1.2,
+// M(x, y, z) = (x, y + z cos t, z sin t), the same formula as the engine's poseAt, is linear and
+// the same for every point, so an angle is one matrix on the whole card: nothing is uploaded
+// per frame (rewriting every vertex each frame held the fold animation under 50 fps).
 import * as THREE from 'three';
 import { OrbitScene } from './orbit-scene.js';
 
@@ -50,20 +51,25 @@ function patchGeometry(patch, plan) {
   return { open: new Float32Array(open), uv: new Float32Array(uv), outline: new Float32Array(outline) };
 }
 
-/** Writes M_angle(open) into `target` (both xyz mm arrays), scaled to scene units. */
-function foldTo(open, target, angleDeg) {
-  const t = (angleDeg * Math.PI) / 180, c = Math.cos(t), s = Math.sin(t);
-  for (let i = 0; i < open.length; i += 3) {
-    target[i] = open[i] * MM;
-    target[i + 1] = (open[i + 1] + open[i + 2] * c) * MM;
-    target[i + 2] = open[i + 2] * s * MM;
-  }
+function concatenate(arrays) {
+  const out = new Float32Array(arrays.reduce((sum, array) => sum + array.length, 0));
+  let offset = 0;
+  for (const array of arrays) out.set(array, offset), (offset += array.length);
+  return out;
 }
+
+/** Scene units from mm; a geometry's positions at 90 degrees, as scene units. */
+function positions(openMm) {
+  return new THREE.BufferAttribute(openMm.map((v) => v * MM), 3);
+}
+
+// sin t is kept off zero: the closed and the flat card would make the matrix singular, and the
+// lighting's normal matrix is its inverse transpose. 1e-3 is a tenth of a millimetre per 10 cm.
+const MIN_SINE = 1e-3;
 
 export class CardView {
   #view;
   #group = null;
-  #parts = [];  // {open, attribute, geometry}
   #angleDeg = 90;
   #materials = [];
   #surface = null;  // a CanvasTexture of the plan drawn over the paper, or null
@@ -77,40 +83,39 @@ export class CardView {
   show(plan) {
     if (this.#group) this.#view.scene.remove(this.#group);
     this.#group = new THREE.Group();
-    this.#parts = [];
-    const front = new THREE.MeshStandardMaterial({ color: FRONT_COLOUR, roughness: 0.9, side: THREE.FrontSide });
-    const back = new THREE.MeshStandardMaterial({ color: BACK_COLOUR, roughness: 0.9, side: THREE.BackSide });
+    this.#group.matrixAutoUpdate = false;  // setAngle sets the fold matrix
+    const front = new THREE.MeshLambertMaterial({ color: FRONT_COLOUR, side: THREE.FrontSide });
+    const back = new THREE.MeshLambertMaterial({ color: BACK_COLOUR, side: THREE.BackSide });
     this.#materials = [[front, FRONT_COLOUR], [back, BACK_COLOUR]];
     this.#applySurface();
-    const outlineMaterial = new THREE.LineBasicMaterial({ color: LINE_COLOURS.outline });
+    // One geometry per material: a software renderer pays per draw call, and a card has
+    // hundreds of patches and folds.
+    const paper = [], uvs = [], edges = [];
+    const creases = { mountain: [], valley: [] };
     for (const patch of plan.patches) {
       const { open, uv, outline } = patchGeometry(patch, plan);
-      // Triangles wind counter-clockwise in plan coordinates, so the front face is the side
-      // the plan's u x x normal points to; flip the winding when that is not the printed side.
-      const geometry = new THREE.BufferGeometry();
-      const attribute = new THREE.BufferAttribute(new Float32Array(open.length), 3);
-      geometry.setAttribute('position', attribute);
-      geometry.setAttribute('uv', new THREE.BufferAttribute(uv, 2));
-      const mesh = new THREE.Group();
-      mesh.add(new THREE.Mesh(geometry, front), new THREE.Mesh(geometry, back));
-      this.#parts.push({ open, attribute, geometry });
-      const lines = new THREE.BufferGeometry();
-      const lineAttribute = new THREE.BufferAttribute(new Float32Array(outline.length), 3);
-      lines.setAttribute('position', lineAttribute);
-      this.#parts.push({ open: outline, attribute: lineAttribute, geometry: lines });
-      this.#group.add(mesh, new THREE.LineSegments(lines, outlineMaterial));
+      paper.push(open);
+      uvs.push(uv);
+      edges.push(outline);
     }
     for (const fold of plan.folds) {
       const patch = plan.patches.find((p) => p.id === fold.patchA);
       if (!patch) continue;
-      const open = new Float32Array([...mapFrame(patch.frame, ...fold.a), ...mapFrame(patch.frame, ...fold.b)]);
-      const geometry = new THREE.BufferGeometry();
-      const attribute = new THREE.BufferAttribute(new Float32Array(6), 3);
-      geometry.setAttribute('position', attribute);
-      this.#parts.push({ open, attribute, geometry });
-      const material = new THREE.LineBasicMaterial({ color: LINE_COLOURS[fold.kind] ?? LINE_COLOURS.outline });
-      this.#group.add(new THREE.LineSegments(geometry, material));
+      (creases[fold.kind] ?? edges).push(new Float32Array([...mapFrame(patch.frame, ...fold.a), ...mapFrame(patch.frame, ...fold.b)]));
     }
+    const sheet = new THREE.BufferGeometry();
+    sheet.setAttribute('position', positions(concatenate(paper)));
+    sheet.setAttribute('uv', new THREE.BufferAttribute(concatenate(uvs), 2));
+    sheet.computeVertexNormals();
+    this.#group.add(new THREE.Mesh(sheet, front), new THREE.Mesh(sheet, back));
+    for (const [lines, colour] of [[edges, LINE_COLOURS.outline], [creases.mountain, LINE_COLOURS.mountain],
+      [creases.valley, LINE_COLOURS.valley]]) {
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', positions(concatenate(lines)));
+      this.#group.add(new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color: colour })));
+    }
+    // The bounds at 90 degrees do not hold at other angles: nothing is culled.
+    this.#group.traverse((object) => { object.frustumCulled = false; });
     this.#view.scene.add(this.#group);
     this.setAngle(this.#angleDeg);
     this.#frame(plan);
@@ -148,11 +153,12 @@ export class CardView {
   /** Opening angle in degrees: 0 closed, 90 standing, 180 flat. */
   setAngle(angleDeg) {
     this.#angleDeg = angleDeg;
-    for (const part of this.#parts) {
-      foldTo(part.open, part.attribute.array, angleDeg);
-      part.attribute.needsUpdate = true;
-      part.geometry.computeBoundingSphere();
-      if (part.geometry.index === null && part.open.length % 9 === 0) part.geometry.computeVertexNormals();
+    if (this.#group) {
+      const t = (angleDeg * Math.PI) / 180;
+      const sine = Math.max(Math.sin(t), MIN_SINE);
+      // Row by row: x stays, y gains z cos t, z becomes z sin t.
+      this.#group.matrix.set(1, 0, 0, 0, 0, 1, Math.cos(t), 0, 0, 0, sine, 0, 0, 0, 0, 1);
+      this.#group.matrixWorldNeedsUpdate = true;
     }
     this.#view.invalidate();
   }
