@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "design_stages.h"
 #include "popcard/checks.h"
@@ -100,6 +101,16 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
   return Status::ok();
 }
 
+// A change over the columns [first, last] of a grid of this pitch.
+DesignChange changeOverColumns(DesignChange::Kind kind, int first, int last, double pitchMm, std::string reason) {
+  DesignChange ch;
+  ch.kind = kind;
+  ch.xMinMm = first * pitchMm;
+  ch.xMaxMm = (last + 1) * pitchMm;
+  ch.reason = std::move(reason);
+  return ch;
+}
+
 void describe(const Plan& plan, const PlaneGrid& grid, const detail::Patches& patches, DesignReport& r) {
   r.patchCount = plan.patches.size();
   r.foldCount = plan.folds.size();
@@ -156,15 +167,12 @@ void segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid&
     if (s.isBase || s.cellCount == 0) continue;
     const size_t k = kept[size_t(s.id)];
     if (2 * k >= s.cellCount) continue;
-    DesignChange ch;
-    ch.kind = k == 0 ? DesignChange::Kind::Dropped : DesignChange::Kind::Flattened;
-    ch.xMinMm = s.minColumn * g.pitchMm;
-    ch.xMaxMm = (s.maxColumn + 1) * g.pitchMm;
+    DesignChange ch = changeOverColumns(
+        k == 0 ? DesignChange::Kind::Dropped : DesignChange::Kind::Flattened, s.minColumn, s.maxColumn, g.pitchMm,
+        std::to_string(k) + " of its " + std::to_string(s.cellCount) + " cells are within " + std::to_string(gapMm) +
+            " mm of a patch: a descending staircase cannot show it (overhang, hidden behind a "
+            "nearer surface, or finer than the minimum patch width)");
     ch.segmentId = s.id;
-    ch.reason = std::to_string(k) + " of its " + std::to_string(s.cellCount) + " cells are within " +
-                std::to_string(gapMm) +
-                " mm of a patch: a descending staircase cannot show it (overhang, hidden behind a "
-                "nearer surface, or finer than the minimum patch width)";
     changes.push_back(ch);
   }
 }
@@ -280,33 +288,22 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     describe(plan, grid, patches, r);
     segmentLosses(maps, segmentation, grid, options.gapMm, r.changes);
     for (const detail::Support& s : outcome.supports) {
-      DesignChange ch;
-      ch.kind = s.leg ? DesignChange::Kind::Leg : DesignChange::Kind::Beam;
-      ch.xMinMm = s.first * p;
-      ch.xMaxMm = (s.last + 1) * p;
-      ch.reason = s.leg ? "a V patch on a chain of more than two patches extended down to the floor"
-                        : "an H patch on a chain of more than two patches extended back to the back";
+      r.changes.push_back(changeOverColumns(
+          s.leg ? DesignChange::Kind::Leg : DesignChange::Kind::Beam, s.first, s.last, p,
+          s.leg ? "a V patch on a chain of more than two patches extended down to the floor"
+                : "an H patch on a chain of more than two patches extended back to the back"));
       (s.leg ? r.legCount : r.beamCount) += 1;
-      r.changes.push_back(ch);
     }
     for (const detail::Hole& h : holes) {
-      DesignChange ch;
-      ch.kind = DesignChange::Kind::Hole;
-      ch.xMinMm = h.first * p;
-      ch.xMaxMm = (h.last + 1) * p;
-      ch.reason = "cut out: the model shows the back or floor through it (" + std::to_string(h.cells) + " cells)";
+      r.changes.push_back(changeOverColumns(
+          DesignChange::Kind::Hole, h.first, h.last, p,
+          "cut out: the model shows the back or floor through it (" + std::to_string(h.cells) + " cells)"));
       ++r.holeCount;
-      r.changes.push_back(ch);
     }
     for (const detail::Strengthening& st : strengthened) {
-      DesignChange ch;
-      ch.kind = DesignChange::Kind::Strengthened;
-      ch.xMinMm = st.first * p;
-      ch.xMaxMm = (st.last + 1) * p;
-      ch.reason = st.reason;
+      r.changes.push_back(changeOverColumns(DesignChange::Kind::Strengthened, st.first, st.last, p, st.reason));
       ++r.strengthenedCount;
       r.strengthenedCells += st.cells;
-      r.changes.push_back(ch);
     }
     r.weakThresholdMm = strength.thresholdMm;
     r.weakCount = strength.weakCount;
@@ -315,13 +312,10 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       r.strength.push_back({ps.patchId, ps.standingMaxMm, ps.lyingMaxMm, ps.weak});
     for (size_t s = 0; s < strips.size(); ++s)
       if (box[s]) {
-        DesignChange ch;
-        ch.kind = DesignChange::Kind::Fallback;
-        ch.xMinMm = strips[s].first * p;
-        ch.xMaxMm = (strips[s].last + 1) * p;
-        ch.reason = "its staircase could not be proven rigid within the support rounds; rebuilt as one box";
+        r.changes.push_back(changeOverColumns(
+            DesignChange::Kind::Fallback, strips[s].first, strips[s].last, p,
+            "its staircase could not be proven rigid within the support rounds; rebuilt as one box"));
         ++r.fallbackStripCount;
-        r.changes.push_back(ch);
       }
     std::stable_sort(r.changes.begin(), r.changes.end(), [](const DesignChange& a, const DesignChange& b) {
       return a.kind != b.kind ? a.kind < b.kind : a.xMinMm < b.xMinMm;
