@@ -67,6 +67,23 @@ double frontmostS(const PlacedMesh& m, double x, double u) {
   return best;
 }
 
+// Largest z of any triangle whose front projection (x, y) strictly contains (x, y), brute
+// force; 0 (the back) where none does.
+double frontmostZ(const PlacedMesh& m, double x, double y) {
+  double best = 0;
+  for (size_t t = 0; t < m.indices.size() / 3; ++t) {
+    const Vec3 a = vertex(m, t, 0), b = vertex(m, t, 1), c = vertex(m, t, 2);
+    const double area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    if (std::fabs(area) < 1e-9) continue;
+    const double w0 = ((b[0] - x) * (c[1] - y) - (b[1] - y) * (c[0] - x)) / area;
+    const double w1 = ((c[0] - x) * (a[1] - y) - (c[1] - y) * (a[0] - x)) / area;
+    const double w2 = 1 - w0 - w1;
+    if (w0 <= 1e-9 || w1 <= 1e-9 || w2 <= 1e-9) continue;
+    best = std::max(best, w0 * a[2] + w1 * b[2] + w2 * c[2]);
+  }
+  return best;
+}
+
 size_t cellIndex(const Maps45& maps, int i, int j) { return size_t(j) * size_t(maps.columns) + size_t(i); }
 
 Status renderStatus(const MapOptions& options, const PlacedMesh& mesh, const Card& card = {}) {
@@ -153,6 +170,41 @@ TEST_CASE("the visible surface is the frontmost one (brute-force rays)", "[maps]
         REQUIRE(maps.depthMm[c] >= brute - 1e-4);
       }
     }
+  }
+}
+
+TEST_CASE("the front view is the model's frontmost z over the back (brute-force rays)", "[maps]") {
+  const Card card;
+  MapOptions options;
+  options.pitchMm = 1;
+  std::mt19937 random(11);
+  for (const char* file : {"house.glb", "sphere.glb", "torus.glb", "bunny.glb"}) {
+    PlacementOptions placement;
+    placement.yawDeg = 30;
+    const PlacedMesh mesh = test::placeSharedModel(file, card, placement);
+    auto rendered = render45(mesh, card, options);
+    REQUIRE(rendered.isOk());
+    const Maps45& maps = rendered.value();
+    REQUIRE(maps.frontRows == 95);
+    REQUIRE(maps.frontDepthMm.size() == size_t(maps.columns) * 95);
+    std::uniform_int_distribution<int> column(0, maps.columns - 1), row(0, maps.frontRows - 1);
+    size_t onModel = 0, above = 0;
+    for (int sample = 0; sample < 400; ++sample) {
+      const int i = column(random), k = row(random);
+      const size_t c = size_t(k) * size_t(maps.columns) + size_t(i);
+      // Front row k shares its centre height with plan row k: y = u.
+      const double brute = frontmostZ(mesh, maps.cellX(i), maps.cellU(k));
+      INFO(file << " front cell " << i << "," << k << " stored z " << maps.frontDepthMm[c] << " brute " << brute);
+      REQUIRE(maps.frontDepthMm[c] >= brute - 1e-4);
+      // Higher only where the centre lies on an edge, which the strict brute force misses.
+      above += maps.frontDepthMm[c] > brute + 1e-4;
+      const double n = std::hypot(maps.frontNormals[3 * c], maps.frontNormals[3 * c + 1], maps.frontNormals[3 * c + 2]);
+      REQUIRE(n == Approx(1).epsilon(1e-5));
+      REQUIRE(maps.frontNormals[3 * c + 2] > 0);  // turned toward the viewer
+      onModel += brute > 0;
+    }
+    CHECK(onModel > 10);
+    CHECK(above <= 2);
   }
 }
 

@@ -15,27 +15,17 @@
 #include <string>
 #include <vector>
 
+#include "contour_image.h"
 #include "popcard/maps.h"
 
 namespace popcard {
 
 namespace {
 
+using detail::contourPixels;
+using detail::View;
+
 constexpr double kPi = 3.14159265358979323846;
-
-// A sampled view: per pixel the depth toward the viewer (larger is nearer) and the unit normal.
-struct View {
-  int columns = 0, rows = 0;
-  std::vector<double> depth;
-  std::vector<float> normals;  // xyz per pixel
-
-  View(int c, int r) : columns(c), rows(r), depth(size_t(c) * size_t(r), 0.0), normals(3 * depth.size(), 0.0f) {}
-  size_t index(int i, int j) const { return size_t(j) * size_t(columns) + size_t(i); }
-  void set(size_t c, double d, double nx, double ny, double nz) {
-    depth[c] = d;
-    normals[3 * c] = float(nx), normals[3 * c + 1] = float(ny), normals[3 * c + 2] = float(nz);
-  }
-};
 
 // Cell centres of a grid: x = (i + 0.5) pitch, v = vTop - (j + 0.5) pitch (v is u or y).
 struct Grid {
@@ -112,67 +102,6 @@ void scanFill(const PlanPolygon& polygon, double vShift, const Grid& g, Fill&& f
       }
     }
   }
-}
-
-// Front view of the model: a z-buffer of its triangles over the back (z = 0). Triangles seen
-// edge-on cover nothing (the same rule as render45); coverage tests are inclusive, so a centre
-// on a shared edge is never lost to both neighbours.
-View frontOfModel(const PlacedMesh& mesh, const Grid& g) {
-  View view(g.columns, g.rows);
-  for (size_t c = 0; c < view.depth.size(); ++c) view.set(c, 0, 0, 0, 1);
-  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    double p[3][3];
-    for (size_t k = 0; k < 3; ++k)
-      for (size_t a = 0; a < 3; ++a) p[k][a] = mesh.positions[3 * size_t(mesh.indices[t + k]) + a];
-    const double e1[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
-    const double e2[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
-    double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!(std::fabs(n[2]) > 1e-6 * length)) continue;
-    const double xMin = std::fmin(p[0][0], std::fmin(p[1][0], p[2][0])), xMax = std::fmax(p[0][0], std::fmax(p[1][0], p[2][0]));
-    const double yMin = std::fmin(p[0][1], std::fmin(p[1][1], p[2][1])), yMax = std::fmax(p[0][1], std::fmax(p[1][1], p[2][1]));
-    const int i0 = std::max(0, int(std::ceil(xMin / g.pitch - 0.5))), i1 = std::min(g.columns - 1, int(std::floor(xMax / g.pitch - 0.5)));
-    const int j0 = std::max(0, int(std::ceil((g.vTop - yMax) / g.pitch - 0.5)));
-    const int j1 = std::min(g.rows - 1, int(std::floor((g.vTop - yMin) / g.pitch - 0.5)));
-    const double area = e1[0] * e2[1] - e1[1] * e2[0];  // = n[2]: twice the signed projected area
-    const double sign = n[2] > 0 ? 1 : -1;
-    for (int j = j0; j <= j1; ++j) {
-      const double y = g.centreV(j);
-      for (int i = i0; i <= i1; ++i) {
-        const double x = g.centreX(i);
-        double w[3];
-        for (int k = 0; k < 3; ++k) {
-          const double* a = p[(k + 1) % 3];
-          const double* b = p[(k + 2) % 3];
-          w[k] = sign * ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]));
-        }
-        if (w[0] < 0 || w[1] < 0 || w[2] < 0) continue;
-        const double z = (w[0] * p[0][2] + w[1] * p[1][2] + w[2] * p[2][2]) / std::fabs(area);
-        const size_t c = view.index(i, j);
-        if (z > view.depth[c]) view.set(c, z, sign * n[0] / length, sign * n[1] / length, sign * n[2] / length);
-      }
-    }
-  }
-  return view;
-}
-
-// Contour pixels: a pixel differs from its right or lower neighbour by a depth jump or a normal
-// crease; the nearer of the two carries the contour (it is the visible edge).
-std::vector<uint8_t> contourPixels(const View& view, double jumpMm, double creaseDeg) {
-  std::vector<uint8_t> contour(view.depth.size(), 0);
-  const double creaseCos = std::cos(creaseDeg * kPi / 180);
-  auto test = [&](size_t a, size_t b) {
-    const double dot = double(view.normals[3 * a]) * view.normals[3 * b] + double(view.normals[3 * a + 1]) * view.normals[3 * b + 1] +
-                       double(view.normals[3 * a + 2]) * view.normals[3 * b + 2];
-    if (std::fabs(view.depth[a] - view.depth[b]) > jumpMm || dot < creaseCos)
-      contour[view.depth[b] > view.depth[a] ? b : a] = 1;
-  };
-  for (int j = 0; j < view.rows; ++j)
-    for (int i = 0; i < view.columns; ++i) {
-      if (i + 1 < view.columns) test(view.index(i, j), view.index(i + 1, j));
-      if (j + 1 < view.rows) test(view.index(i, j), view.index(i, j + 1));
-    }
-  return contour;
 }
 
 // 100 * (1 - F1) with chamfer matching within radius r pixels.
@@ -255,7 +184,8 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const PlacedMesh& place
   double volumeDiff = 0, modelVolume = 0, depthErrorSum = 0;
   size_t surfaceMisses = 0;
   const double normalCos = std::cos(options.surfaceNormalDeg * kPi / 180);
-  View model45(maps.columns, maps.rows), oa45(maps.columns, maps.rows);
+  const View model45 = detail::model45View(maps);
+  View oa45(maps.columns, maps.rows);
   for (size_t c = 0; c < cells; ++c) {
     const double u = maps.cellU(int(c / size_t(maps.columns)));
     const double sModel = maps.depthMm[c];
@@ -270,7 +200,6 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const PlacedMesh& place
       if (error > options.surfaceToleranceMm || cosine < normalCos) ++surfaceMisses;
     }
     // Depth toward the viewer along (0, 1, 1) / sqrt 2 of the point (x, u + s, s).
-    model45.set(c, (u + 2 * sModel) / std::sqrt(2.0), n[0], n[1], n[2]);
     oa45.set(c, (u + 2 * sOA[c]) / std::sqrt(2.0), 0, onV[c] ? 0 : 1, onV[c] ? 1 : 0);
   }
   if (report.visibleModelCells == 0 || !(modelVolume > 0))
@@ -283,9 +212,8 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const PlacedMesh& place
       contourPixels(oa45, options.contourDepthJumpMm, options.contourCreaseDeg), maps.columns, maps.rows,
       options.contourTolerancePixels);
 
-  const Grid front{maps.columns, int(std::ceil(card.backHeightMm / options.pitchMm - 1e-9)), options.pitchMm,
-                   card.backHeightMm};
-  const View modelFront = frontOfModel(placed, front);
+  const Grid front{maps.columns, maps.frontRows, options.pitchMm, card.backHeightMm};
+  const View modelFront = detail::modelFrontView(maps);
   View oaFront(front.columns, front.rows);
   for (size_t c = 0; c < oaFront.depth.size(); ++c) oaFront.set(c, 0, 0, 0, 1);
   for (size_t p = 0; p < plan.patches.size(); ++p) {

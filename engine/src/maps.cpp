@@ -343,6 +343,50 @@ std::vector<PlanPolyline> traceContours(const PlacedMesh& mesh, const std::vecto
   return tracer.chain();
 }
 
+// The front view: a z-buffer along -z over the back, at the plan's cell centres in x and y.
+void renderFront(const std::vector<Triangle>& triangles, const Card& card, Maps45& maps) {
+  const double pitch = maps.pitchMm;
+  maps.frontRows = int(std::ceil(card.backHeightMm / pitch - 1e-9));
+  const size_t cells = size_t(maps.columns) * size_t(maps.frontRows);
+  maps.frontDepthMm.assign(cells, 0.0f);
+  maps.frontNormals.assign(3 * cells, 0.0f);
+  for (size_t c = 0; c < cells; ++c) maps.frontNormals[3 * c + 2] = 1;
+  std::vector<double> bestZ(cells, 0.0);
+  for (const Triangle& tri : triangles) {
+    const Vec3& n = tri.normal;
+    if (!(std::fabs(n[2]) > 1e-6)) continue;  // unit normal: edge-on along z, or degenerate
+    const Vec3 *p = tri.p;
+    const double xLo = std::min({p[0][0], p[1][0], p[2][0]}), xHi = std::max({p[0][0], p[1][0], p[2][0]});
+    const double yLo = std::min({p[0][1], p[1][1], p[2][1]}), yHi = std::max({p[0][1], p[1][1], p[2][1]});
+    const int i0 = std::max(0, int(std::ceil(xLo / pitch - 0.5)));
+    const int i1 = std::min(maps.columns - 1, int(std::floor(xHi / pitch - 0.5)));
+    const int k0 = std::max(0, int(std::ceil((maps.uTopMm - yHi) / pitch - 0.5)));
+    const int k1 = std::min(maps.frontRows - 1, int(std::floor((maps.uTopMm - yLo) / pitch - 0.5)));
+    const double area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+    if (area == 0) continue;
+    const double sign = area > 0 ? 1 : -1, toward = n[2] > 0 ? 1 : -1;
+    for (int k = k0; k <= k1; ++k) {
+      const double y = maps.uTopMm - (k + 0.5) * pitch;
+      for (int i = i0; i <= i1; ++i) {
+        const double x = (i + 0.5) * pitch;
+        double w[3];
+        for (int e = 0; e < 3; ++e) {
+          const Vec3& a = p[(e + 1) % 3];
+          const Vec3& b = p[(e + 2) % 3];
+          w[e] = sign * ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]));
+        }
+        if (w[0] < 0 || w[1] < 0 || w[2] < 0) continue;
+        const double z = (w[0] * p[0][2] + w[1] * p[1][2] + w[2] * p[2][2]) / std::fabs(area);
+        const size_t c = size_t(k) * size_t(maps.columns) + size_t(i);
+        if (!(z > bestZ[c])) continue;
+        bestZ[c] = z;
+        maps.frontDepthMm[c] = float(z);
+        for (size_t a = 0; a < 3; ++a) maps.frontNormals[3 * c + a] = float(toward * n[a]);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptions& options) {
@@ -438,6 +482,7 @@ Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptio
     }
   }
   maps.contours = traceContours(mesh, triangles, maps, options.creaseAngleDeg);
+  renderFront(triangles, card, maps);
   return maps;
 }
 

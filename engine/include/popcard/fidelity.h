@@ -65,8 +65,9 @@ struct FidelityReport {
 };
 
 /// Measures `plan` against `placed` (the model as placed on `card`, the input the plan was
-/// designed from). Deterministic. Time: a render45 at options.pitchMm, a front z-buffer of the
-/// triangles, and a scan fill of every patch polygon (~10-50 ms on the default card at 0.5 mm).
+/// designed from). Deterministic. Time: a render45 at options.pitchMm (with its front view, a
+/// z-buffer of the triangles) and a scan fill of every patch polygon (~10-50 ms on the default
+/// card at 0.5 mm).
 /// InvalidArgument for a bad card or option (the message names it), a plan whose sheet size
 /// differs from the card by more than options.pitchMm (a grid plan rounds the card up to whole
 /// cells), or an evaluation grid over 50 million cells;

@@ -60,6 +60,17 @@ struct Maps45 {
   /// a cell of the occluder's outline).
   std::vector<PlanPolyline> contours;
 
+  /// The front view (orthographic along -z, the card open at 90 degrees seen from in front):
+  /// frontRows = ceil(backHeightMm / pitch) rows of the same columns, row k covering
+  /// y in [uTop - (k+1) pitch, uTop - k pitch), so front row k and plan row k share their
+  /// centre height (y = u). Per cell the largest model z at the centre, over the back (0), and
+  /// the unit normal there turned toward +z (back: (0,0,1)). Index k * columns + i. The
+  /// designer fits its V patches to it (a V at depth d over plan row j shows at front row
+  /// j - d / pitch); the fidelity metrics compare front contours with it.
+  int frontRows = 0;
+  std::vector<float> frontDepthMm;
+  std::vector<float> frontNormals;  ///< xyz per front cell
+
   double cellX(int i) const { return (i + 0.5) * pitchMm; }
   double cellU(int j) const { return uTopMm - (j + 0.5) * pitchMm; }
   bool hitsModel(int i, int j) const { return triangle[size_t(j) * size_t(columns) + size_t(i)] >= 0; }
@@ -71,7 +82,9 @@ struct Maps45 {
 /// satisfies u = y - z and lies on its triangle within 1e-6 x card size (s is solved in double
 /// and stored as float). Triangles seen edge-on (|N . (0,1,1)| < 1e-6 |N| sqrt 2) cover nothing;
 /// a hit more than 1e-9 x card size behind the base at its cell (s < max(0, -u)) is ignored.
-/// Normals are the geometric triangle normals turned toward the viewer. Time is linear in
+/// Normals are the geometric triangle normals turned toward the viewer. The front view is
+/// rasterised the same way along -z (triangles with |N.z| < 1e-6 |N| cover nothing; a centre on
+/// an edge counts as inside). Time is linear in
 /// triangles plus the cells of their plan bounding boxes.
 /// InvalidArgument for a bad card, pitch, crease angle, a grid over maxCells, or mesh arrays of
 /// disagreeing lengths; IndexOutOfRange / NonFiniteVertex for a malformed PlacedMesh.
