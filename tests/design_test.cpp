@@ -8,6 +8,7 @@
 
 #include "popcard/checks.h"
 #include "popcard/design.h"
+#include "plan_geometry.h"
 #include "popcard/segment.h"
 #include "support/card_models.h"
 #include "support/files.h"
@@ -185,10 +186,47 @@ TEST_CASE("the torus' hole outlines follow the model's contours, not the cell gr
     }
   }
   // A staircase has no slanted edge and its corners sit off the contour by up to 0.7 pitch.
+  // The rest of a ring is where the opening ends in the front view (a V is only cut where the
+  // front also sees through), which no 45-degree contour marks; those stretches are simplified
+  // to slanted cuts as well.
   CHECK(slanted * 2 > vertices);
-  CHECK(onContour * 4 > vertices * 3);
+  CHECK(onContour * 3 > vertices);
   // The hole's cuts are its ring's edges, and the cut count is what the report says.
   CHECK(d.report.cutCount == d.plan.cuts.size());
+}
+
+TEST_CASE("holes in a V patch open only where the front view sees the back too", "[design]") {
+  const Card card;
+  MapOptions mapOptions;
+  mapOptions.pitchMm = kPitchMm;
+  const double gapMm = DesignOptions{}.gapMm;
+  size_t sampled = 0;
+  for (const char* file : {"torus.glb", "assimp/teapots.glb", "assimp/spider.glb"}) {
+    INFO(file);
+    auto maps = render45(test::placeSharedModel(file, card), card, mapOptions);
+    REQUIRE(maps.isOk());
+    const Maps45& m = maps.value();
+    const Design d = designOk(file);
+    requireValid(d);
+    for (const Patch& patch : d.plan.patches) {
+      const std::optional<ParallelPlane> plane = parallelPlaneOf(patch.frame);
+      REQUIRE(plane);
+      if (plane->orientation != Orientation::V || patch.polygon.holes.empty()) continue;
+      // Cell centres well inside a hole (the outline may move a pitch onto a contour), seen
+      // from in front at y = u + d.
+      for (int k = 0; k < m.frontRows; ++k)
+        for (int i = 0; i < m.columns; ++i) {
+          const PlanPoint p{m.cellX(i), m.cellU(k) - plane->offsetMm};
+          for (const PlanRing& ring : patch.polygon.holes) {
+            const detail::Containment c = detail::contain({ring}, p);
+            if (!c.inside || c.boundaryDistance < 1.5 * kPitchMm) continue;
+            ++sampled;
+            CHECK(m.frontDepthMm[size_t(k) * size_t(m.columns) + size_t(i)] <= gapMm);
+          }
+        }
+    }
+  }
+  CHECK(sampled > 100);
 }
 
 TEST_CASE("without support rounds the stairs fall back to boxes and stay valid", "[design]") {

@@ -173,21 +173,54 @@ Comparison compareOnSharedModel(const std::string& file) {
 
 }  // namespace
 
-// Issue 4 asks Popcard to beat the baseline on contours and surfaces with fewer cuts on every
-// shared model; it does not yet (scripts/bench prints the full comparison). This pins down what
-// does hold, so it cannot regress unnoticed.
-TEST_CASE("Popcard beats the baseline where its staircases fit the model", "[fidelity]") {
-  const Comparison stairs = compareOnSharedModel("stairs.glb");
-  CHECK(stairs.ours.surfaceDifferencePercent < stairs.naive.surfaceDifferencePercent);
-  CHECK(stairs.ours.contourDifferenceFrontPercent < stairs.naive.contourDifferenceFrontPercent);
-  CHECK(stairs.ours.contourDifference45Percent < stairs.naive.contourDifference45Percent);
-  CHECK(stairs.ours.cutCount < stairs.naive.cutCount);
-  for (const char* file : {"house.glb", "torus.glb", "bunny.glb"}) {
-    INFO(file);
-    const Comparison c = compareOnSharedModel(file);
-    CHECK(c.ours.contourDifference45Percent < c.naive.contourDifference45Percent);
+// Issue 4 asks Popcard to beat the baseline on the contour and surface metrics with fewer cuts
+// on every shared and assimp model. Where it does today is pinned here, so none of it regresses
+// unnoticed; where it does not yet (round models: the sphere, torus, duck, spider) the table of
+// scripts/bench shows by how much. Volume, which the issue does not ask for, is beaten
+// everywhere.
+TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fidelity]") {
+  struct Expected {
+    const char* file;
+    bool cuts, surface, front, view45;
+  };
+  const Expected expected[] = {
+      {"bunny.glb", true, true, true, true},          {"house.glb", true, true, true, true},
+      {"stairs.glb", true, true, true, true},         {"assimp/teapots.glb", true, true, true, true},
+      {"sphere.glb", false, true, false, false},      {"torus.glb", false, false, true, true},
+      {"assimp/duck.glb", true, false, false, false}, {"assimp/spider.glb", true, false, false, true}};
+  for (const Expected& e : expected) {
+    INFO(e.file);
+    const Comparison c = compareOnSharedModel(e.file);
     CHECK(c.ours.volumeDifferencePercent < c.naive.volumeDifferencePercent);
+    if (e.cuts) CHECK(c.ours.cutCount < c.naive.cutCount);
+    if (e.surface) CHECK(c.ours.surfaceDifferencePercent < c.naive.surfaceDifferencePercent);
+    if (e.front) CHECK(c.ours.contourDifferenceFrontPercent < c.naive.contourDifferenceFrontPercent);
+    if (e.view45) CHECK(c.ours.contourDifference45Percent < c.naive.contourDifference45Percent);
   }
+}
+
+// Each term of the staircase fit (slice.cpp) is there for one metric; switched off, the bunny's
+// design gets worse on that metric.
+TEST_CASE("the fit's front, contour and surface terms each improve their metric on the bunny", "[fidelity]") {
+  const Card card;
+  const Mesh mesh = test::loadSharedModel("bunny.glb");
+  auto placed = placeOnCard(mesh, card);
+  REQUIRE(placed.isOk());
+  const auto measured = [&](const DesignOptions& design) {
+    DesignFromMeshOptions options;
+    options.design = design;
+    auto d = designFromMesh(mesh, card, options);
+    REQUIRE(d.isOk());
+    return measureOk(d.value().plan, placed.value());
+  };
+  const FidelityReport full = measured({});
+  DesignOptions noFront, noContour, noSurface;
+  noFront.frontWeight = 0;
+  noContour.contourCostMm2 = 0;
+  noSurface.surfaceMissCostMm = 0;
+  CHECK(full.contourDifferenceFrontPercent + 5 < measured(noFront).contourDifferenceFrontPercent);
+  CHECK(full.contourDifference45Percent + 1 < measured(noContour).contourDifference45Percent);
+  CHECK(full.surfaceDifferencePercent + 1 < measured(noSurface).surfaceDifferencePercent);
 }
 
 TEST_CASE("bad inputs to the metrics and the baseline are errors", "[fidelity]") {

@@ -90,6 +90,11 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm) {
       const size_t c = g.cell(i, j);
       const int32_t key = grid.keys[c];
       if (key == kBackKey || key == kFloorKey || maps.triangle[c] >= 0 || j < topModelRow[size_t(i)]) continue;
+      // A V cell is seen from in front too, at front row j - level: cut it only where that
+      // view also looks through to the back, or the hole would open the model's front.
+      if (isV(key) && j >= levelOf(key) &&
+          double(maps.frontDepthMm[size_t(j - levelOf(key)) * size_t(g.columns) + size_t(i)]) > gapMm)
+        continue;
       if (std::fabs(cellDepthMm(g, key, j) - double(maps.depthMm[c])) > gapMm && inside(i, j)) core[c] = true;
     }
   // Openings as 4-connected regions of core cells.

@@ -64,6 +64,9 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
   if (!inRange(o.gapMm, 0.01, 50)) return invalid("DesignOptions.gapMm must be in [0.01, 50] mm");
   if (!inRange(o.bandCostMm2, 0, 1e4)) return invalid("DesignOptions.bandCostMm2 must be in [0, 1e4] mm^2");
   if (!inRange(o.coherenceCostMm, 0, 100)) return invalid("DesignOptions.coherenceCostMm must be in [0, 100] mm");
+  if (!inRange(o.frontWeight, 0, 100)) return invalid("DesignOptions.frontWeight must be in [0, 100]");
+  if (!inRange(o.surfaceMissCostMm, 0, 100)) return invalid("DesignOptions.surfaceMissCostMm must be in [0, 100] mm");
+  if (!inRange(o.contourCostMm2, 0, 1e4)) return invalid("DesignOptions.contourCostMm2 must be in [0, 1e4] mm^2");
   if (!inRange(o.minFoldLengthMm, 0, 50)) return invalid("DesignOptions.minFoldLengthMm must be in [0, 50] mm");
   if (!inRange(o.supportWidthMm, o.minPatchWidthMm, 50))
     return invalid("DesignOptions.supportWidthMm must be in [minPatchWidthMm, 50] mm");
@@ -79,8 +82,11 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
     return invalid("Maps45 (" + std::to_string(maps.columns) + " x " + std::to_string(maps.rows) +
                    " cells) was not rendered for this card at its pitch");
   const size_t cells = size_t(maps.columns) * size_t(maps.rows);
-  if (maps.depthMm.size() != cells || maps.triangle.size() != cells)
+  if (maps.depthMm.size() != cells || maps.triangle.size() != cells || maps.normals.size() != 3 * cells)
     return invalid("Maps45 arrays disagree with columns x rows");
+  if (maps.frontRows != int(std::ceil(card.backHeightMm / p - 1e-9)) ||
+      maps.frontDepthMm.size() != size_t(maps.columns) * size_t(maps.frontRows))
+    return invalid("Maps45 front view disagrees with columns x ceil(backHeightMm / pitch)");
   if (segmentation.segmentOfCell.size() != cells)
     return invalid("Segmentation.segmentOfCell has " + std::to_string(segmentation.segmentOfCell.size()) +
                    " cells, the maps " + std::to_string(cells));
@@ -216,7 +222,8 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   // A strip narrower than l_min would have folds that are no hinge.
   shape.minWidthCells = cellsFor(std::max(options.minPatchWidthMm, options.minFoldLengthMm), p);
 
-  detail::SliceSettings slice{options.gapMm, options.bandCostMm2, options.coherenceCostMm};
+  detail::SliceSettings slice{options.gapMm, options.bandCostMm2, options.coherenceCostMm, options.frontWeight,
+                              options.surfaceMissCostMm, options.contourCostMm2};
   detail::SupportSettings support{cellsFor(options.supportWidthMm, p),
                                   options.minFoldLengthMm > 0 ? cellsFor(options.minFoldLengthMm, p) : 0,
                                   options.maxSupportRounds};

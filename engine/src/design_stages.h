@@ -56,10 +56,14 @@ struct Strip {
   int first = 0, last = 0;
 };
 
+/// DesignOptions' fields of the same names.
 struct SliceSettings {
-  double gapMm = 1.5;
-  double bandCostMm2 = 2;
-  double coherenceCostMm = 0.5;
+  double gapMm = 0;
+  double bandCostMm2 = 0;
+  double coherenceCostMm = 0;
+  double frontWeight = 0;
+  double surfaceMissCostMm = 0;
+  double contourCostMm2 = 0;
 };
 
 /// Spec 3.4 (ii): columns grouped greedily into strips at least minWidthCells wide; a strip
@@ -69,7 +73,10 @@ std::vector<Strip> chooseStrips(const Maps45& maps, const Segmentation& segmenta
                                 const SliceSettings& settings);
 
 /// Spec 3.4 (i): each strip's median depth profile becomes the least-cost descending staircase
-/// (1D DP over rows x depth level x V/H x band length). boxStrip[s] limits strip s to at most
+/// (1D DP over rows x depth level x V/H x band length). Besides the 45-degree depth error, a
+/// plane pays for the model cells it shows badly (surface metric), a V for its error in the
+/// front view, and a fold for lying off the model's contours in either view (contour metrics):
+/// the fit is made for what fidelity.h measures. boxStrip[s] limits strip s to at most
 /// one H and one V band (a box, always stable). Every column of the result is a monotonic B-F
 /// path whose bands are >= minWidthCells rows and obey V2 and V5.
 PlaneGrid sliceStrips(const Maps45& maps, const GridShape& shape, const std::vector<Strip>& strips,
@@ -90,7 +97,8 @@ Patches connectPatches(const PlaneGrid& grid);
 /// overhang (a torus' hole, below a floating part), i.e. below the model's top in that column,
 /// but a patch covers it more than gapMm in front, the cells are cut out. Only cells at least minWidthCells inside one patch (every cell that near has its
 /// label), so folds and the cuts between patches stay as they were and each patch keeps a
-/// frame >= w_min wide: rigidity and B-F paths are untouched. A cut that would split a patch
+/// frame >= w_min wide: rigidity and B-F paths are untouched. A V cell is only cut where the front
+/// view sees the back there too. A cut that would split a patch
 /// anyway (a ring-shaped opening) is not made. Openings smaller than w_min x w_min are kept.
 struct Hole {
   int first = 0, last = 0;  ///< columns

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 
+#include "contour_image.h"
 #include "design_stages.h"
 
 namespace popcard::detail {
@@ -68,6 +69,35 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// A model cell is shown well by a plane within this depth and angle (fidelity.h's surface
+// metric defaults).
+constexpr double kSurfaceToleranceMm = 1;
+constexpr double kSurfaceNormalDeg = 20;
+// The contour metrics' thresholds and chamfer radius (fidelity.h defaults).
+constexpr double kContourJumpMm = 2, kContourCreaseDeg = 30;
+constexpr int kChamferRadius = 2;
+
+// What the DP fits in one strip, per row j (plan) or front row k.
+struct StripProfile {
+  int width = 0;                       ///< columns
+  std::vector<float> target;           ///< median 45-degree depth, mm
+  std::vector<bool> seeThrough;        ///< the row looks through an opening of the model
+  std::vector<int> modelCells;         ///< columns showing the model
+  /// Sorted depths of the row's model cells whose normal suits a V (facingFront) or an H.
+  std::vector<std::vector<float>> facingFront, facingUp;
+  std::vector<float> front;            ///< median front depth per front row
+  std::vector<double> frontAbove;      ///< sum of front[k] for k < index: what rows above a first V hide
+  /// Share of the strip's columns with a model contour pixel near row j (45-degree view) or
+  /// front row k (front view), within the metrics' chamfer radius.
+  std::vector<double> contour45, contourFront;
+  double deepestMm = 0;                ///< largest model depth in the strip
+};
+
+int countWithin(const std::vector<float>& sorted, double centre, double radius) {
+  return int(std::upper_bound(sorted.begin(), sorted.end(), float(centre + radius)) -
+             std::lower_bound(sorted.begin(), sorted.end(), float(centre - radius)));
+}
+
 // The DP of one strip. Rows run top to bottom; the state at row j is what that row's cells are:
 //   back B (V level 0), floor F, a structure V at level m (depth m * pitch), or a structure H
 //   whose level at the row's top edge is m (its cells show depth (m + 0.5) * pitch, and its
@@ -78,16 +108,13 @@ class StaircaseDp {
   StaircaseDp(const GridShape& shape, bool box, const SliceSettings& settings)
       : g_(shape), box_(box), runs_(shape.minWidthCells), settings_(settings) {}
 
-  // keysOut[j]: the plane key of row j. target[j]: the strip's median depth of row j (mm);
-  // seeThrough[j]: the row looks through an opening of the model (kSeeThroughWeight);
-  // left[j]: the key of the same row in the strip to the left, or -1. deepestMm: the largest
-  // model depth in the strip; a structure plane much deeper than it can only add error, so
-  // levels stop a few bands beyond it (this halves the DP on typical models).
-  void solve(const std::vector<float>& target, const std::vector<bool>& seeThrough, const std::vector<int32_t>& left,
-             double deepestMm, std::vector<int32_t>& keysOut) {
-    seeThrough_ = &seeThrough;
+  // keysOut[j]: the plane key of row j. left[j]: the key of the same row in the strip to the
+  // left, or -1. A structure plane much deeper than the strip's deepest model point can only
+  // add error, so levels stop a few bands beyond it (this halves the DP on typical models).
+  void solve(const StripProfile& profile, const std::vector<int32_t>& left, std::vector<int32_t>& keysOut) {
+    profile_ = &profile;
     const int rows = g_.rows;
-    levels_ = std::min(g_.closedCells + 1, int(std::ceil(deepestMm / g_.pitchMm)) + 2 * runs_ + 2);
+    levels_ = std::min(g_.closedCells + 1, int(std::ceil(profile.deepestMm / g_.pitchMm)) + 2 * runs_ + 2);
     floorState_ = 2 * levels_ * runs_;
     stateCount_ = floorState_ + 1;
     vCost_.resize(size_t(levels_));
@@ -96,10 +123,10 @@ class StaircaseDp {
     cur_.assign(size_t(stateCount_), kInf);
     next_.assign(size_t(stateCount_), kInf);
     const int backState = index(0, 0, runs_ - 1);
-    prepareRow(0, target, left);
+    prepareRow(0, left);
     cur_[size_t(backState)] = costAt(backState);
     for (int j = 1; j < rows; ++j) {
-      prepareRow(j, target, left);
+      prepareRow(j, left);
       std::fill(next_.begin(), next_.end(), kInf);
       for (int st = 0; st < stateCount_; ++st)
         if (cur_[size_t(st)] != kInf) expand(j, st, cur_[size_t(st)]);
@@ -131,23 +158,47 @@ class StaircaseDp {
   // Row j's cost of each plane, infinite where the plane is not allowed there: V2 and V5 at
   // every corner of the cell (the conditions are linear, spec 2.3); B and F are exempt from V5
   // and B only lives above the central fold. Tabulated per row so the DP's inner loop is a
-  // lookup.
-  void prepareRow(int j, const std::vector<float>& target, const std::vector<int32_t>& left) {
-    const double p = g_.pitchMm, tgt = double(target[size_t(j)]), coherence = settings_.coherenceCostMm * p;
+  // lookup. A plane pays its depth error against the strip's median, the share of the row's
+  // model cells it shows badly (surfaceMissCostMm), and a V its error in the front view, where
+  // plan row j at depth level m shows at front row j - m (y = u + d).
+  void prepareRow(int j, const std::vector<int32_t>& left) {
+    const StripProfile& pr = *profile_;
+    const double p = g_.pitchMm, tgt = double(pr.target[size_t(j)]), coherence = settings_.coherenceCostMm * p;
     const int t = g_.topRows;
     const int32_t l = left[size_t(j)];
-    const double weight = (*seeThrough_)[size_t(j)] ? kSeeThroughWeight : 1;
+    const double weight = pr.seeThrough[size_t(j)] ? kSeeThroughWeight : 1;
+    const double missCost = settings_.surfaceMissCostMm * p / double(pr.width);
+    const int model = pr.modelCells[size_t(j)];
+    const auto& front = pr.facingFront[size_t(j)];
+    const auto& up = pr.facingUp[size_t(j)];
     const auto cost = [&](double s, int32_t key, double w) {
       return std::fabs(s - tgt) * p * w + (l >= 0 && l != key ? coherence : 0);
     };
     for (int m = 0; m < levels_; ++m) {
       const bool vOk = m == 0 ? j < t : m >= j - t + 1 && (t - j) + 2 * m <= g_.closedCells;
-      vCost_[size_t(m)] = vOk ? cost(m * p, vKey(m), m == 0 ? 1 : weight) : kInf;
+      double v = kInf;
+      if (vOk) {
+        v = cost(m * p, vKey(m), m == 0 ? 1 : weight) +
+            missCost * (model - countWithin(front, m * p, kSurfaceToleranceMm));
+        // Through an opening, the hole cut there shows the back in front too (cutHoles);
+        // above the card's top (j < m) the model has nothing to show.
+        if (m > 0)
+          v += settings_.frontWeight * weight * p * std::fabs(m * p - (j >= m ? double(pr.front[size_t(j - m)]) : 0.0));
+      }
+      vCost_[size_t(m)] = v;
       const bool hOk = m > j - t && (t - j + 2 * m + 1) <= g_.closedCells;
-      hCost_[size_t(m)] = hOk ? cost((m + 0.5) * p, hKey(t - j + m), weight) : kInf;
+      hCost_[size_t(m)] = hOk ? cost((m + 0.5) * p, hKey(t - j + m), weight) +
+                                    missCost * (model - countWithin(up, (m + 0.5) * p, kSurfaceToleranceMm))
+                              : kInf;
     }
-    floorCost_ = j >= t ? cost((j - t + 0.5) * p, kFloorKey, 1) : kInf;
+    const double floorS = (j - t + 0.5) * p;
+    floorCost_ = j >= t ? cost(floorS, kFloorKey, 1) + missCost * (model - countWithin(up, floorS, kSurfaceToleranceMm))
+                        : kInf;
   }
+
+  // The front view above a column's first V shows the back: leaving B at row j (to an H of
+  // height (t - j) pitch, or to F at the central fold) hides the model above that height.
+  double hiddenAbove(int j) const { return settings_.frontWeight * g_.pitchMm * profile_->frontAbove[size_t(j)]; }
 
   double costAt(int st) const {
     if (st == floorState_) return floorCost_;
@@ -174,20 +225,28 @@ class StaircaseDp {
     const int mode = modeOf(st), m = levelOf(st), r = runOf(st);
     const int longer = std::min(r + 1, runs_ - 1);
     const bool full = r == runs_ - 1;
+    // A fold is a crease in the 45-degree view; off the model's contours it is a false one.
+    const double fold = settings_.contourCostMm2 * (1 - profile_->contour45[size_t(j)]);
     if (mode == 0) {
       relax(j, st, index(0, m, longer), c);
       if (!full && m != 0) return;
       // V -> H at the boundary above row j: the H starts at level m; it is F when it lies on
       // the floor plane (the last V meets the floor at u = -d).
+      const double leaving = m == 0 ? hiddenAbove(j) : 0;
       if (m == j - g_.topRows)
-        relax(j, st, floorState_, c);
+        relax(j, st, floorState_, c + leaving + fold);
       else if (m == 0 || !box_)
-        relax(j, st, index(1, m, 0), c + bandCost);
+        relax(j, st, index(1, m, 0), c + bandCost + leaving + fold);
       return;
     }
     if (m + 1 >= levels_) return;
     relax(j, st, index(1, m + 1, longer), c);
-    if (full) relax(j, st, index(0, m + 1, 0), c + bandCost);
+    // H -> V: the new V's top is a step in the front view too, at front row j - (m + 1).
+    if (full) {
+      const int k = j - (m + 1);
+      const double step = settings_.contourCostMm2 * (1 - (k >= 0 ? profile_->contourFront[size_t(k)] : 0.0));
+      relax(j, st, index(0, m + 1, 0), c + bandCost + fold + step);
+    }
   }
 
   const GridShape& g_;
@@ -196,10 +255,96 @@ class StaircaseDp {
   int levels_ = 0, floorState_ = 0, stateCount_ = 0;
   const SliceSettings& settings_;
   std::vector<int32_t> back_;
-  const std::vector<bool>* seeThrough_ = nullptr;
+  const StripProfile* profile_ = nullptr;
   std::vector<double> cur_, next_, vCost_, hCost_;
   double floorCost_ = kInf;
 };
+
+}  // namespace
+
+namespace {
+
+
+// Contour pixels of a view, dilated by the chamfer radius: 1 where a contour pixel is near.
+std::vector<uint8_t> nearContour(const View& view) {
+  const std::vector<uint8_t> contour = contourPixels(view, kContourJumpMm, kContourCreaseDeg);
+  std::vector<uint8_t> near(contour.size(), 0);
+  const int r = kChamferRadius;
+  for (int j = 0; j < view.rows; ++j)
+    for (int i = 0; i < view.columns; ++i) {
+      if (!contour[view.index(i, j)]) continue;
+      for (int dj = -r; dj <= r; ++dj)
+        for (int di = -r; di <= r; ++di)
+          if (di * di + dj * dj <= r * r && i + di >= 0 && j + dj >= 0 && i + di < view.columns && j + dj < view.rows)
+            near[view.index(i + di, j + dj)] = 1;
+    }
+  return near;
+}
+
+// Per row, the share of the strip's columns near a contour.
+std::vector<double> contourShare(const std::vector<uint8_t>& near, int columns, int rows, const Strip& strip) {
+  std::vector<double> share(size_t(rows), 0.0);
+  const double width = strip.last - strip.first + 1;
+  for (int j = 0; j < rows; ++j) {
+    int n = 0;
+    for (int i = strip.first; i <= strip.last; ++i) n += near[size_t(j) * size_t(columns) + size_t(i)];
+    share[size_t(j)] = n / width;
+  }
+  return share;
+}
+
+struct ModelContours {
+  std::vector<uint8_t> near45, nearFront;
+};
+
+StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& strip, const ModelContours& contours) {
+  StripProfile pr;
+  pr.width = strip.last - strip.first + 1;
+  const auto rows = size_t(shape.rows);
+  pr.target.resize(rows);
+  pr.seeThrough.resize(rows);
+  pr.modelCells.assign(rows, 0);
+  pr.facingFront.resize(rows);
+  pr.facingUp.resize(rows);
+  const float cosine = float(std::cos(kSurfaceNormalDeg * 3.14159265358979323846 / 180));
+  std::vector<float> column;
+  int firstModel = shape.rows, lastModel = -1;
+  for (int j = 0; j < shape.rows; ++j) {
+    column.clear();
+    for (int i = strip.first; i <= strip.last; ++i) {
+      const size_t c = shape.cell(i, j);
+      const float depth = maps.depthMm[c];
+      column.push_back(depth);
+      if (maps.triangle[c] < 0) continue;
+      pr.deepestMm = std::max(pr.deepestMm, double(depth));
+      ++pr.modelCells[size_t(j)];
+      if (maps.normals[3 * c + 2] >= cosine) pr.facingFront[size_t(j)].push_back(depth);
+      if (maps.normals[3 * c + 1] >= cosine) pr.facingUp[size_t(j)].push_back(depth);
+    }
+    std::sort(pr.facingFront[size_t(j)].begin(), pr.facingFront[size_t(j)].end());
+    std::sort(pr.facingUp[size_t(j)].begin(), pr.facingUp[size_t(j)].end());
+    if (pr.modelCells[size_t(j)] > 0) firstModel = std::min(firstModel, j), lastModel = j;
+    const auto mid = column.begin() + std::ptrdiff_t(column.size() / 2);
+    std::nth_element(column.begin(), mid, column.end());
+    pr.target[size_t(j)] = *mid;
+  }
+  for (int j = 0; j < shape.rows; ++j)
+    pr.seeThrough[size_t(j)] = j > firstModel && j < lastModel && 2 * pr.modelCells[size_t(j)] < pr.width;
+  pr.front.resize(size_t(maps.frontRows));
+  pr.frontAbove.assign(size_t(maps.frontRows) + 1, 0.0);
+  for (int k = 0; k < maps.frontRows; ++k) {
+    column.clear();
+    for (int i = strip.first; i <= strip.last; ++i)
+      column.push_back(maps.frontDepthMm[size_t(k) * size_t(maps.columns) + size_t(i)]);
+    const auto mid = column.begin() + std::ptrdiff_t(column.size() / 2);
+    std::nth_element(column.begin(), mid, column.end());
+    pr.front[size_t(k)] = *mid;
+    pr.frontAbove[size_t(k) + 1] = pr.frontAbove[size_t(k)] + double(*mid);
+  }
+  pr.contour45 = contourShare(contours.near45, maps.columns, maps.rows, strip);
+  pr.contourFront = contourShare(contours.nearFront, maps.columns, maps.frontRows, strip);
+  return pr;
+}
 
 }  // namespace
 
@@ -209,34 +354,11 @@ PlaneGrid sliceStrips(const Maps45& maps, const GridShape& shape, const std::vec
   grid.shape = shape;
   grid.keys.assign(size_t(shape.columns) * size_t(shape.rows), kFloorKey);
   StaircaseDp open(shape, false, settings), box(shape, true, settings);
-  std::vector<float> target(size_t(shape.rows)), column;
-  std::vector<bool> seeThrough(size_t(shape.rows));
-  std::vector<int> modelCells(size_t(shape.rows));
   std::vector<int32_t> left(size_t(shape.rows), -1), keys;
+  const ModelContours contours{nearContour(model45View(maps)), nearContour(modelFrontView(maps))};
   for (size_t s = 0; s < strips.size(); ++s) {
     const Strip& strip = strips[s];
-    double deepest = 0;
-    int firstModel = shape.rows, lastModel = -1;
-    for (int j = 0; j < shape.rows; ++j) {
-      column.clear();
-      modelCells[size_t(j)] = 0;
-      for (int i = strip.first; i <= strip.last; ++i) {
-        const size_t c = shape.cell(i, j);
-        column.push_back(maps.depthMm[c]);
-        if (maps.triangle[c] >= 0) {
-          deepest = std::max(deepest, double(maps.depthMm[c]));
-          ++modelCells[size_t(j)];
-        }
-      }
-      if (modelCells[size_t(j)] > 0) firstModel = std::min(firstModel, j), lastModel = j;
-      const auto mid = column.begin() + std::ptrdiff_t(column.size() / 2);
-      std::nth_element(column.begin(), mid, column.end());
-      target[size_t(j)] = *mid;
-    }
-    const int width = strip.last - strip.first + 1;
-    for (int j = 0; j < shape.rows; ++j)
-      seeThrough[size_t(j)] = j > firstModel && j < lastModel && 2 * modelCells[size_t(j)] < width;
-    (boxStrip[s] ? box : open).solve(target, seeThrough, left, deepest, keys);
+    (boxStrip[s] ? box : open).solve(profileOf(maps, shape, strip, contours), left, keys);
     for (int j = 0; j < shape.rows; ++j)
       for (int i = strip.first; i <= strip.last; ++i) grid.keys[shape.cell(i, j)] = keys[size_t(j)];
     left = keys;

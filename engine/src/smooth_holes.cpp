@@ -17,8 +17,9 @@ namespace {
 
 // Snap radius: a staircase corner lies within sqrt(2)/2 pitch of the curve it steps along.
 constexpr double kSnapPitches = 0.75;
-// Simplification tolerance: below what the cell grid could ever show.
-constexpr double kSimplifyPitches = 0.2;
+// Simplification tolerance: one cell, about what the cell staircase is off already; it also turns the
+// stairs of outline stretches that follow no contour into straight slanted cuts.
+constexpr double kSimplifyPitches = 1;
 // Clearance kept from the patch's other edges; cutHoles leaves at least w_min (>= 1 pitch).
 constexpr double kClearancePitches = 0.5;
 

@@ -306,6 +306,9 @@ test('the bunny\'s left-out parts show as bands, and a note highlights its regio
   await page.locator('#card-view').focus();
   await page.waitForTimeout(100);
   assert.equal(await page.locator('#plan-figure').isHidden(), true);
+  // Pointing at the note must be a fresh entry: the earlier clicks can leave the pointer
+  // resting where the list has since scrolled the note to.
+  await page.mouse.move(0, 0);
   await dropped.first().hover();
   await page.waitForTimeout(100);
   assert.equal(await page.locator('#plan-figure').isVisible(), true);

@@ -63,12 +63,28 @@ struct DesignOptions {
   /// Default 1.5 (spec 3.0).
   double gapMm = 1.5;
   /// lambda_n: what one more patch band must save in a strip's profile error (sum over rows of
-  /// |depth error| x row length), mm^2; 0..1e4. Larger gives coarser staircases. Default 2.
-  double bandCostMm2 = 2;
+  /// |depth error| x row length), mm^2; 0..1e4. Larger gives coarser staircases. Default 8
+  /// (with the defaults below, the best of the values tried on the shared and assimp models
+  /// by scripts/bench's Popcard-vs-baseline table).
+  double bandCostMm2 = 8;
   /// Per mm of row, the cost of giving a cell a different plane than the same row of the strip
   /// to its left, mm; 0..100. It lines neighbouring strips' steps up, so they fuse into wide
   /// patches instead of ragged ones. Default 0.5.
   double coherenceCostMm = 0.5;
+  /// Weight of the front view in the staircase fit: each V cell also pays this times its depth
+  /// error against the model seen from in front (Maps45::frontDepthMm), and the rows above a
+  /// column's first V pay the model depth they hide; 0..100. 0 fits the 45-degree view alone;
+  /// higher keeps silhouettes and steps where the card is seen from in front. Default 2.
+  double frontWeight = 2;
+  /// What a model cell shown by a plane of the wrong orientation (normal more than 20 degrees
+  /// off) or more than 1 mm off in depth costs the staircase fit, mm of depth error; 0..100.
+  /// It makes near-vertical surfaces V and near-horizontal ones H (fidelity.h's surface
+  /// metric uses the same 1 mm and 20 degrees). Default 1.
+  double surfaceMissCostMm = 1;
+  /// What a fold costs the staircase fit where the model has no contour near it (a fold is a
+  /// crease seen at 45 degrees, and a V's top a step seen from in front), in the units of
+  /// bandCostMm2; 0..1e4. Higher puts folds on the model's own edges. Default 8.
+  double contourCostMm2 = 8;
   /// l_min: folds shorter than this are no hinge for stability, mm; 0..50. Default 2 (spec
   /// 3.0). The report's stability verdict uses the same rule.
   double minFoldLengthMm = 2;
