@@ -84,6 +84,24 @@ double frontmostZ(const PlacedMesh& m, double x, double y) {
   return best;
 }
 
+// A shared model placed at yaw 30 and rendered at 1 mm: the input of the brute-force ray tests.
+struct Rendered {
+  PlacedMesh mesh;
+  Maps45 maps;
+};
+Rendered renderAtYaw30(const char* file) {
+  const Card card;
+  PlacementOptions placement;
+  placement.yawDeg = 30;
+  Rendered out{test::placeSharedModel(file, card, placement), {}};
+  MapOptions options;
+  options.pitchMm = 1;
+  auto rendered = render45(out.mesh, card, options);
+  REQUIRE(rendered.isOk());
+  out.maps = std::move(rendered).value();
+  return out;
+}
+
 size_t cellIndex(const Maps45& maps, int i, int j) { return size_t(j) * size_t(maps.columns) + size_t(i); }
 
 Status renderStatus(const MapOptions& options, const PlacedMesh& mesh, const Card& card = {}) {
@@ -148,17 +166,9 @@ TEST_CASE("every covered cell's point lies on its triangle with u = y - z", "[ma
 }
 
 TEST_CASE("the visible surface is the frontmost one (brute-force rays)", "[maps]") {
-  const Card card;
-  MapOptions options;
-  options.pitchMm = 1;
   std::mt19937 random(7);
   for (const char* file : {"house.glb", "stairs.glb", "torus.glb", "bunny.glb"}) {
-    PlacementOptions placement;
-    placement.yawDeg = 30;
-    const PlacedMesh mesh = test::placeSharedModel(file, card, placement);
-    auto rendered = render45(mesh, card, options);
-    REQUIRE(rendered.isOk());
-    const Maps45& maps = rendered.value();
+    const auto [mesh, maps] = renderAtYaw30(file);
     std::uniform_int_distribution<int> column(0, maps.columns - 1), row(0, maps.rows - 1);
     for (int sample = 0; sample < 300; ++sample) {
       const int i = column(random), j = row(random);
@@ -174,17 +184,9 @@ TEST_CASE("the visible surface is the frontmost one (brute-force rays)", "[maps]
 }
 
 TEST_CASE("the front view is the model's frontmost z over the back (brute-force rays)", "[maps]") {
-  const Card card;
-  MapOptions options;
-  options.pitchMm = 1;
   std::mt19937 random(11);
   for (const char* file : {"house.glb", "sphere.glb", "torus.glb", "bunny.glb"}) {
-    PlacementOptions placement;
-    placement.yawDeg = 30;
-    const PlacedMesh mesh = test::placeSharedModel(file, card, placement);
-    auto rendered = render45(mesh, card, options);
-    REQUIRE(rendered.isOk());
-    const Maps45& maps = rendered.value();
+    const auto [mesh, maps] = renderAtYaw30(file);
     REQUIRE(maps.frontRows == 95);
     REQUIRE(maps.frontDepthMm.size() == size_t(maps.columns) * 95);
     std::uniform_int_distribution<int> column(0, maps.columns - 1), row(0, maps.frontRows - 1);
