@@ -62,6 +62,7 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
   if (!inRange(o.minPatchWidthMm, p, 50))
     return invalid("DesignOptions.minPatchWidthMm must be in [pitch, 50] mm");
   if (!inRange(o.gapMm, 0.01, 50)) return invalid("DesignOptions.gapMm must be in [0.01, 50] mm");
+  if (!inRange(o.stripGapMm, 0.01, 50)) return invalid("DesignOptions.stripGapMm must be in [0.01, 50] mm");
   if (!inRange(o.bandCostMm2, 0, 1e4)) return invalid("DesignOptions.bandCostMm2 must be in [0, 1e4] mm^2");
   if (!inRange(o.coherenceCostMm, 0, 100)) return invalid("DesignOptions.coherenceCostMm must be in [0, 100] mm");
   if (!inRange(o.frontWeight, 0, 100)) return invalid("DesignOptions.frontWeight must be in [0, 100]");
@@ -222,7 +223,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   // A strip narrower than l_min would have folds that are no hinge.
   shape.minWidthCells = cellsFor(std::max(options.minPatchWidthMm, options.minFoldLengthMm), p);
 
-  detail::SliceSettings slice{options.gapMm, options.bandCostMm2, options.coherenceCostMm, options.frontWeight,
+  detail::SliceSettings slice{options.gapMm, options.stripGapMm, options.bandCostMm2, options.coherenceCostMm, options.frontWeight,
                               options.surfaceMissCostMm, options.contourCostMm2};
   detail::SupportSettings support{cellsFor(options.supportWidthMm, p),
                                   options.minFoldLengthMm > 0 ? cellsFor(options.minFoldLengthMm, p) : 0,

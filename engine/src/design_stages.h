@@ -59,6 +59,7 @@ struct Strip {
 /// DesignOptions' fields of the same names.
 struct SliceSettings {
   double gapMm = 0;
+  double stripGapMm = 0;
   double bandCostMm2 = 0;
   double coherenceCostMm = 0;
   double frontWeight = 0;
@@ -67,7 +68,7 @@ struct SliceSettings {
 };
 
 /// Spec 3.4 (ii): columns grouped greedily into strips at least minWidthCells wide; a strip
-/// ends where the next column's depth profile leaves its first column's by more than gapMm on
+/// ends where the next column's depth profile leaves its first column's by more than stripGapMm on
 /// more than a few rows, or at a large segment's x-extent (so strip cuts follow contours).
 std::vector<Strip> chooseStrips(const Maps45& maps, const Segmentation& segmentation, const GridShape& shape,
                                 const SliceSettings& settings);

@@ -47,7 +47,7 @@ std::vector<Strip> chooseStrips(const Maps45& maps, const Segmentation& segmenta
   const auto differs = [&](int a, int b) {
     int n = 0;
     for (int j = 0; j < shape.rows; ++j)
-      if (std::fabs(maps.depthMm[shape.cell(a, j)] - maps.depthMm[shape.cell(b, j)]) > settings.gapMm) ++n;
+      if (std::fabs(maps.depthMm[shape.cell(a, j)] - maps.depthMm[shape.cell(b, j)]) > settings.stripGapMm) ++n;
     return n > kDifferingWidths * w;
   };
   std::vector<Strip> strips;
@@ -73,9 +73,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // metric defaults).
 constexpr double kSurfaceToleranceMm = 1;
 constexpr double kSurfaceNormalDeg = 20;
-// The contour metrics' thresholds and chamfer radius (fidelity.h defaults).
+// The contour metrics' thresholds and chamfer radius (fidelity.h defaults). Depth along the
+// 45-degree view is (u + 2 s) / sqrt 2, so there a step of s crosses the jump at 2 / sqrt 2.
 constexpr double kContourJumpMm = 2, kContourCreaseDeg = 30;
+constexpr double kJump45Mm = kContourJumpMm / 1.4142135623730951;
 constexpr int kChamferRadius = 2;
+// A row of false contour along a strip boundary costs contourCostMm2 / strip width (a fold's
+// false contour spans the whole strip) times these: the best of a sweep over the shared and
+// assimp models at 1 and 0.5 mm.
+constexpr double kSide45Weight = 1, kSideFrontWeight = 0.5;
 
 // What the DP fits in one strip, per row j (plan) or front row k.
 struct StripProfile {
@@ -90,6 +96,10 @@ struct StripProfile {
   /// Share of the strip's columns with a model contour pixel near row j (45-degree view) or
   /// front row k (front view), within the metrics' chamfer radius.
   std::vector<double> contour45, contourFront;
+  /// The strip to the left as designed (empty for the first strip): its s per row and its
+  /// front depth per front row; and whether the model has a contour at the boundary there.
+  std::vector<double> left45, leftFront;
+  std::vector<uint8_t> boundary45, boundaryFront;
   double deepestMm = 0;                ///< largest model depth in the strip
 };
 
@@ -174,21 +184,34 @@ class StaircaseDp {
     const auto cost = [&](double s, int32_t key, double w) {
       return std::fabs(s - tgt) * p * w + (l >= 0 && l != key ? coherence : 0);
     };
+    // A plane further than a contour jump from the strip to its left draws a false vertical
+    // contour along this row of the boundary, unless the model has one there.
+    const bool hasLeft = !pr.left45.empty();
+    const double side = settings_.contourCostMm2 / double(pr.width);
+    const auto side45 = [&](double sCell) {
+      return hasLeft && !pr.boundary45[size_t(j)] && std::fabs(sCell - pr.left45[size_t(j)]) > kJump45Mm
+                 ? kSide45Weight * side
+                 : 0.0;
+    };
     for (int m = 0; m < levels_; ++m) {
       const bool vOk = m == 0 ? j < t : m >= j - t + 1 && (t - j) + 2 * m <= g_.closedCells;
       double v = kInf;
       if (vOk) {
         v = cost(m * p, vKey(m), m == 0 ? 1 : weight) +
-            missCost * (model - countWithin(front, m * p, kSurfaceToleranceMm));
+            missCost * (model - countWithin(front, m * p, kSurfaceToleranceMm)) + side45(m * p);
         // Through an opening, the hole cut there shows the back in front too (cutHoles);
         // above the card's top (j < m) the model has nothing to show.
-        if (m > 0)
-          v += settings_.frontWeight * weight * p * std::fabs(m * p - (j >= m ? double(pr.front[size_t(j - m)]) : 0.0));
+        const double shown = j >= m ? double(pr.front[size_t(j - m)]) : 0.0;
+        if (m > 0) v += settings_.frontWeight * weight * p * std::fabs(m * p - shown);
+        if (m > 0 && j >= m && hasLeft && !pr.boundaryFront[size_t(j - m)] &&
+            std::fabs(m * p - pr.leftFront[size_t(j - m)]) > kContourJumpMm)
+          v += kSideFrontWeight * side;
       }
       vCost_[size_t(m)] = v;
       const bool hOk = m > j - t && (t - j + 2 * m + 1) <= g_.closedCells;
       hCost_[size_t(m)] = hOk ? cost((m + 0.5) * p, hKey(t - j + m), weight) +
-                                    missCost * (model - countWithin(up, (m + 0.5) * p, kSurfaceToleranceMm))
+                                    missCost * (model - countWithin(up, (m + 0.5) * p, kSurfaceToleranceMm)) +
+                                    side45((m + 0.5) * p)
                               : kInf;
     }
     const double floorS = (j - t + 0.5) * p;
@@ -343,6 +366,14 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
   }
   pr.contour45 = contourShare(contours.near45, maps.columns, maps.rows, strip);
   pr.contourFront = contourShare(contours.nearFront, maps.columns, maps.frontRows, strip);
+  if (strip.first > 0) {
+    pr.boundary45.resize(size_t(maps.rows));
+    pr.boundaryFront.resize(size_t(maps.frontRows));
+    for (int j = 0; j < maps.rows; ++j)
+      pr.boundary45[size_t(j)] = contours.near45[size_t(j) * size_t(maps.columns) + size_t(strip.first)];
+    for (int k = 0; k < maps.frontRows; ++k)
+      pr.boundaryFront[size_t(k)] = contours.nearFront[size_t(k) * size_t(maps.columns) + size_t(strip.first)];
+  }
   return pr;
 }
 
@@ -356,12 +387,25 @@ PlaneGrid sliceStrips(const Maps45& maps, const GridShape& shape, const std::vec
   StaircaseDp open(shape, false, settings), box(shape, true, settings);
   std::vector<int32_t> left(size_t(shape.rows), -1), keys;
   const ModelContours contours{nearContour(model45View(maps)), nearContour(modelFrontView(maps))};
+  std::vector<double> left45, leftFront;
   for (size_t s = 0; s < strips.size(); ++s) {
     const Strip& strip = strips[s];
-    (boxStrip[s] ? box : open).solve(profileOf(maps, shape, strip, contours), left, keys);
+    StripProfile profile = profileOf(maps, shape, strip, contours);
+    profile.left45 = left45;
+    profile.leftFront = leftFront;
+    (boxStrip[s] ? box : open).solve(profile, left, keys);
     for (int j = 0; j < shape.rows; ++j)
       for (int i = strip.first; i <= strip.last; ++i) grid.keys[shape.cell(i, j)] = keys[size_t(j)];
     left = keys;
+    // What this strip shows, for the next: s per row, and its V bands tiling the front view.
+    left45.assign(size_t(shape.rows), 0.0);
+    leftFront.assign(size_t(maps.frontRows), 0.0);
+    for (int j = 0; j < shape.rows; ++j) {
+      const int32_t key = keys[size_t(j)];
+      left45[size_t(j)] = cellDepthMm(shape, key, j);
+      const int m = isV(key) ? levelOf(key) : 0;
+      if (m > 0 && j >= m && j - m < maps.frontRows) leftFront[size_t(j - m)] = m * shape.pitchMm;
+    }
   }
   return grid;
 }

@@ -56,17 +56,20 @@ struct DesignOptions {
   /// w_min: the smallest extent of a patch band along u and of a strip along x, mm; at least
   /// one pitch, at most 50. Default 2 (spec 3.0). Rounded up to whole cells.
   double minPatchWidthMm = 2;
-  /// G: neighbouring columns join one x-strip while their depth profiles differ by at most this
-  /// (except along a few rows at contours); a patch more than this in front of the back or
-  /// floor that the model shows through an opening is cut out there; a model cell counts as
-  /// shown when a patch is within this of it (DesignChange::Dropped/Flattened). mm, 0.01..50.
-  /// Default 1.5 (spec 3.0).
+  /// G: a patch more than this in front of the back or floor that the model shows through an
+  /// opening is cut out there; a model cell counts as shown when a patch is within this of it
+  /// (DesignChange::Dropped/Flattened). mm, 0.01..50. Default 1.5 (spec 3.0).
   double gapMm = 1.5;
+  /// Neighbouring columns join one x-strip while their 45-degree depth profiles differ by at
+  /// most this (except along a few rows at contours), mm, 0.01..50. Default 3: twice G, the best
+  /// of a sweep; narrower strips follow the model closer but draw more cuts and false contours.
+  double stripGapMm = 3;
   /// lambda_n: what one more patch band must save in a strip's profile error (sum over rows of
-  /// |depth error| x row length), mm^2; 0..1e4. Larger gives coarser staircases. Default 8
-  /// (with the defaults below, the best of the values tried on the shared and assimp models
-  /// by scripts/bench's Popcard-vs-baseline table).
-  double bandCostMm2 = 8;
+  /// |depth error| x row length), mm^2; 0..1e4. Larger gives coarser staircases. Default 15.
+  /// The defaults of this and the fit's other costs below are the best of a search over the
+  /// shared and assimp models at 1 and 0.5 mm, scored by the fidelity metrics against
+  /// designBaseline (scripts/bench prints the comparison).
+  double bandCostMm2 = 15;
   /// Per mm of row, the cost of giving a cell a different plane than the same row of the strip
   /// to its left, mm; 0..100. It lines neighbouring strips' steps up, so they fuse into wide
   /// patches instead of ragged ones. Default 0.5.
@@ -79,12 +82,14 @@ struct DesignOptions {
   /// What a model cell shown by a plane of the wrong orientation (normal more than 20 degrees
   /// off) or more than 1 mm off in depth costs the staircase fit, mm of depth error; 0..100.
   /// It makes near-vertical surfaces V and near-horizontal ones H (fidelity.h's surface
-  /// metric uses the same 1 mm and 20 degrees). Default 1.
-  double surfaceMissCostMm = 1;
+  /// metric uses the same 1 mm and 20 degrees). Default 3.
+  double surfaceMissCostMm = 3;
   /// What a fold costs the staircase fit where the model has no contour near it (a fold is a
   /// crease seen at 45 degrees, and a V's top a step seen from in front), in the units of
-  /// bandCostMm2; 0..1e4. Higher puts folds on the model's own edges. Default 8.
-  double contourCostMm2 = 8;
+  /// bandCostMm2; 0..1e4. Higher puts folds on the model's own edges. The same cost, per strip
+  /// width, is paid per row where a plane stands off the strip to its left by more than a
+  /// contour jump (a vertical contour in either view) away from the model's contours. Default 6.
+  double contourCostMm2 = 6;
   /// l_min: folds shorter than this are no hinge for stability, mm; 0..50. Default 2 (spec
   /// 3.0). The report's stability verdict uses the same rule.
   double minFoldLengthMm = 2;
