@@ -45,8 +45,9 @@ foreach(suite IN LISTS POPCARD_TEST_SUITES)
   add_test(NAME ${suite} COMMAND popcard_tests "[${suite}]")
 endforeach()
 
-# Benchmarks (scripts/bench): built beside the tests, natively and as wasm, never run by ctest.
-add_executable(popcard_bench bench/bench.cpp)
+# Benchmarks (scripts/bench builds them by name, natively and as wasm); never run by ctest, so
+# not part of the test builds.
+add_executable(popcard_bench EXCLUDE_FROM_ALL bench/bench.cpp)
 target_link_libraries(popcard_bench PRIVATE popcard_engine popcard_compile_options)
 if(EMSCRIPTEN)
   target_link_options(popcard_bench PRIVATE -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB)
