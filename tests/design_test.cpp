@@ -195,6 +195,28 @@ TEST_CASE("the torus' hole outlines follow the model's contours, not the cell gr
   CHECK(d.report.cutCount == d.plan.cuts.size());
 }
 
+TEST_CASE("the design carries the strength analysis of the plan it returns", "[design]") {
+  const Card card;
+  const Design d = designOk("torus.glb");
+  auto again = analyseStrength(d.plan, card.paper, DesignOptions{}.strength);
+  REQUIRE(again.isOk());
+  const StrengthReport& kept = d.strength;
+  CHECK(kept.thresholdMm == again.value().thresholdMm);
+  CHECK(kept.weakCount == again.value().weakCount);
+  CHECK(kept.worstDeflectionMm == again.value().worstDeflectionMm);
+  REQUIRE(kept.patches.size() == again.value().patches.size());
+  REQUIRE(kept.patches.size() == d.report.strength.size());
+  for (size_t k = 0; k < kept.patches.size(); ++k) {
+    CHECK(kept.patches[k].patchId == again.value().patches[k].patchId);
+    // Cells outside the patch are NaN in both fields.
+    const auto& a = kept.patches[k].deflectionMm;
+    const auto& b = again.value().patches[k].deflectionMm;
+    REQUIRE(a.size() == b.size());
+    for (size_t c = 0; c < a.size(); ++c) CHECK((a[c] == b[c] || (std::isnan(a[c]) && std::isnan(b[c]))));
+    CHECK(kept.patches[k].standingMaxMm == d.report.strength[k].standingMaxMm);
+  }
+}
+
 TEST_CASE("holes in a V patch open only where the front view sees the back too", "[design]") {
   const Card card;
   MapOptions mapOptions;

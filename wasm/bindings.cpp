@@ -209,12 +209,11 @@ class Session {
     return text.isOk() ? okValue(bytesValue(text.value())) : errorValue(text.status());
   }
 
-  // The deflection fields of the last design on its card's paper (the report has the maxima only).
+  // The deflection fields of the last design on its card's paper (the report has the maxima
+  // only); the designer's own analysis, not a second one.
   val strength() {
     if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
-    auto report = popcard::analyseStrength(design_->plan, paper_, strengthOptions_);
-    if (!report.isOk()) return errorValue(report.status());
-    return okValue(popcard::wasm::strengthValue(report.value(), paper_));
+    return okValue(popcard::wasm::strengthValue(design_->strength, paper_));
   }
 
  private:
@@ -228,7 +227,6 @@ class Session {
     if (!design.isOk()) return errorValue(design.status());
     design_ = std::move(design).value();
     paper_ = card.value().paper;
-    strengthOptions_ = designOptions.design.strength;
     val out = val::object();
     out.set("stats", statsValue(loaded));
     out.set("report", popcard::wasm::reportValue(design_->report));
@@ -238,7 +236,6 @@ class Session {
 
   std::optional<popcard::Design> design_;
   popcard::Paper paper_;
-  popcard::StrengthOptions strengthOptions_;
 };
 
 }  // namespace

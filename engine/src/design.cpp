@@ -329,6 +329,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       return a.kind != b.kind ? a.kind < b.kind : a.xMinMm < b.xMinMm;
     });
     design.plan = std::move(plan);
+    design.strength = std::move(strength);
     reached("done", 1);
     return design;
   }

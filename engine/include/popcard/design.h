@@ -170,6 +170,9 @@ struct DesignReport {
 struct Design {
   Plan plan;
   DesignReport report;
+  /// The full strength analysis of `plan` (options.strength, card.paper) that report.strength
+  /// summarises, deflection fields included, so a viewer needs no second analysis.
+  StrengthReport strength;
 };
 
 /// Designs a parallel OA from maps and their segmentation (render45, segment) for `card`.
