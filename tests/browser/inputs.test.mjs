@@ -126,17 +126,22 @@ async function stairsPositionsAndIndices() {
   return flattenTriangles(gltf.scene);
 }
 
+// The engine alone cannot read `glb`: it names the compression extension it does not support.
+async function expectEngineRefuses(glb, extension) {
+  const servedDist = process.env.POPCARD_DIST_DIR ?? path.join(repoRoot, 'web', 'dist');
+  const { createPopcard } = await import(pathToFileURL(path.join(servedDist, 'engine', 'index.mjs')).href);
+  const engine = await createPopcard();
+  assert.throws(() => engine.loadGltf(glb), (error) => error.code === 'UnsupportedFeature' && error.message.includes(extension));
+  engine.dispose();
+}
+
 test('a meshopt-compressed GLB, which the engine refuses, is decoded by three.js and designed', async () => {
   const { positions, indices } = await stairsPositionsAndIndices();
   const glb = meshoptGlb(positions, indices);
   const file = path.join(repoRoot, 'test-output', 'stairs-meshopt.glb');
   fs.writeFileSync(file, glb);
-  // The positions really are compressed: the engine alone cannot read the file.
-  const servedDist = process.env.POPCARD_DIST_DIR ?? path.join(repoRoot, 'web', 'dist');
-  const { createPopcard } = await import(pathToFileURL(path.join(servedDist, 'engine', 'index.mjs')).href);
-  const engine = await createPopcard();
-  assert.throws(() => engine.loadGltf(glb), (error) => error.code === 'UnsupportedFeature' && /EXT_meshopt_compression/.test(error.message));
-  engine.dispose();
+  // The positions really are compressed.
+  await expectEngineRefuses(glb, 'EXT_meshopt_compression');
 
   const { page, errors } = await freshPage();
   await page.setInputFiles('#file-input', path.join(SHARED, 'stairs.glb'));
@@ -175,11 +180,7 @@ test('a Draco-compressed glTF, which the engine refuses, is decoded by three.js 
   const glb = packIntoGlb(path.join(ASSIMP, 'glTF2/draco/2CylinderEngine.gltf'));
   const file = path.join(repoRoot, 'test-output', '2CylinderEngine-draco.glb');
   fs.writeFileSync(file, glb);
-  const servedDist = process.env.POPCARD_DIST_DIR ?? path.join(repoRoot, 'web', 'dist');
-  const { createPopcard } = await import(pathToFileURL(path.join(servedDist, 'engine', 'index.mjs')).href);
-  const engine = await createPopcard();
-  assert.throws(() => engine.loadGltf(glb), (error) => error.code === 'UnsupportedFeature' && /KHR_draco_mesh_compression/.test(error.message));
-  engine.dispose();
+  await expectEngineRefuses(glb, 'KHR_draco_mesh_compression');
 
   const { page, errors } = await freshPage();
   await page.setInputFiles('#file-input', file);
