@@ -355,6 +355,9 @@ TEST_CASE("bad options and mismatched inputs are InvalidArgument", "[design]") {
   o = {};
   o.maxSupportRounds = 0;
   expectInvalid(o, card, "maxSupportRounds");
+  o = {};
+  o.cutCostMm2 = -1;
+  expectInvalid(o, card, "cutCostMm2");
   Card other = card;
   other.widthMm = 200;
   expectInvalid({}, other, "Maps45");

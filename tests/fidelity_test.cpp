@@ -175,9 +175,10 @@ Comparison compareOnSharedModel(const std::string& file) {
 
 // Issue 4 asks Popcard to beat the baseline on the contour and surface metrics with fewer cuts
 // on every shared and assimp model. Where it does today by a clear margin is pinned here, so
-// none of it regresses unnoticed; where it does not yet (the torus; the sphere and duck seen
-// from in front; the spider's surface), or only by a hair, the table of scripts/bench shows by
-// how much. Volume, which the issue does not ask for, is beaten everywhere.
+// none of it regresses unnoticed; where it does not yet (the torus' cuts and surface; the
+// sphere and duck seen from in front; the spider's surface), or only by a hair (the torus'
+// contours, the spider's front), the table of scripts/bench shows by how much. Volume, which
+// the issue does not ask for, is beaten everywhere.
 TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fidelity]") {
   struct Expected {
     const char* file;
@@ -185,7 +186,7 @@ TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fid
   };
   const Expected expected[] = {
       {"bunny.glb", true, true, true, true},           {"house.glb", true, true, true, true},
-      {"stairs.glb", true, true, true, true},          {"assimp/teapots.glb", false, true, true, true},
+      {"stairs.glb", true, true, true, true},          {"assimp/teapots.glb", true, true, true, true},
       {"sphere.glb", true, true, false, true},         {"torus.glb", false, false, false, false},
       {"assimp/duck.glb", true, true, false, false},   {"assimp/spider.glb", true, false, false, true}};
   for (const Expected& e : expected) {
@@ -199,31 +200,34 @@ TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fid
   }
 }
 
-// Each term of the staircase fit (slice.cpp) is there for a metric; switched off, the bunny's
-// design gets worse on it: the front view without the front term, the cut count (folds and
-// strip boundaries off the model's contours) without the contour term, the surface without
+// Each term of the staircase fit (slice.cpp) is there for a metric; switched off, the design
+// gets worse on it: the bunny's front view without the front term, its 45-degree contours
+// (folds off the model's contours) without the contour term, the duck's cut count without the
+// cut term, and the sphere's surface (curved, so the orientation of each band matters) without
 // the miss term. (Without the front term the 45-degree contour is better: the two views pull
 // the roofs apart, and the default weighs them together.)
-TEST_CASE("the fit's front, contour and surface terms each pay off on the bunny", "[fidelity]") {
+TEST_CASE("the fit's front, contour, cut and surface terms each pay off", "[fidelity]") {
   const Card card;
-  const Mesh mesh = test::loadSharedModel("bunny.glb");
-  auto placed = placeOnCard(mesh, card);
-  REQUIRE(placed.isOk());
-  const auto measured = [&](const DesignOptions& design) {
+  const auto measured = [&](const char* file, const DesignOptions& design) {
+    const Mesh mesh = test::loadSharedModel(file);
+    auto placed = placeOnCard(mesh, card);
+    REQUIRE(placed.isOk());
     DesignFromMeshOptions options;
     options.design = design;
     auto d = designFromMesh(mesh, card, options);
     REQUIRE(d.isOk());
     return measureOk(d.value().plan, placed.value());
   };
-  const FidelityReport full = measured({});
-  DesignOptions noFront, noContour, noSurface;
+  const FidelityReport bunny = measured("bunny.glb", {}), sphere = measured("sphere.glb", {});
+  DesignOptions noFront, noContour, noCut, noSurface;
   noFront.frontWeight = 0;
   noContour.contourCostMm2 = 0;
+  noCut.cutCostMm2 = 0;
   noSurface.surfaceMissCostMm = 0;
-  CHECK(full.contourDifferenceFrontPercent + 5 < measured(noFront).contourDifferenceFrontPercent);
-  CHECK(full.cutCount + 3 < measured(noContour).cutCount);
-  CHECK(full.surfaceDifferencePercent + 1 < measured(noSurface).surfaceDifferencePercent);
+  CHECK(bunny.contourDifferenceFrontPercent + 5 < measured("bunny.glb", noFront).contourDifferenceFrontPercent);
+  CHECK(bunny.contourDifference45Percent + 3 < measured("bunny.glb", noContour).contourDifference45Percent);
+  CHECK(measured("assimp/duck.glb", {}).cutCount + 2 < measured("assimp/duck.glb", noCut).cutCount);
+  CHECK(sphere.surfaceDifferencePercent + 2 < measured("sphere.glb", noSurface).surfaceDifferencePercent);
 }
 
 TEST_CASE("bad inputs to the metrics and the baseline are errors", "[fidelity]") {

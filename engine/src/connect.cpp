@@ -124,7 +124,9 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm) {
     holes.back().cells = cellsOf.back().size();
   }
   std::vector<bool> keep(holes.size());
-  for (size_t h = 0; h < holes.size(); ++h) keep[h] = holes[h].cells >= size_t(w) * size_t(w);
+  // An opening smaller than two minimum widths square costs a whole cut for a few pixels of
+  // contour: it stays solid.
+  for (size_t h = 0; h < holes.size(); ++h) keep[h] = holes[h].cells >= size_t(2 * w) * size_t(2 * w);
   // Cut, then undo every opening inside a patch that the cutting split.
   const std::vector<int32_t> solid = grid.keys;
   for (size_t h = 0; h < holes.size(); ++h)

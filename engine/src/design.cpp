@@ -68,6 +68,7 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
   if (!inRange(o.frontWeight, 0, 100)) return invalid("DesignOptions.frontWeight must be in [0, 100]");
   if (!inRange(o.surfaceMissCostMm, 0, 100)) return invalid("DesignOptions.surfaceMissCostMm must be in [0, 100] mm");
   if (!inRange(o.contourCostMm2, 0, 1e4)) return invalid("DesignOptions.contourCostMm2 must be in [0, 1e4] mm^2");
+  if (!inRange(o.cutCostMm2, 0, 1e4)) return invalid("DesignOptions.cutCostMm2 must be in [0, 1e4] mm^2");
   if (!inRange(o.minFoldLengthMm, 0, 50)) return invalid("DesignOptions.minFoldLengthMm must be in [0, 50] mm");
   if (!inRange(o.supportWidthMm, o.minPatchWidthMm, 50))
     return invalid("DesignOptions.supportWidthMm must be in [minPatchWidthMm, 50] mm");
@@ -224,7 +225,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   shape.minWidthCells = cellsFor(std::max(options.minPatchWidthMm, options.minFoldLengthMm), p);
 
   detail::SliceSettings slice{options.gapMm, options.stripGapMm, options.bandCostMm2, options.coherenceCostMm, options.frontWeight,
-                              options.surfaceMissCostMm, options.contourCostMm2};
+                              options.surfaceMissCostMm, options.contourCostMm2, options.cutCostMm2};
   detail::SupportSettings support{cellsFor(options.supportWidthMm, p),
                                   options.minFoldLengthMm > 0 ? cellsFor(options.minFoldLengthMm, p) : 0,
                                   options.maxSupportRounds};

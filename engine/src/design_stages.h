@@ -65,6 +65,7 @@ struct SliceSettings {
   double frontWeight = 0;
   double surfaceMissCostMm = 0;
   double contourCostMm2 = 0;
+  double cutCostMm2 = 0;
 };
 
 /// Spec 3.4 (ii): columns grouped greedily into strips at least minWidthCells wide; a strip
@@ -100,7 +101,7 @@ Patches connectPatches(const PlaneGrid& grid);
 /// label), so folds and the cuts between patches stay as they were and each patch keeps a
 /// frame >= w_min wide: rigidity and B-F paths are untouched. A V cell is only cut where the front
 /// view sees the back there too. A cut that would split a patch
-/// anyway (a ring-shaped opening) is not made. Openings smaller than w_min x w_min are kept.
+/// anyway (a ring-shaped opening) is not made. Openings of fewer cells than a 2 w_min square are kept.
 struct Hole {
   int first = 0, last = 0;  ///< columns
   size_t cells = 0;

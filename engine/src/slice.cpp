@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "contour_image.h"
 #include "design_stages.h"
@@ -127,6 +128,8 @@ class StaircaseDp {
     levels_ = std::min(g_.closedCells + 1, int(std::ceil(profile.deepestMm / g_.pitchMm)) + 2 * runs_ + 2);
     floorState_ = 2 * levels_ * runs_;
     stateCount_ = floorState_ + 1;
+    leftStates_.resize(size_t(rows));
+    for (int j = 0; j < rows; ++j) leftStates_[size_t(j)] = statesOfKey(j, left[size_t(j)]);
     vCost_.resize(size_t(levels_));
     hCost_.resize(size_t(levels_));
     back_.resize(size_t(rows) * size_t(stateCount_));
@@ -158,6 +161,22 @@ class StaircaseDp {
   int modeOf(int st) const { return st / (levels_ * runs_); }
   int levelOf(int st) const { return (st / runs_) % levels_; }
   int runOf(int st) const { return st % runs_; }
+
+  // The states [first, last) that give row j this key (one mode and level, every run length;
+  // or the floor state); empty for no key (-1) or a level the DP does not reach.
+  std::pair<int, int> statesOfKey(int j, int32_t key) const {
+    if (key == kFloorKey) return {floorState_, floorState_ + 1};
+    if (key < 0) return {0, 0};
+    const int planeLevel = detail::levelOf(key);  // the member levelOf decodes states
+    const int m = isV(key) ? planeLevel : planeLevel - (g_.topRows - j);
+    if (m < 0 || m >= levels_) return {0, 0};
+    const int first = index(isV(key) ? 0 : 1, m, 0);
+    return {first, first + runs_};
+  }
+  bool matchesLeft(int j, int st) const {
+    const auto [first, last] = leftStates_[size_t(j)];
+    return st >= first && st < last;
+  }
 
   int32_t keyOf(int j, int st) const {
     if (st == floorState_) return kFloorKey;
@@ -230,7 +249,9 @@ class StaircaseDp {
 
   void relax(int j, int from, int to, double cost) {
     if (to < 0) return;
-    const double c = cost + costAt(to);
+    double c = cost + costAt(to);
+    // Row j - 1 matched the strip to the left and row j does not: a cut line starts here.
+    if (alignedAbove_ && !matchesLeft(j, to)) c += settings_.cutCostMm2;
     if (c < next_[size_t(to)]) {
       next_[size_t(to)] = c;
       back_[size_t(j) * size_t(stateCount_) + size_t(to)] = from;
@@ -241,6 +262,7 @@ class StaircaseDp {
   // one after that H, so it only forbids V -> structure H.
   void expand(int j, int st, double c) {
     const double bandCost = settings_.bandCostMm2;
+    alignedAbove_ = matchesLeft(j - 1, st);
     if (st == floorState_) {
       relax(j, st, st, c);
       return;
@@ -279,6 +301,8 @@ class StaircaseDp {
   const SliceSettings& settings_;
   std::vector<int32_t> back_;
   const StripProfile* profile_ = nullptr;
+  std::vector<std::pair<int, int>> leftStates_;  ///< per row, statesOfKey of the left strip's key
+  bool alignedAbove_ = false;                     ///< the state being expanded matches it
   std::vector<double> cur_, next_, vCost_, hCost_;
   double floorCost_ = kInf;
 };

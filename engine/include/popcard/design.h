@@ -90,6 +90,11 @@ struct DesignOptions {
   /// width, is paid per row where a plane stands off the strip to its left by more than a
   /// contour jump (a vertical contour in either view) away from the model's contours. Default 6.
   double contourCostMm2 = 6;
+  /// What one more cut costs the staircase fit, in the units of bandCostMm2; 0..1e4. It is paid
+  /// where a run of rows starts in which a strip's planes differ from the strip to its left
+  /// (each such run is one cut line). Higher lines neighbouring strips up over longer runs, so
+  /// the card has fewer, longer cuts. Default 3.
+  double cutCostMm2 = 3;
   /// l_min: folds shorter than this are no hinge for stability, mm; 0..50. Default 2 (spec
   /// 3.0). The report's stability verdict uses the same rule.
   double minFoldLengthMm = 2;
