@@ -101,7 +101,7 @@ Patches connectPatches(const PlaneGrid& grid);
 /// label), so folds and the cuts between patches stay as they were and each patch keeps a
 /// frame >= w_min wide: rigidity and B-F paths are untouched. A V cell is only cut where the front
 /// view sees the back there too. A cut that would split a patch
-/// anyway (a ring-shaped opening) is not made. Openings of fewer cells than a 2 w_min square are kept.
+/// anyway (a ring-shaped opening) is not made. Openings of fewer cells than a 2 w_min square stay solid.
 struct Hole {
   int first = 0, last = 0;  ///< columns
   size_t cells = 0;
