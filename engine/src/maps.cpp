@@ -103,6 +103,14 @@ double edgeFunction(double ax, double au, double bx, double bu, double px, doubl
   return swapped ? -e : e;
 }
 
+// The cells [first, last] whose centres may fall in [lo, hi] (in pitches), with a one-cell
+// margin against rounding (the edge tests decide), clamped in double first so that far-off
+// hand-made geometry cannot overflow the int conversion.
+std::pair<int, int> cellRange(double lo, double hi, int count) {
+  return {int(std::clamp(std::ceil(lo - 0.5) - 1, 0.0, double(count))),
+          int(std::clamp(std::floor(hi - 0.5) + 1, -1.0, double(count - 1)))};
+}
+
 Status validate(const PlacedMesh& mesh, const Card& card, const MapOptions& options) {
   if (Status s = validateCard(card); !s.isOk()) return s;
   if (!(std::isfinite(options.pitchMm) && options.pitchMm >= 0.05 && options.pitchMm <= 5))
@@ -355,25 +363,24 @@ void renderFront(const std::vector<Triangle>& triangles, const Card& card, Maps4
   for (const Triangle& tri : triangles) {
     const Vec3& n = tri.normal;
     if (!(std::fabs(n[2]) > 1e-6)) continue;  // unit normal: edge-on along z, or degenerate
-    const Vec3 *p = tri.p;
+    const Vec3* p = tri.p;
     const double xLo = std::min({p[0][0], p[1][0], p[2][0]}), xHi = std::max({p[0][0], p[1][0], p[2][0]});
     const double yLo = std::min({p[0][1], p[1][1], p[2][1]}), yHi = std::max({p[0][1], p[1][1], p[2][1]});
-    const int i0 = std::max(0, int(std::ceil(xLo / pitch - 0.5)));
-    const int i1 = std::min(maps.columns - 1, int(std::floor(xHi / pitch - 0.5)));
-    const int k0 = std::max(0, int(std::ceil((maps.uTopMm - yHi) / pitch - 0.5)));
-    const int k1 = std::min(maps.frontRows - 1, int(std::floor((maps.uTopMm - yLo) / pitch - 0.5)));
-    const double area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+    const double area = edgeFunction(p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1]);
     if (area == 0) continue;
-    const double sign = area > 0 ? 1 : -1, toward = n[2] > 0 ? 1 : -1;
+    const double orientation = area > 0 ? 1 : -1, toward = n[2] > 0 ? 1 : -1;
+    const auto [i0, i1] = cellRange(xLo / pitch, xHi / pitch, maps.columns);
+    const auto [k0, k1] = cellRange((maps.uTopMm - yHi) / pitch, (maps.uTopMm - yLo) / pitch, maps.frontRows);
     for (int k = k0; k <= k1; ++k) {
       const double y = maps.uTopMm - (k + 0.5) * pitch;
       for (int i = i0; i <= i1; ++i) {
         const double x = (i + 0.5) * pitch;
+        // Barycentric weights times the area: the edge function of the opposite edge.
         double w[3];
         for (int e = 0; e < 3; ++e) {
           const Vec3& a = p[(e + 1) % 3];
           const Vec3& b = p[(e + 2) % 3];
-          w[e] = sign * ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]));
+          w[e] = orientation * edgeFunction(a[0], a[1], b[0], b[1], x, y);
         }
         if (w[0] < 0 || w[1] < 0 || w[2] < 0) continue;
         const double z = (w[0] * p[0][2] + w[1] * p[1][2] + w[2] * p[2][2]) / std::fabs(area);
@@ -430,12 +437,6 @@ Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptio
     const double orientation = area > 0 ? 1 : -1;
     const double xLo = std::min({px[0], px[1], px[2]}), xHi = std::max({px[0], px[1], px[2]});
     const double uLo = std::min({pu[0], pu[1], pu[2]}), uHi = std::max({pu[0], pu[1], pu[2]});
-    // Cell ranges with a one-cell margin against rounding (the edge tests decide), clamped in
-    // double first so that far-off hand-made geometry cannot overflow the int conversion.
-    auto cellRange = [](double lo, double hi, int count) {
-      return std::make_pair(int(std::clamp(std::ceil(lo - 0.5) - 1, 0.0, double(count))),
-                            int(std::clamp(std::floor(hi - 0.5) + 1, -1.0, double(count - 1))));
-    };
     const auto [i0, i1] = cellRange(xLo / pitch, xHi / pitch, maps.columns);
     const auto [j0, j1] = cellRange((maps.uTopMm - uHi) / pitch, (maps.uTopMm - uLo) / pitch, maps.rows);
     for (int j = j0; j <= j1; ++j) {
