@@ -40,4 +40,13 @@ std::vector<uint8_t> contourPixels(const View& view, double jumpMm, double creas
   return contour;
 }
 
+std::vector<std::pair<int, int>> discOffsets(double radius) {
+  std::vector<std::pair<int, int>> offsets;
+  const int reach = int(std::floor(radius));
+  for (int dj = -reach; dj <= reach; ++dj)
+    for (int di = -reach; di <= reach; ++di)
+      if (di * di + dj * dj <= radius * radius) offsets.emplace_back(di, dj);
+  return offsets;
+}
+
 }  // namespace popcard::detail

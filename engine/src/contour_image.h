@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "popcard/maps.h"
@@ -33,5 +34,9 @@ View modelFrontView(const Maps45& maps);
 /// 1 where a pixel differs from its right or lower neighbour by more than jumpMm in depth or
 /// creaseDeg in normal; the nearer of the two carries the contour (it is the visible edge).
 std::vector<uint8_t> contourPixels(const View& view, double jumpMm, double creaseDeg);
+
+/// The pixel offsets (di, dj) within `radius` pixels of the origin, origin included: where a
+/// contour pixel counts as matched (the chamfer tolerance of the metrics).
+std::vector<std::pair<int, int>> discOffsets(double radius);
 
 }  // namespace popcard::detail

@@ -107,11 +107,7 @@ void scanFill(const PlanPolygon& polygon, double vShift, const Grid& g, Fill&& f
 // 100 * (1 - F1) with chamfer matching within radius r pixels.
 double contourDifferencePercent(const std::vector<uint8_t>& model, const std::vector<uint8_t>& oa, int columns, int rows,
                                 double radius) {
-  std::vector<std::pair<int, int>> offsets;
-  const int reach = int(std::floor(radius));
-  for (int dj = -reach; dj <= reach; ++dj)
-    for (int di = -reach; di <= reach; ++di)
-      if (di * di + dj * dj <= radius * radius) offsets.emplace_back(di, dj);
+  const std::vector<std::pair<int, int>> offsets = detail::discOffsets(radius);
   auto matched = [&](const std::vector<uint8_t>& from, const std::vector<uint8_t>& to, size_t& total) {
     size_t hits = 0;
     total = 0;

@@ -14,6 +14,7 @@
 
 #include "contour_image.h"
 #include "design_stages.h"
+#include "popcard/fidelity.h"
 
 namespace popcard::detail {
 
@@ -70,15 +71,12 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// A model cell is shown well by a plane within this depth and angle (fidelity.h's surface
-// metric defaults).
-constexpr double kSurfaceToleranceMm = 1;
-constexpr double kSurfaceNormalDeg = 20;
-// The contour metrics' thresholds and chamfer radius (fidelity.h defaults). Depth along the
-// 45-degree view is (u + 2 s) / sqrt 2, so there a step of s crosses the jump at 2 / sqrt 2.
-constexpr double kContourJumpMm = 2, kContourCreaseDeg = 30;
-constexpr double kJump45Mm = kContourJumpMm / 1.4142135623730951;
-constexpr int kChamferRadius = 2;
+// The fit aims at the metrics as measured by default: a model cell is shown well by a plane
+// within their surface tolerance and angle, and contours are their depth jumps and creases,
+// matched within their chamfer radius. Depth along the 45-degree view is (u + 2 s) / sqrt 2,
+// so there a step of s crosses the jump at 2 / sqrt 2 of it.
+constexpr FidelityOptions kMetrics{};
+constexpr double kJump45Mm = kMetrics.contourDepthJumpMm / 1.4142135623730951;
 // A row of false contour along a strip boundary costs contourCostMm2 / strip width (a fold's
 // false contour spans the whole strip) times these: the best of a sweep over the shared and
 // assimp models at 1 and 0.5 mm.
@@ -217,24 +215,24 @@ class StaircaseDp {
       double v = kInf;
       if (vOk) {
         v = cost(m * p, vKey(m), m == 0 ? 1 : weight) +
-            missCost * (model - countWithin(front, m * p, kSurfaceToleranceMm)) + side45(m * p);
+            missCost * (model - countWithin(front, m * p, kMetrics.surfaceToleranceMm)) + side45(m * p);
         // Through an opening, the hole cut there shows the back in front too (cutHoles);
         // above the card's top (j < m) the model has nothing to show.
         const double shown = j >= m ? double(pr.front[size_t(j - m)]) : 0.0;
         if (m > 0) v += settings_.frontWeight * weight * p * std::fabs(m * p - shown);
         if (m > 0 && j >= m && hasLeft && !pr.boundaryFront[size_t(j - m)] &&
-            std::fabs(m * p - pr.leftFront[size_t(j - m)]) > kContourJumpMm)
+            std::fabs(m * p - pr.leftFront[size_t(j - m)]) > kMetrics.contourDepthJumpMm)
           v += kSideFrontWeight * side;
       }
       vCost_[size_t(m)] = v;
       const bool hOk = m > j - t && (t - j + 2 * m + 1) <= g_.closedCells;
       hCost_[size_t(m)] = hOk ? cost((m + 0.5) * p, hKey(t - j + m), weight) +
-                                    missCost * (model - countWithin(up, (m + 0.5) * p, kSurfaceToleranceMm)) +
+                                    missCost * (model - countWithin(up, (m + 0.5) * p, kMetrics.surfaceToleranceMm)) +
                                     side45((m + 0.5) * p)
                               : kInf;
     }
     const double floorS = (j - t + 0.5) * p;
-    floorCost_ = j >= t ? cost(floorS, kFloorKey, 1) + missCost * (model - countWithin(up, floorS, kSurfaceToleranceMm))
+    floorCost_ = j >= t ? cost(floorS, kFloorKey, 1) + missCost * (model - countWithin(up, floorS, kMetrics.surfaceToleranceMm))
                         : kInf;
   }
 
@@ -307,23 +305,18 @@ class StaircaseDp {
   double floorCost_ = kInf;
 };
 
-}  // namespace
-
-namespace {
-
-
-// Contour pixels of a view, dilated by the chamfer radius: 1 where a contour pixel is near.
+// Contour pixels of a view, dilated by the metrics' chamfer radius: 1 where a contour pixel is
+// near.
 std::vector<uint8_t> nearContour(const View& view) {
-  const std::vector<uint8_t> contour = contourPixels(view, kContourJumpMm, kContourCreaseDeg);
+  const std::vector<uint8_t> contour = contourPixels(view, kMetrics.contourDepthJumpMm, kMetrics.contourCreaseDeg);
+  const std::vector<std::pair<int, int>> disc = discOffsets(kMetrics.contourTolerancePixels);
   std::vector<uint8_t> near(contour.size(), 0);
-  const int r = kChamferRadius;
   for (int j = 0; j < view.rows; ++j)
     for (int i = 0; i < view.columns; ++i) {
       if (!contour[view.index(i, j)]) continue;
-      for (int dj = -r; dj <= r; ++dj)
-        for (int di = -r; di <= r; ++di)
-          if (di * di + dj * dj <= r * r && i + di >= 0 && j + dj >= 0 && i + di < view.columns && j + dj < view.rows)
-            near[view.index(i + di, j + dj)] = 1;
+      for (const auto& [di, dj] : disc)
+        if (i + di >= 0 && j + dj >= 0 && i + di < view.columns && j + dj < view.rows)
+          near[view.index(i + di, j + dj)] = 1;
     }
   return near;
 }
@@ -353,7 +346,7 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
   pr.modelCells.assign(rows, 0);
   pr.facingFront.resize(rows);
   pr.facingUp.resize(rows);
-  const float cosine = float(std::cos(kSurfaceNormalDeg * 3.14159265358979323846 / 180));
+  const float cosine = float(std::cos(kMetrics.surfaceNormalDeg * 3.14159265358979323846 / 180));
   std::vector<float> column;
   int firstModel = shape.rows, lastModel = -1;
   for (int j = 0; j < shape.rows; ++j) {
