@@ -5,6 +5,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "popcard/checks.h"
 #include "popcard/design.h"
@@ -121,6 +122,36 @@ TEST_CASE("the house keeps its roof and front wall", "[design]") {
   CHECK(frontWall);
 }
 
+// Under Auto the designer keeps whichever construction the report's metrics score lower (the
+// sum of the percent differences with the front contour twice, plus half a point per cut):
+// the duck becomes boxes and the stairs stay steps. A box card needs no supports.
+TEST_CASE("Auto keeps the construction that gets less wrong", "[design]") {
+  const auto score = [](const Design& d) {
+    const FidelityReport& f = d.report.fidelity;
+    return f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent +
+           f.contourDifference45Percent + 0.5 * double(f.cutCount);
+  };
+  DesignOptions stairs, boxes;
+  stairs.construction = Construction::Staircase;
+  boxes.construction = Construction::Box;
+  for (const auto& [file, expected] : {std::pair{"assimp/duck.glb", Construction::Box},
+                                       std::pair{"stairs.glb", Construction::Staircase}}) {
+    INFO(file);
+    const Design s = designOk(file, {}, stairs), b = designOk(file, {}, boxes), chosen = designOk(file);
+    requireValid(s);
+    requireValid(b);
+    CHECK(s.report.construction == Construction::Staircase);
+    CHECK(b.report.construction == Construction::Box);
+    CHECK(b.report.legCount + b.report.beamCount + b.report.fallbackStripCount == 0);
+    CHECK(chosen.report.construction == (score(b) < score(s) ? Construction::Box : Construction::Staircase));
+    CHECK(chosen.report.construction == expected);
+    const Design& same = chosen.report.construction == Construction::Box ? b : s;
+    CHECK(chosen.report.fidelity.surfaceDifferencePercent == same.report.fidelity.surfaceDifferencePercent);
+    CHECK(chosen.plan.patches.size() == same.plan.patches.size());
+    CHECK(chosen.report.totalCutLengthMm == same.report.totalCutLengthMm);
+  }
+}
+
 TEST_CASE("the stairs keep several steps", "[design]") {
   const Design d = designOk("stairs.glb");
   requireValid(d);
@@ -160,7 +191,11 @@ TEST_CASE("the torus' hole outlines follow the model's contours, not the cell gr
   const Card card;
   auto maps = render45(test::placeSharedModel("torus.glb", card), card, mapOptions);
   REQUIRE(maps.isOk());
-  const Design d = designOk("torus.glb");
+  // The staircase card: its V patch spans the whole opening (the box card's strips cut it in
+  // narrow pieces, mostly along strip sides).
+  DesignOptions stairs;
+  stairs.construction = Construction::Staircase;
+  const Design d = designOk("torus.glb", {}, stairs);
   requireValid(d);
   REQUIRE(!d.plan.holes.empty());
   // Distance from a plan point to the nearest vector contour.

@@ -155,6 +155,7 @@ namespace {
 
 struct Comparison {
   FidelityReport ours, naive;
+  FidelityReport reported;  ///< what the design's own report says of it
 };
 
 // Popcard's design (designFromMesh, default options) and the baseline of the same placement,
@@ -168,30 +169,37 @@ Comparison compareOnSharedModel(const std::string& file) {
   REQUIRE(design.isOk());
   auto placed = placeOnCard(mesh, card);
   REQUIRE(placed.isOk());
-  return done[file] = {measureOk(design.value().plan, placed.value()), measureOk(baselineOf(placed.value()), placed.value())};
+  return done[file] = {measureOk(design.value().plan, placed.value()), measureOk(baselineOf(placed.value()), placed.value()),
+                       design.value().report.fidelity};
 }
 
 }  // namespace
 
 // Issue 4 asks Popcard to beat the baseline on the contour and surface metrics with fewer cuts
 // on every shared and assimp model. Where it does today by a clear margin is pinned here, so
-// none of it regresses unnoticed; where it does not yet (the torus' cuts and surface; the
-// sphere and duck seen from in front; the spider's surface), or only by a hair (the torus'
-// contours, the spider's front), the table of scripts/bench shows by how much. Volume, which
-// the issue does not ask for, is beaten everywhere.
+// none of it regresses unnoticed; where it does not yet (the torus' cuts and surface, the
+// sphere seen from in front, the spider's surface), or only by a hair (the spider's front), the
+// table of scripts/bench shows by how much. Volume, which the issue does not ask for, is beaten
+// everywhere. The design's report carries the same metrics as measureFidelity gives.
 TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fidelity]") {
   struct Expected {
     const char* file;
     bool cuts, surface, front, view45;
   };
   const Expected expected[] = {
-      {"bunny.glb", true, true, true, true},           {"house.glb", true, true, true, true},
-      {"stairs.glb", true, true, true, true},          {"assimp/teapots.glb", true, true, true, true},
-      {"sphere.glb", true, true, false, true},         {"torus.glb", false, false, false, false},
-      {"assimp/duck.glb", true, true, false, false},   {"assimp/spider.glb", true, false, false, true}};
+      {"bunny.glb", true, true, true, true},          {"house.glb", true, true, true, true},
+      {"stairs.glb", true, true, true, true},         {"assimp/teapots.glb", true, true, true, true},
+      {"assimp/duck.glb", true, true, true, true},    {"sphere.glb", true, true, false, true},
+      {"torus.glb", false, false, true, true},        {"assimp/spider.glb", true, false, false, true}};
   for (const Expected& e : expected) {
     INFO(e.file);
     const Comparison c = compareOnSharedModel(e.file);
+    CHECK(c.reported.volumeDifferencePercent == c.ours.volumeDifferencePercent);
+    CHECK(c.reported.surfaceDifferencePercent == c.ours.surfaceDifferencePercent);
+    CHECK(c.reported.meanDepthErrorMm == c.ours.meanDepthErrorMm);
+    CHECK(c.reported.contourDifferenceFrontPercent == c.ours.contourDifferenceFrontPercent);
+    CHECK(c.reported.contourDifference45Percent == c.ours.contourDifference45Percent);
+    CHECK(c.reported.cutCount == c.ours.cutCount);
     CHECK(c.ours.volumeDifferencePercent < c.naive.volumeDifferencePercent);
     if (e.cuts) CHECK(c.ours.cutCount < c.naive.cutCount);
     if (e.surface) CHECK(c.ours.surfaceDifferencePercent < c.naive.surfaceDifferencePercent);
@@ -214,6 +222,7 @@ TEST_CASE("the fit's front, contour, cut and surface terms each pay off", "[fide
     REQUIRE(placed.isOk());
     DesignFromMeshOptions options;
     options.design = design;
+    options.design.construction = Construction::Staircase;  // the fit's terms, not the choice
     auto d = designFromMesh(mesh, card, options);
     REQUIRE(d.isOk());
     return measureOk(d.value().plan, placed.value());
@@ -255,6 +264,17 @@ TEST_CASE("bad inputs to the metrics and the baseline are errors", "[fidelity]")
 
   auto maps = render45(placed, card);
   REQUIRE(maps.isOk());
+  // Against maps: the same numbers as against the mesh, and maps of another pitch or with
+  // arrays cut short are refused, naming the pitch.
+  CHECK(measureFidelity(plan, maps.value(), card).value().surfaceDifferencePercent ==
+        measureOk(plan, placed).surfaceDifferencePercent);
+  FidelityOptions finer;
+  finer.pitchMm = 0.25;
+  CHECK_THAT(measureFidelity(plan, maps.value(), card, finer).status().message(),
+             Catch::Matchers::Contains("FidelityOptions.pitchMm"));
+  Maps45 shortFront = maps.value();
+  shortFront.frontNormals.pop_back();
+  CHECK(measureFidelity(plan, shortFront, card).status().code() == ErrorCode::InvalidArgument);
   BaselineOptions narrow;
   narrow.columnWidthMm = 0;
   CHECK(designBaseline(maps.value(), card, narrow).status().code() == ErrorCode::InvalidArgument);

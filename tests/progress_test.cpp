@@ -40,7 +40,8 @@ void requireGrowingFractions(const Reports& reports) {
 }  // namespace
 
 TEST_CASE("designFromMesh reports every stage in order with growing fractions", "[progress]") {
-  const std::vector<std::string> expected{"place", "maps", "segment", "slice", "stabilise", "checks", "strength", "done"};
+  const std::vector<std::string> expected{"place",  "maps",     "segment", "slice", "stabilise",
+                                          "checks", "strength", "compare", "done"};
   for (const auto& model : test::sharedModels()) {
     INFO(model.file);
     Reports reports;
@@ -65,9 +66,17 @@ TEST_CASE("designParallel reports its own stages from 0 to 1", "[progress]") {
   DesignOptions options;
   options.progress = recordInto(reports);
   REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
-  CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "done"});
+  CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "compare", "done"});
   CHECK(reports.front().second == 0);
   requireGrowingFractions(reports);
+  // One construction alone has nothing to compare.
+  for (const Construction construction : {Construction::Staircase, Construction::Box}) {
+    reports.clear();
+    options.construction = construction;
+    REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
+    CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "done"});
+    requireGrowingFractions(reports);
+  }
 }
 
 TEST_CASE("a failing run reports no stage after the one that failed", "[progress]") {

@@ -222,8 +222,9 @@ class Session {
     const auto card = popcard::wasm::readCard(options);
     if (!card.isOk()) return errorValue(card.status());
     auto designOptions = popcard::wasm::readDesignOptions(options);
-    designOptions.progress = progress.engineStages();
-    auto design = popcard::designFromMesh(loaded.mesh, card.value(), designOptions);
+    if (!designOptions.isOk()) return errorValue(designOptions.status());
+    designOptions.value().progress = progress.engineStages();
+    auto design = popcard::designFromMesh(loaded.mesh, card.value(), designOptions.value());
     if (!design.isOk()) return errorValue(design.status());
     design_ = std::move(design).value();
     paper_ = card.value().paper;

@@ -76,7 +76,8 @@ val copyToJs(const std::vector<T>& values) {
 
 namespace popcard::wasm {
 
-inline DesignFromMeshOptions readDesignOptions(const val& options) {
+/// design.construction: 'auto' (default), 'stairs' or 'boxes'; InvalidArgument for another value.
+inline Result<DesignFromMeshOptions> readDesignOptions(const val& options) {
   DesignFromMeshOptions out;
   out.placement = readPlacement(options);
   out.maps = readMapOptions(options);
@@ -85,6 +86,27 @@ inline DesignFromMeshOptions readDesignOptions(const val& options) {
   readNumber(d, "gapMm", out.design.gapMm);
   readNumber(d, "minFoldLengthMm", out.design.minFoldLengthMm);
   readNumber(d, "supportWidthMm", out.design.supportWidthMm);
+  if (d.isUndefined() || d.isNull() || d["construction"].isUndefined()) return out;
+  const val name = d["construction"];
+  const std::string text = name.typeOf().as<std::string>() == "string" ? name.as<std::string>() : "";
+  if (text == "stairs") out.design.construction = Construction::Staircase;
+  else if (text == "boxes") out.design.construction = Construction::Box;
+  else if (text != "auto")
+    return Status(ErrorCode::InvalidArgument, "design.construction must be 'auto', 'stairs' or 'boxes'");
+  return out;
+}
+
+inline const char* constructionName(Construction construction) {
+  return construction == Construction::Box ? "boxes" : construction == Construction::Staircase ? "stairs" : "auto";
+}
+
+inline val fidelityValue(const FidelityReport& f) {
+  val out = val::object();
+  out.set("volumeDifferencePercent", f.volumeDifferencePercent);
+  out.set("surfaceDifferencePercent", f.surfaceDifferencePercent);
+  out.set("meanDepthErrorMm", f.meanDepthErrorMm);
+  out.set("contourDifferenceFrontPercent", f.contourDifferenceFrontPercent);
+  out.set("contourDifference45Percent", f.contourDifference45Percent);
   return out;
 }
 
@@ -242,6 +264,8 @@ inline val reportValue(const DesignReport& report) {
   out.set("weakCount", double(report.weakCount));
   out.set("weakBeforeCorrection", double(report.weakBeforeCorrection));
   out.set("strengthenedCount", double(report.strengthenedCount));
+  out.set("construction", std::string(constructionName(report.construction)));
+  out.set("fidelity", fidelityValue(report.fidelity));
   out.set("changes", changesValue(report.changes));
   return out;
 }

@@ -25,7 +25,14 @@ export interface Options {
   card?: { widthMm?: number; backHeightMm?: number; floorDepthMm?: number; paper?: string };
   placement?: { yawDeg?: number; tiltDeg?: number; scale?: number; fitMargin?: number };
   maps?: { pitchMm?: number };
-  design?: { minPatchWidthMm?: number; gapMm?: number; minFoldLengthMm?: number; supportWidthMm?: number };
+  /** construction: 'stairs', 'boxes', or 'auto' (default: both, the card closer to the model kept) */
+  design?: {
+    minPatchWidthMm?: number;
+    gapMm?: number;
+    minFoldLengthMm?: number;
+    supportWidthMm?: number;
+    construction?: 'auto' | 'stairs' | 'boxes';
+  };
 }
 
 export interface Maps {
@@ -79,6 +86,16 @@ export interface DesignReport {
   weakCount: number;
   weakBeforeCorrection: number;
   strengthenedCount: number;
+  /** the construction kept */
+  construction: 'stairs' | 'boxes';
+  /** the card against the model (engine fidelity.h): percent differences, 0 = exact */
+  fidelity: {
+    volumeDifferencePercent: number;
+    surfaceDifferencePercent: number;
+    meanDepthErrorMm: number;
+    contourDifferenceFrontPercent: number;
+    contourDifference45Percent: number;
+  };
   changes: { kind: string; xMinMm: number; xMaxMm: number; reason: string }[];
 }
 
@@ -118,7 +135,7 @@ export interface StrengthReport {
 
 /** A design stage that starts now and the share of the run before it (0..1, growing; 'done' is 1). */
 export interface DesignProgress {
-  stage: 'load' | 'place' | 'maps' | 'segment' | 'slice' | 'stabilise' | 'checks' | 'strength' | 'done';
+  stage: 'load' | 'place' | 'maps' | 'segment' | 'slice' | 'stabilise' | 'checks' | 'strength' | 'compare' | 'done';
   fraction: number;
 }
 

@@ -365,7 +365,8 @@ const char* kDesignUsage =
     "usage: popcard design MODEL [--pdf F] [--svg F] [--cut-svg F] [--dxf F] [--fold F] [--gltf F]\n"
     "                      [--report F.json] [--yaw DEG] [--scale S] [--width-mm W] [--back-mm H]\n"
     "                      [--floor-mm D] [--paper PRESET] [--pitch MM] [--min-patch-mm W]\n"
-    "                      [--weak correct|warn] [--angle DEG] [--page a4|letter]\n"
+    "                      [--weak correct|warn] [--construction auto|stairs|boxes]\n"
+    "                      [--angle DEG] [--page a4|letter]\n"
     "\n"
     "Turns a glTF/GLB model into a parallel OA pop-up card and writes the requested files (see\n"
     "'export'); --report writes the design report as JSON. The model is turned by --yaw degrees\n"
@@ -374,7 +375,9 @@ const char* kDesignUsage =
     "(95), of card stock --paper (default cardstock-250). --pitch is the plan grid in mm\n"
     "(default 0.5); --min-patch-mm the narrowest patch band (default 2). Patches that bend more\n"
     "than the weak threshold under their own weight get supports (--weak correct, default) or are\n"
-    "only reported (--weak warn). Prints a summary.\n"
+    "only reported (--weak warn). Strips are staircases or boxes, or both are designed and the\n"
+    "card closer to the model is kept (--construction auto, default). Prints a summary, with the\n"
+    "card's fidelity metrics against the model (percent, 0 = exact).\n"
     "Exit status 2 for bad input or a failed design or export.\n";
 
 std::string jsonString(const std::string& text) {
@@ -400,16 +403,29 @@ const char* changeKindName(popcard::DesignChange::Kind kind) {
   return "Unknown";
 }
 
+const char* constructionName(popcard::Construction construction) {
+  switch (construction) {
+    case popcard::Construction::Auto: return "auto";
+    case popcard::Construction::Staircase: return "stairs";
+    case popcard::Construction::Box: return "boxes";
+  }
+  return "unknown";
+}
+
 std::string reportJson(const popcard::DesignReport& r) {
-  char numbers[512];
+  char numbers[1024];
   std::snprintf(numbers, sizeof numbers,
                 "\"foldable\": %s, \"stable\": %s, \"patchCount\": %zu, \"foldCount\": %zu, \"cutCount\": %zu,\n"
                 " \"totalCutLengthMm\": %.4f, \"totalFoldLengthMm\": %.4f, \"narrowestPatchMm\": %.4f,\n"
                 " \"shortestFoldMm\": %.4f, \"stripCount\": %zu, \"legCount\": %zu, \"beamCount\": %zu,\n"
-                " \"fallbackStripCount\": %zu",
+                " \"fallbackStripCount\": %zu, \"construction\": \"%s\",\n"
+                " \"fidelity\": {\"volumeDifferencePercent\": %.4f, \"surfaceDifferencePercent\": %.4f,"
+                " \"meanDepthErrorMm\": %.4f, \"contourDifferenceFrontPercent\": %.4f, \"contourDifference45Percent\": %.4f}",
                 r.foldable ? "true" : "false", r.stable ? "true" : "false", r.patchCount, r.foldCount, r.cutCount,
                 r.totalCutLengthMm, r.totalFoldLengthMm, r.narrowestPatchMm, r.shortestFoldMm, r.stripCount,
-                r.legCount, r.beamCount, r.fallbackStripCount);
+                r.legCount, r.beamCount, r.fallbackStripCount, constructionName(r.construction),
+                r.fidelity.volumeDifferencePercent, r.fidelity.surfaceDifferencePercent, r.fidelity.meanDepthErrorMm,
+                r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent);
   std::string out = std::string("{") + numbers + ",\n \"changes\": [";
   for (size_t i = 0; i < r.changes.size(); ++i) {
     const auto& c = r.changes[i];
@@ -441,7 +457,7 @@ int runDesign(const std::vector<std::string>& args) {
     std::fputs(kDesignUsage, stdout);
     return 0;
   }
-  std::string model, error, reportPath, paperName, weakMode;
+  std::string model, error, reportPath, paperName, weakMode, constructionMode;
   ExportRequest request;
   std::map<std::string, double> numbers;
   const std::vector<std::string> numeric{"--yaw", "--scale", "--width-mm", "--back-mm", "--floor-mm", "--pitch", "--min-patch-mm"};
@@ -453,7 +469,8 @@ int runDesign(const std::vector<std::string>& args) {
       model = arg;
       continue;
     }
-    const bool known = arg == "--report" || arg == "--paper" || arg == "--weak" || std::find(numeric.begin(), numeric.end(), arg) != numeric.end();
+    const bool known = arg == "--report" || arg == "--paper" || arg == "--weak" || arg == "--construction" ||
+                       std::find(numeric.begin(), numeric.end(), arg) != numeric.end();
     if (!known) error = "unknown option " + arg;
     else if (k + 1 >= args.size()) error = arg + " needs a value";
     else if (arg == "--report") reportPath = args[++k];
@@ -461,6 +478,10 @@ int runDesign(const std::vector<std::string>& args) {
     else if (arg == "--weak") {
       weakMode = args[++k];
       if (weakMode != "correct" && weakMode != "warn") error = "--weak must be correct or warn, not '" + weakMode + "'";
+    } else if (arg == "--construction") {
+      constructionMode = args[++k];
+      if (constructionMode != "auto" && constructionMode != "stairs" && constructionMode != "boxes")
+        error = "--construction must be auto, stairs or boxes, not '" + constructionMode + "'";
     }
     else if (!parseNumber(args[k + 1], numbers[arg])) error = arg + " '" + args[k + 1] + "' is not a finite number";
     else ++k;
@@ -485,6 +506,8 @@ int runDesign(const std::vector<std::string>& args) {
   if (numbers.count("--pitch")) options.maps.pitchMm = numbers["--pitch"];
   if (numbers.count("--min-patch-mm")) options.design.minPatchWidthMm = numbers["--min-patch-mm"];
   if (weakMode == "warn") options.design.weakPatches = popcard::WeakPatchMode::WarnOnly;
+  if (constructionMode == "stairs") options.design.construction = popcard::Construction::Staircase;
+  if (constructionMode == "boxes") options.design.construction = popcard::Construction::Box;
   auto loaded = loadModel(model);
   if (!loaded.isOk()) return printError(loaded.status());
   auto design = popcard::designFromMesh(loaded.value().mesh, card, options);
@@ -493,6 +516,11 @@ int runDesign(const std::vector<std::string>& args) {
   std::printf("foldable %s\nstable %s\npatches %zu\nfolds %zu\ncuts %zu\nlegs %zu\nbeams %zu\nfallback_strips %zu\n",
               report.foldable ? "yes" : "no", report.stable ? "yes" : "no", report.patchCount, report.foldCount,
               report.cutCount, report.legCount, report.beamCount, report.fallbackStripCount);
+  const popcard::FidelityReport& f = report.fidelity;
+  std::printf("construction %s\nfidelity: volume %.1f %%, surface %.1f %%, contour front %.1f %%, contour 45 %.1f %%, "
+              "mean depth error %.2f mm\n",
+              constructionName(report.construction), f.volumeDifferencePercent, f.surfaceDifferencePercent,
+              f.contourDifferenceFrontPercent, f.contourDifference45Percent, f.meanDepthErrorMm);
   double worst = 0;
   for (const auto& p : report.strength) worst = std::max({worst, p.standingMaxMm, p.lyingMaxMm});
   std::printf("strength: worst %.2f mm, threshold %.2f mm, %zu weak (%zu before correction), %zu supports added\n",

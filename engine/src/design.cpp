@@ -5,6 +5,10 @@
 // propagation could not prove rigid are re-sliced as boxes B - H - V - F; (3) every strip a
 // box. A box column is B - H - V - F, a 2-path with three distinct pins, so (3) is stable
 // patch by patch, and fusing equal planes across strips only adds rigidity.
+//
+// Construction::Auto runs the ladder twice, from (1) and from (3), and keeps the card the
+// metrics of fidelity.h score better: on rounded shapes the supports a staircase needs cut steps
+// out of its silhouette, and the plain boxes show the model better.
 #include "popcard/design.h"
 
 #include <algorithm>
@@ -14,6 +18,7 @@
 
 #include "design_stages.h"
 #include "popcard/checks.h"
+#include "popcard/fidelity.h"
 #include "popcard/plan_from_grid.h"
 
 namespace popcard {
@@ -209,10 +214,12 @@ Result<Built> buildChecked(const PlaneGrid& grid, const CheckOptions& checks) {
 
 }  // namespace detail
 
-Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
-                              const DesignOptions& options) {
-  if (Status s = validate(maps, segmentation, card, options); !s.isOk()) return s;
-  StageReporter reached(options.progress);
+namespace {
+
+// One construction, start to finish (validated options): its stages go to `reached` with
+// fractions of its own run.
+Result<Design> designConstruction(const Maps45& maps, const Segmentation& segmentation, const Card& card,
+                                  const DesignOptions& options, Construction construction, const DesignProgress& reached) {
   reached("slice", 0);
   const double p = maps.pitchMm;
   GridShape shape;
@@ -230,7 +237,8 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
                                   options.minFoldLengthMm > 0 ? cellsFor(options.minFoldLengthMm, p) : 0,
                                   options.maxSupportRounds};
   const std::vector<Strip> strips = detail::chooseStrips(maps, segmentation, shape, slice);
-  std::vector<bool> box(strips.size(), false);
+  const bool boxesChosen = construction == Construction::Box;
+  std::vector<bool> box(strips.size(), boxesChosen);
   CheckOptions checks;
   checks.minHingeLengthMm = options.minFoldLengthMm;
 
@@ -320,7 +328,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     for (const PatchStrength& ps : strength.patches)
       r.strength.push_back({ps.patchId, ps.standingMaxMm, ps.lyingMaxMm, ps.weak});
     for (size_t s = 0; s < strips.size(); ++s)
-      if (box[s]) {
+      if (box[s] && !boxesChosen) {
         r.changes.push_back(changeOverColumns(
             DesignChange::Kind::Fallback, strips[s].first, strips[s].last, p,
             "its staircase could not be proven rigid within the support rounds; rebuilt as one box"));
@@ -329,12 +337,61 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     std::stable_sort(r.changes.begin(), r.changes.end(), [](const DesignChange& a, const DesignChange& b) {
       return a.kind != b.kind ? a.kind < b.kind : a.xMinMm < b.xMinMm;
     });
+    r.construction = construction;
     design.plan = std::move(plan);
     design.strength = std::move(strength);
-    reached("done", 1);
     return design;
   }
   return Status(ErrorCode::Internal, "the designer ran out of fallbacks");
+}
+
+// What a card gets wrong by the metrics its report carries: the four percent differences, the
+// front contour twice (the only measure of the view a standing card is mostly seen from; the
+// 45-degree view has three), plus half a point per cut (work for the maker, and a line the eye
+// reads on the card).
+double mismatchScore(const FidelityReport& f) {
+  return f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent +
+         f.contourDifference45Percent + 0.5 * double(f.cutCount);
+}
+
+Status measure(Design& design, const Maps45& maps, const Card& card) {
+  FidelityOptions options;
+  options.pitchMm = maps.pitchMm;
+  auto fidelity = measureFidelity(design.plan, maps, card, options);
+  if (!fidelity.isOk()) return fidelity.status();
+  design.report.fidelity = fidelity.value();
+  return Status::ok();
+}
+
+// Share of an Auto run spent on the staircase construction, natively on the shared models
+// (boxes need no band counter and no supports: about 0.6 of a staircase run).
+constexpr double kStaircaseShare = 0.6;
+
+}  // namespace
+
+Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
+                              const DesignOptions& options) {
+  if (Status s = validate(maps, segmentation, card, options); !s.isOk()) return s;
+  StageReporter reached(options.progress);
+  const auto share = [&reached](double from, double to) -> DesignProgress {
+    return [&reached, from, to](std::string_view stage, double fraction) { reached(stage, from + (to - from) * fraction); };
+  };
+  const bool both = options.construction == Construction::Auto;
+  auto first = designConstruction(maps, segmentation, card, options,
+                                  both ? Construction::Staircase : options.construction,
+                                  share(0, both ? kStaircaseShare : 1));
+  if (!first.isOk()) return first.status();
+  if (Status s = measure(first.value(), maps, card); !s.isOk()) return s;
+  if (both) {
+    reached("compare", kStaircaseShare);
+    auto boxes = designConstruction(maps, segmentation, card, options, Construction::Box, [](std::string_view, double) {});
+    if (!boxes.isOk()) return boxes.status();
+    if (Status s = measure(boxes.value(), maps, card); !s.isOk()) return s;
+    // Ties keep the staircases, the thesis' construction.
+    if (mismatchScore(boxes.value().report.fidelity) < mismatchScore(first.value().report.fidelity)) first = std::move(boxes);
+  }
+  reached("done", 1);
+  return first;
 }
 
 Result<Design> designFromMesh(const Mesh& mesh, const Card& card, const DesignFromMeshOptions& options) {

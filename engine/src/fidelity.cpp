@@ -140,6 +140,26 @@ double contourDifferencePercent(const std::vector<uint8_t>& model, const std::ve
 Result<FidelityReport> measureFidelity(const Plan& plan, const PlacedMesh& placed, const Card& card,
                                        const FidelityOptions& options) {
   if (Status s = validate(plan, card, options); !s.isOk()) return s;
+  MapOptions mapOptions;
+  mapOptions.pitchMm = options.pitchMm;
+  auto rendered = render45(placed, card, mapOptions);
+  if (!rendered.isOk()) return rendered.status();
+  return measureFidelity(plan, rendered.value(), card, options);
+}
+
+Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, const Card& card,
+                                       const FidelityOptions& options) {
+  if (Status s = validate(plan, card, options); !s.isOk()) return s;
+  const size_t cells = size_t(maps.columns) * size_t(maps.rows);
+  if (maps.pitchMm != options.pitchMm || maps.uTopMm != card.backHeightMm ||
+      maps.columns != int(std::ceil(card.widthMm / maps.pitchMm - 1e-9)) ||
+      maps.rows != int(std::ceil((card.backHeightMm + card.floorDepthMm) / maps.pitchMm - 1e-9)) ||
+      maps.depthMm.size() != cells || maps.triangle.size() != cells || maps.normals.size() != 3 * cells ||
+      maps.frontRows != int(std::ceil(card.backHeightMm / maps.pitchMm - 1e-9)) ||
+      maps.frontDepthMm.size() != size_t(maps.columns) * size_t(maps.frontRows) ||
+      maps.frontNormals.size() != 3 * maps.frontDepthMm.size())
+    return Status(ErrorCode::InvalidArgument,
+                  "the maps were not rendered for this card at FidelityOptions.pitchMm (" + num(options.pitchMm) + " mm)");
   std::vector<ParallelPlane> planes;
   for (const Patch& patch : plan.patches) {
     const std::optional<ParallelPlane> plane = parallelPlaneOf(patch.frame);
@@ -148,13 +168,7 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const PlacedMesh& place
                     "patch " + std::to_string(patch.id) + " is not on a V or H plane: the metrics need parallel OA");
     planes.push_back(*plane);
   }
-  MapOptions mapOptions;
-  mapOptions.pitchMm = options.pitchMm;
-  auto rendered = render45(placed, card, mapOptions);
-  if (!rendered.isOk()) return rendered.status();
-  const Maps45& maps = rendered.value();
   const Grid g45{maps.columns, maps.rows, maps.pitchMm, maps.uTopMm};
-  const size_t cells = size_t(maps.columns) * size_t(maps.rows);
 
   // The OA in the 45-degree view: the base where no patch owns the cell, else its owner.
   std::vector<double> sOA(cells);

@@ -15,6 +15,7 @@
 #include <functional>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "popcard/baseline.h"
@@ -131,6 +132,14 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
       continue;
     }
     row(name, triangles, pitch, "design", cells, designMs);
+    // The two constructions design keeps the better of, each alone.
+    for (const auto& [stage, construction] : {std::pair{"stairs", popcard::Construction::Staircase},
+                                              std::pair{"boxes", popcard::Construction::Box}}) {
+      popcard::DesignOptions one;
+      one.construction = construction;
+      row(name, triangles, pitch, stage, cells,
+          medianMs(runs, [&] { (void)popcard::designParallel(maps, segmentation, card, one); }));
+    }
     // Included in design already; timed alone because the page re-runs it for the heat map.
     const double strengthMs = medianMs(runs, [&] {
       (void)popcard::analyseStrength(design.value().plan, card.paper);
@@ -144,7 +153,8 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
     popcard::Result<popcard::Plan> naive = popcard::Status(popcard::ErrorCode::Internal, "not run");
     const double baselineMs = medianMs(runs, [&] { naive = popcard::designBaseline(maps, card); });
     row(name, triangles, pitch, "baseline", cells, baselineMs);
-    compareRow(compare, name, pitch, "popcard", ours);
+    compareRow(compare, name, pitch,
+               design.value().report.construction == popcard::Construction::Box ? "pc-boxes" : "pc-stairs", ours);
     compareRow(compare, name, pitch, "baseline",
                naive.isOk() ? popcard::measureFidelity(naive.value(), placed, card, fidelity)
                             : popcard::Result<popcard::FidelityReport>(naive.status()));

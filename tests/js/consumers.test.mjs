@@ -52,8 +52,26 @@ for (const model of models) {
     assert.equal(fields.stable, yesNo(report.stable));
     assert.match(stdout, new RegExp(`^foldable ${fields.foldable}\nstable ${fields.stable}\n`));
     assert.deepEqual([fields.patches, fields.folds, fields.cuts].map(Number), [report.patchCount, report.foldCount, report.cutCount]);
+    // The summary prints the report's construction and fidelity.
+    assert.match(stdout, new RegExp(`\nconstruction ${report.construction}\n`));
+    const f = report.fidelity;
+    assert.match(stdout, new RegExp(`fidelity: volume ${f.volumeDifferencePercent.toFixed(1)} %, surface `
+      + `${f.surfaceDifferencePercent.toFixed(1)} %, contour front ${f.contourDifferenceFrontPercent.toFixed(1)} %`));
   });
 }
+
+test('--construction picks stairs or boxes, and refuses anything else', () => {
+  const house = path.join(modelDir, 'house.glb');
+  for (const construction of ['stairs', 'boxes']) {
+    const report = path.join(out, `house-${construction}.json`);
+    const run = popcard('design', house, '--pitch', '1', '--construction', construction, '--report', report);
+    assert.equal(run.status, 0, run.stderr);
+    assert.equal(JSON.parse(fs.readFileSync(report, 'utf8')).construction, construction);
+  }
+  const bad = popcard('design', house, '--construction', 'domes');
+  assert.equal(bad.status, 2);
+  assert.match(bad.stderr, /--construction must be auto, stairs or boxes, not 'domes'/);
+});
 
 test('a real design with one fold turned from mountain to valley: WrongAssignment', () => {
   const doc = JSON.parse(fs.readFileSync(design('house').fold, 'utf8'));

@@ -113,3 +113,21 @@ test('design returns a checked plan and the session exports it', () => {
   assert.throws(() => engine.exportFile('png'), { code: 'InvalidArgument', message: /format must be one of/ });
   assert.throws(() => engine.design(bytes, { design: { minPatchWidthMm: -2 } }), { code: 'InvalidArgument' });
 });
+
+test('the report names the construction kept and measures the card against the model', () => {
+  const bytes = fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', 'assimp', 'duck.glb'));
+  const scores = {};
+  for (const construction of ['stairs', 'boxes']) {
+    const { report } = engine.design(bytes, { maps: { pitchMm: 1 }, design: { construction } });
+    assert.equal(report.construction, construction);
+    const f = report.fidelity;
+    for (const value of Object.values(f)) assert.ok(Number.isFinite(value) && value >= 0, JSON.stringify(f));
+    assert.ok(f.surfaceDifferencePercent <= 100 && f.contourDifferenceFrontPercent <= 100, JSON.stringify(f));
+    scores[construction] = f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent
+      + f.contourDifference45Percent + 0.5 * report.cutCount;
+  }
+  const { report } = engine.design(bytes, { maps: { pitchMm: 1 } });
+  assert.equal(report.construction, scores.boxes < scores.stairs ? 'boxes' : 'stairs', JSON.stringify(scores));
+  assert.throws(() => engine.design(bytes, { design: { construction: 'domes' } }),
+    { code: 'InvalidArgument', message: /design\.construction must be 'auto', 'stairs' or 'boxes'/ });
+});

@@ -82,6 +82,14 @@ function craftMinutes(report) {
   return Math.max(1, Math.round((report.totalCutLengthMm / 8 + report.foldCount * 5) / 60));
 }
 
+// The engine's fidelity metrics (0 % = exact). They are strict: a surface cell counts as
+// different when it is more than 1 mm off, an outline pixel when it is more than 2 pixels off.
+function differences(fidelity) {
+  const percent = (value) => `${value.toFixed(0)} %`;
+  return `outlines ${percent(fidelity.contourDifferenceFrontPercent)} from in front, `
+    + `${percent(fidelity.contourDifference45Percent)} at 45°; surface ${percent(fidelity.surfaceDifferencePercent)}`;
+}
+
 function showReport(report) {
   const good = report.foldable && report.stable;
   const verdict = $('verdict');
@@ -97,6 +105,8 @@ function showReport(report) {
     ['Folds', `${report.foldCount} (${(report.totalFoldLengthMm / 10).toFixed(0)} cm)`],
     ['Pieces', String(report.patchCount)],
     ['Supports added', String(supports)],
+    ['Built from', report.construction === 'boxes' ? 'boxes (closer to the model than steps)' : 'steps'],
+    ['Differs from the model', differences(report.fidelity)],
     ['By hand', `about ${craftMinutes(report)} min to cut and fold`],
   ]);
 }

@@ -9,6 +9,8 @@
 // beams (an H extended back to the back) until 1-/2-path propagation proves every patch rigid;
 // openings through which the model shows the back or floor are cut out where that leaves every
 // fold in place. Strips that still fail fall back to boxes B - H - V - F (always stable).
+// By default the designer also builds the card from boxes alone, measures both cards against
+// the model (fidelity.h) and keeps the one that gets less wrong (DesignOptions::construction).
 // Whatever happens, a returned Design has passed checkFoldability and checkStability.
 #pragma once
 
@@ -19,6 +21,7 @@
 #include <vector>
 
 #include "popcard/card.h"
+#include "popcard/fidelity.h"
 #include "popcard/maps.h"
 #include "popcard/mesh.h"
 #include "popcard/placement.h"
@@ -45,6 +48,21 @@ enum class CorrectionStrategy : uint8_t {
   /// support is itself weak over the patch's cells (a tall wall under a deep roof), which
   /// MultiRelief accepts and props in the next round (tests/correction_test.cpp).
   OneAtATime,
+};
+
+/// How the strips are built.
+enum class Construction : uint8_t {
+  /// Both below, each measured against the model (fidelity.h at the maps' pitch); the card
+  /// kept is the one with the smaller sum of its volume, surface and 45-degree contour
+  /// differences, twice its front contour difference (percent), and half a point per cut; a
+  /// tie keeps the staircases. Boxes win on rounded blobs (the sphere, the duck, the torus),
+  /// where staircases need supports that cut steps out of the silhouette; staircases win on
+  /// slopes and steps (the stairs, the house's roof, the bunny).
+  Auto,
+  /// Each strip the least-cost staircase, with legs and beams until rigid (thesis Ch. 3).
+  Staircase,
+  /// Each strip one box B - H - V - F: rigid as it stands, so it needs no supports.
+  Box,
 };
 
 /// Told when a stage of a design starts: its name and the share of a typical run's time spent
@@ -113,8 +131,12 @@ struct DesignOptions {
   /// Cap on correction rounds (one support each, then the checks and the analysis again);
   /// 0..1000, default 20. 0 behaves like WarnOnly.
   int maxCorrectionRounds = 20;
-  /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength", with
-  /// fractions of designParallel's own run. Empty (default): no reports.
+  /// Staircases, boxes, or both and keep the better (Auto, default).
+  Construction construction = Construction::Auto;
+  /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength" (of the
+  /// staircase construction, under Auto), "compare" (Auto only: the box construction is built
+  /// and both are measured), with fractions of designParallel's own run. Empty (default): no
+  /// reports.
   DesignProgress progress;
 };
 
@@ -125,7 +147,7 @@ struct DesignChange {
     Flattened,  ///< a model segment only partly shown within the gap (approximated by a neighbour)
     Leg,        ///< a V patch extended down to the floor to make it rigid
     Beam,       ///< an H patch extended back to the back to make it rigid
-    Fallback,   ///< a strip rebuilt as a box B - H - V - F because it could not be stabilised
+    Fallback,   ///< a staircase strip rebuilt as a box B - H - V - F because it could not be stabilised
     Hole,       ///< paper cut out where the model shows the back or floor through an opening
     /// A weak patch propped: a new V wall from under an H patch down to the floor, or a new H
     /// shelf from a V patch back to the back, across the x-range (thesis 5.2.2)
@@ -171,6 +193,10 @@ struct DesignReport {
   size_t weakBeforeCorrection = 0;  ///< weak patches of the design before any correction
   size_t strengthenedCount = 0;     ///< supports added for strength (Strengthened changes)
   size_t strengthenedCells = 0;     ///< plan cells whose plane those supports changed
+  Construction construction = Construction::Staircase;  ///< the one kept (never Auto)
+  /// The spec-5 metrics of the returned plan against the model as the maps show it
+  /// (measureFidelity on the maps, at their pitch and the default tolerances).
+  FidelityReport fidelity;
 };
 
 struct Design {
@@ -193,8 +219,9 @@ struct Design {
 /// strength.maxNodesPerPatch plate nodes: TooLarge) are returned as they are.
 /// Weak patches (WeakPatchMode::Correct) get supports until none is weak, no candidate
 /// relieves any, or maxCorrectionRounds; a support whose plan fails either check is not kept.
-/// Time: about rows x that state count per strip, plus the checks; ~100 ms for the bunny at
-/// the default 0.5 mm pitch natively.
+/// Time: about rows x that state count per strip, plus the checks and a fidelity measure, per
+/// construction; ~110 ms (staircases) + ~85 ms (boxes) for the bunny at the default 0.5 mm
+/// pitch natively.
 Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
                               const DesignOptions& options = {});
 

@@ -13,6 +13,7 @@
 #include <cstddef>
 
 #include "popcard/card.h"
+#include "popcard/maps.h"
 #include "popcard/placement.h"
 #include "popcard/plan.h"
 #include "popcard/status.h"
@@ -75,6 +76,12 @@ struct FidelityReport {
 /// the model shows nowhere in the 45-degree view (there is no volume to compare with); and
 /// render45's errors for a malformed PlacedMesh.
 Result<FidelityReport> measureFidelity(const Plan& plan, const PlacedMesh& placed, const Card& card,
+                                       const FidelityOptions& options = {});
+
+/// The same, against `maps`: render45 of the placed model on `card` at options.pitchMm, as the
+/// overload above renders it (a designer that holds the maps saves that render). InvalidArgument
+/// as above, and when the maps' grid or arrays do not match the card at options.pitchMm.
+Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, const Card& card,
                                        const FidelityOptions& options = {});
 
 }  // namespace popcard
