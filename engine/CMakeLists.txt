@@ -20,6 +20,13 @@ target_include_directories(popcard_engine SYSTEM
   PUBLIC "${POPCARD_EIGEN_INCLUDE}"
   PRIVATE "${POPCARD_DEPS_INCLUDE}")
 target_link_libraries(popcard_engine PRIVATE popcard_compile_options)
+# Natively the designer builds its second construction on a second thread (design.cpp); the
+# wasm build has no threads and builds it after the first.
+if(NOT EMSCRIPTEN)
+  find_package(Threads REQUIRED)
+  target_link_libraries(popcard_engine PRIVATE Threads::Threads)
+  target_compile_definitions(popcard_engine PRIVATE POPCARD_THREADS=1)
+endif()
 # Unoptimised Eigen makes the plate LU ~30x slower; keep Debug/sanitizer test runs short.
 set_source_files_properties(src/plate_solver.cpp PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Debug>:-O2>")
 

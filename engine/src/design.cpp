@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <string>
 #include <utility>
 
@@ -363,9 +364,16 @@ Status measure(Design& design, const Maps45& maps, const Card& card) {
   return Status::ok();
 }
 
-// Share of an Auto run spent on the staircase construction, natively on the shared models
-// (boxes need no band counter and no supports: about 0.6 of a staircase run).
-constexpr double kStaircaseShare = 0.6;
+// Share of an Auto run spent on the staircase construction when the box one follows it (wasm:
+// boxes need no supports and take about 0.75 of a staircase run on the shared models).
+constexpr double kStaircaseShare = 0.55;
+
+// The box construction does not depend on the staircase one: natively it runs on a second
+// thread meanwhile; without threads (wasm) it runs when its result is asked for.
+#ifndef POPCARD_THREADS
+#define POPCARD_THREADS 0
+#endif
+constexpr std::launch kSecondConstruction = POPCARD_THREADS ? std::launch::async : std::launch::deferred;
 
 }  // namespace
 
@@ -376,22 +384,29 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   const auto share = [&reached](double from, double to) -> DesignProgress {
     return [&reached, from, to](std::string_view stage, double fraction) { reached(stage, from + (to - from) * fraction); };
   };
-  const bool both = options.construction == Construction::Auto;
-  auto first = designConstruction(maps, segmentation, card, options,
-                                  both ? Construction::Staircase : options.construction,
-                                  share(0, both ? kStaircaseShare : 1));
-  if (!first.isOk()) return first.status();
-  if (Status s = measure(first.value(), maps, card); !s.isOk()) return s;
-  if (both) {
-    reached("compare", kStaircaseShare);
-    auto boxes = designConstruction(maps, segmentation, card, options, Construction::Box, [](std::string_view, double) {});
-    if (!boxes.isOk()) return boxes.status();
-    if (Status s = measure(boxes.value(), maps, card); !s.isOk()) return s;
-    // Ties keep the staircases, the thesis' construction.
-    if (mismatchScore(boxes.value().report.fidelity) < mismatchScore(first.value().report.fidelity)) first = std::move(boxes);
+  const auto measured = [&](Construction construction, const DesignProgress& progress) -> Result<Design> {
+    auto design = designConstruction(maps, segmentation, card, options, construction, progress);
+    if (design.isOk())
+      if (Status s = measure(design.value(), maps, card); !s.isOk()) return s;
+    return design;
+  };
+  if (options.construction != Construction::Auto) {
+    auto one = measured(options.construction, share(0, 1));
+    if (one.isOk()) reached("done", 1);
+    return one;
   }
+  // Only the staircases report their stages: progress is told on the calling thread.
+  const DesignProgress silent = [](std::string_view, double) {};
+  auto second = std::async(kSecondConstruction, measured, Construction::Box, silent);
+  auto stairs = measured(Construction::Staircase, share(0, kStaircaseShare));
+  reached("compare", kStaircaseShare);
+  auto boxes = second.get();
+  if (!stairs.isOk()) return stairs.status();
+  if (!boxes.isOk()) return boxes.status();
   reached("done", 1);
-  return first;
+  // Ties keep the staircases, the thesis' construction.
+  if (mismatchScore(boxes.value().report.fidelity) < mismatchScore(stairs.value().report.fidelity)) return boxes;
+  return stairs;
 }
 
 Result<Design> designFromMesh(const Mesh& mesh, const Card& card, const DesignFromMeshOptions& options) {

@@ -134,9 +134,9 @@ struct DesignOptions {
   /// Staircases, boxes, or both and keep the better (Auto, default).
   Construction construction = Construction::Auto;
   /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength" (of the
-  /// staircase construction, under Auto), "compare" (Auto only: the box construction is built
-  /// and both are measured), with fractions of designParallel's own run. Empty (default): no
-  /// reports.
+  /// staircase construction, under Auto), "compare" (Auto only: the box construction is
+  /// finished and the two are compared), with fractions of designParallel's own run, on the
+  /// calling thread. Empty (default): no reports.
   DesignProgress progress;
 };
 
@@ -220,8 +220,9 @@ struct Design {
 /// Weak patches (WeakPatchMode::Correct) get supports until none is weak, no candidate
 /// relieves any, or maxCorrectionRounds; a support whose plan fails either check is not kept.
 /// Time: about rows x that state count per strip, plus the checks and a fidelity measure, per
-/// construction; ~110 ms (staircases) + ~85 ms (boxes) for the bunny at the default 0.5 mm
-/// pitch natively.
+/// construction; for the bunny at the default 0.5 mm pitch natively ~110 ms (staircases) and
+/// ~85 ms (boxes). Under Auto the native build runs the two on two threads (~120 ms in all);
+/// the wasm build, which has no threads, one after the other.
 Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
                               const DesignOptions& options = {});
 
