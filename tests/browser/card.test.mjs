@@ -68,6 +68,23 @@ test('every download is the file the CLI writes, and real tools accept them', as
   await page.close();
 });
 
+test('the card is built from the construction chosen, and the report says which', async () => {
+  const { page, errors } = await openWithModel(path.join(repoRoot, 'tests', 'data', 'models', 'stairs.glb'));
+  const builtFrom = () => page.evaluate(() => {
+    for (const dt of document.querySelectorAll('#report dt')) if (dt.textContent === 'Built from') return dt.nextElementSibling.textContent;
+    return null;
+  });
+  assert.equal(await builtFrom(), 'steps', 'the stairs are steps by default');
+  assert.match(await page.locator('#report').textContent(), /Differs from the model.*outlines \d+ % from in front/s);
+  await page.selectOption('#construction', 'boxes');
+  await page.waitForFunction(() => document.body.dataset.status === 'ready');
+  await page.waitForFunction(() => [...document.querySelectorAll('#report dt')].some((dt) => dt.textContent === 'Built from' &&
+    dt.nextElementSibling.textContent === 'boxes'));
+  assert.match(await page.locator('#verdict').textContent(), /Folds flat/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('an option change re-designs the card', async () => {
   const { page, errors } = await openWithModel(path.join(repoRoot, 'tests', 'data', 'models', 'stairs.glb'));
   const before = await page.locator('#report').textContent();

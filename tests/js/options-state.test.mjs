@@ -55,6 +55,8 @@ test('valid options from the panel design in the engine, invalid ones are what t
   assert.deepEqual([plan.widthMm, plan.backHeightMm, plan.floorDepthMm], [200, 75, 75]);
   assert.ok(report.foldable && report.stable);
   assert.equal(engine.strength().paper.name, 'cardstock-300');
+  for (const construction of ['stairs', 'boxes'])
+    assert.equal(design({ ...wide, construction }).report.construction, construction, 'the panel\'s construction reaches the engine');
   const offGrid = { ...wide, heightMm: 151 };
   assert.notEqual(validateOptions(offGrid), null);
   assert.throws(() => design(offGrid), { code: 'InvalidArgument' });

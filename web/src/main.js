@@ -105,7 +105,7 @@ function showReport(report) {
     ['Folds', `${report.foldCount} (${(report.totalFoldLengthMm / 10).toFixed(0)} cm)`],
     ['Pieces', String(report.patchCount)],
     ['Supports added', String(supports)],
-    ['Built from', report.construction === 'boxes' ? 'boxes (closer to the model than steps)' : 'steps'],
+    ['Built from', report.construction === 'boxes' ? 'boxes' : 'steps'],
     ['Differs from the model', differences(report.fidelity)],
     ['By hand', `about ${craftMinutes(report)} min to cut and fold`],
   ]);

@@ -5,7 +5,7 @@ import { CARD_SIZES } from './card-sizes.js';
 
 export const DEFAULT_OPTIONS = {
   size: 'a4', widthMm: 277, heightMm: 190, paper: 'cardstock-250', yawDeg: 0,
-  autoScale: true, scale: 1000, minPatchWidthMm: 2, pitchMm: 0.5,
+  autoScale: true, scale: 1000, minPatchWidthMm: 2, pitchMm: 0.5, construction: 'auto',
 };
 
 const ENGINE_SUPPORT_WIDTH_MM = 3;  // DesignOptions.supportWidthMm's default (design.h)
@@ -23,6 +23,7 @@ export function readOptions() {
     scale: $('scale').valueAsNumber,
     minPatchWidthMm: $('min-patch').valueAsNumber,
     pitchMm: Number($('pitch').value),
+    construction: $('construction').value,
   };
 }
 
@@ -37,6 +38,7 @@ export function writeOptions(state) {
   selectValue('card-size', options.size, DEFAULT_OPTIONS.size);
   selectValue('paper', options.paper, DEFAULT_OPTIONS.paper);
   selectValue('pitch', options.pitchMm, DEFAULT_OPTIONS.pitchMm);
+  selectValue('construction', options.construction, DEFAULT_OPTIONS.construction);
   $('card-width').value = String(options.widthMm);
   $('card-height').value = String(options.heightMm);
   $('yaw').value = String(options.yawDeg);
@@ -85,7 +87,11 @@ export function engineOptions(state) {
     maps: { pitchMm: state.pitchMm },
     // Legs and beams may not be narrower than the smallest piece; below the engine's default
     // support width (3 mm) that default stands.
-    design: { minPatchWidthMm: state.minPatchWidthMm, supportWidthMm: Math.max(ENGINE_SUPPORT_WIDTH_MM, state.minPatchWidthMm) },
+    design: {
+      minPatchWidthMm: state.minPatchWidthMm,
+      supportWidthMm: Math.max(ENGINE_SUPPORT_WIDTH_MM, state.minPatchWidthMm),
+      construction: state.construction,
+    },
   };
 }
 
