@@ -4,6 +4,7 @@
 
 #include <emscripten/val.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,16 +89,11 @@ inline Result<DesignFromMeshOptions> readDesignOptions(const val& options) {
   readNumber(d, "supportWidthMm", out.design.supportWidthMm);
   if (d.isUndefined() || d.isNull() || d["construction"].isUndefined()) return out;
   const val name = d["construction"];
-  const std::string text = name.typeOf().as<std::string>() == "string" ? name.as<std::string>() : "";
-  if (text == "stairs") out.design.construction = Construction::Staircase;
-  else if (text == "boxes") out.design.construction = Construction::Box;
-  else if (text != "auto")
-    return Status(ErrorCode::InvalidArgument, "design.construction must be 'auto', 'stairs' or 'boxes'");
+  const auto construction =
+      name.typeOf().as<std::string>() == "string" ? constructionNamed(name.as<std::string>()) : std::nullopt;
+  if (!construction) return Status(ErrorCode::InvalidArgument, "design.construction must be 'auto', 'stairs' or 'boxes'");
+  out.design.construction = *construction;
   return out;
-}
-
-inline const char* constructionName(Construction construction) {
-  return construction == Construction::Box ? "boxes" : construction == Construction::Staircase ? "stairs" : "auto";
 }
 
 inline val fidelityValue(const FidelityReport& f) {

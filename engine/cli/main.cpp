@@ -9,6 +9,7 @@
 #include <iostream>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -403,15 +404,6 @@ const char* changeKindName(popcard::DesignChange::Kind kind) {
   return "Unknown";
 }
 
-const char* constructionName(popcard::Construction construction) {
-  switch (construction) {
-    case popcard::Construction::Auto: return "auto";
-    case popcard::Construction::Staircase: return "stairs";
-    case popcard::Construction::Box: return "boxes";
-  }
-  return "unknown";
-}
-
 std::string reportJson(const popcard::DesignReport& r) {
   char numbers[1024];
   std::snprintf(numbers, sizeof numbers,
@@ -423,7 +415,7 @@ std::string reportJson(const popcard::DesignReport& r) {
                 " \"meanDepthErrorMm\": %.4f, \"contourDifferenceFrontPercent\": %.4f, \"contourDifference45Percent\": %.4f}",
                 r.foldable ? "true" : "false", r.stable ? "true" : "false", r.patchCount, r.foldCount, r.cutCount,
                 r.totalCutLengthMm, r.totalFoldLengthMm, r.narrowestPatchMm, r.shortestFoldMm, r.stripCount,
-                r.legCount, r.beamCount, r.fallbackStripCount, constructionName(r.construction),
+                r.legCount, r.beamCount, r.fallbackStripCount, popcard::constructionName(r.construction),
                 r.fidelity.volumeDifferencePercent, r.fidelity.surfaceDifferencePercent, r.fidelity.meanDepthErrorMm,
                 r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent);
   std::string out = std::string("{") + numbers + ",\n \"changes\": [";
@@ -457,7 +449,8 @@ int runDesign(const std::vector<std::string>& args) {
     std::fputs(kDesignUsage, stdout);
     return 0;
   }
-  std::string model, error, reportPath, paperName, weakMode, constructionMode;
+  std::string model, error, reportPath, paperName, weakMode;
+  std::optional<popcard::Construction> construction;
   ExportRequest request;
   std::map<std::string, double> numbers;
   const std::vector<std::string> numeric{"--yaw", "--scale", "--width-mm", "--back-mm", "--floor-mm", "--pitch", "--min-patch-mm"};
@@ -479,9 +472,8 @@ int runDesign(const std::vector<std::string>& args) {
       weakMode = args[++k];
       if (weakMode != "correct" && weakMode != "warn") error = "--weak must be correct or warn, not '" + weakMode + "'";
     } else if (arg == "--construction") {
-      constructionMode = args[++k];
-      if (constructionMode != "auto" && constructionMode != "stairs" && constructionMode != "boxes")
-        error = "--construction must be auto, stairs or boxes, not '" + constructionMode + "'";
+      construction = popcard::constructionNamed(args[++k]);
+      if (!construction) error = "--construction must be auto, stairs or boxes, not '" + args[k] + "'";
     }
     else if (!parseNumber(args[k + 1], numbers[arg])) error = arg + " '" + args[k + 1] + "' is not a finite number";
     else ++k;
@@ -506,8 +498,7 @@ int runDesign(const std::vector<std::string>& args) {
   if (numbers.count("--pitch")) options.maps.pitchMm = numbers["--pitch"];
   if (numbers.count("--min-patch-mm")) options.design.minPatchWidthMm = numbers["--min-patch-mm"];
   if (weakMode == "warn") options.design.weakPatches = popcard::WeakPatchMode::WarnOnly;
-  if (constructionMode == "stairs") options.design.construction = popcard::Construction::Staircase;
-  if (constructionMode == "boxes") options.design.construction = popcard::Construction::Box;
+  if (construction) options.design.construction = *construction;
   auto loaded = loadModel(model);
   if (!loaded.isOk()) return printError(loaded.status());
   auto design = popcard::designFromMesh(loaded.value().mesh, card, options);
@@ -519,7 +510,7 @@ int runDesign(const std::vector<std::string>& args) {
   const popcard::FidelityReport& f = report.fidelity;
   std::printf("construction %s\nfidelity: volume %.1f %%, surface %.1f %%, contour front %.1f %%, contour 45 %.1f %%, "
               "mean depth error %.2f mm\n",
-              constructionName(report.construction), f.volumeDifferencePercent, f.surfaceDifferencePercent,
+              popcard::constructionName(report.construction), f.volumeDifferencePercent, f.surfaceDifferencePercent,
               f.contourDifferenceFrontPercent, f.contourDifference45Percent, f.meanDepthErrorMm);
   double worst = 0;
   for (const auto& p : report.strength) worst = std::max({worst, p.standingMaxMm, p.lyingMaxMm});

@@ -377,6 +377,21 @@ constexpr std::launch kSecondConstruction = POPCARD_THREADS ? std::launch::async
 
 }  // namespace
 
+const char* constructionName(Construction construction) {
+  switch (construction) {
+    case Construction::Auto: return "auto";
+    case Construction::Staircase: return "stairs";
+    case Construction::Box: return "boxes";
+  }
+  return "unknown";
+}
+
+std::optional<Construction> constructionNamed(std::string_view name) {
+  for (const Construction c : {Construction::Auto, Construction::Staircase, Construction::Box})
+    if (name == constructionName(c)) return c;
+  return std::nullopt;
+}
+
 Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
                               const DesignOptions& options) {
   if (Status s = validate(maps, segmentation, card, options); !s.isOk()) return s;

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -64,6 +65,12 @@ enum class Construction : uint8_t {
   /// Each strip one box B - H - V - F: rigid as it stands, so it needs no supports.
   Box,
 };
+
+/// "auto", "stairs" or "boxes": the names of the CLI's --construction and the wasm API's
+/// design.construction.
+const char* constructionName(Construction construction);
+/// The construction of that name; nullopt for any other text.
+std::optional<Construction> constructionNamed(std::string_view name);
 
 /// Told when a stage of a design starts: its name and the share of a typical run's time spent
 /// before it, in [0, 1]. Within one run the fractions only grow; the last call is ("done", 1).
