@@ -393,6 +393,9 @@ TEST_CASE("bad options and mismatched inputs are InvalidArgument", "[design]") {
   o = {};
   o.cutCostMm2 = -1;
   expectInvalid(o, card, "cutCostMm2");
+  o = {};
+  o.construction = static_cast<Construction>(7);
+  expectInvalid(o, card, "construction");
   Card other = card;
   other.widthMm = 200;
   expectInvalid({}, other, "Maps45");

@@ -85,6 +85,9 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
     return invalid("DesignOptions.strength.weakThresholdMm must be >= 0 mm");
   if (o.maxCorrectionRounds < 0 || o.maxCorrectionRounds > 1000)
     return invalid("DesignOptions.maxCorrectionRounds must be in [0, 1000]");
+  if (o.construction != Construction::Auto && o.construction != Construction::Staircase &&
+      o.construction != Construction::Box)
+    return invalid("DesignOptions.construction must be Auto, Staircase or Box");
   const double columns = std::ceil(card.widthMm / p), rows = std::ceil((card.backHeightMm + card.floorDepthMm) / p);
   if (maps.columns != int(columns) || maps.rows != int(rows) || maps.uTopMm != card.backHeightMm)
     return invalid("Maps45 (" + std::to_string(maps.columns) + " x " + std::to_string(maps.rows) +
