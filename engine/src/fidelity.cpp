@@ -135,6 +135,86 @@ double contourDifferencePercent(const std::vector<uint8_t>& model, const std::ve
   return 100 * (1 - f1);
 }
 
+// The 45-degree metrics: volume, surface, mean depth error and contours. Each view's images
+// live only while its metric is computed, so a fine grid holds two of them at a time.
+Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, const Maps45& maps,
+                 const FidelityOptions& options, FidelityReport& report) {
+  const size_t cells = size_t(maps.columns) * size_t(maps.rows);
+  const Grid g45{maps.columns, maps.rows, maps.pitchMm, maps.uTopMm};
+
+  // The OA in the 45-degree view: the base where no patch owns the cell, else its owner.
+  std::vector<double> sOA(cells);
+  std::vector<uint8_t> onV(cells);
+  for (int j = 0; j < maps.rows; ++j) {
+    const double u = maps.cellU(j);
+    for (int i = 0; i < maps.columns; ++i) {
+      const size_t c = size_t(j) * size_t(maps.columns) + size_t(i);
+      sOA[c] = std::fmax(0.0, -u);
+      onV[c] = u > 0;
+    }
+  }
+  for (size_t p = 0; p < plan.patches.size(); ++p) {
+    const ParallelPlane plane = planes[p];
+    scanFill(plan.patches[p].polygon, 0, g45, [&](size_t c) {
+      const bool vertical = plane.orientation == Orientation::V;
+      sOA[c] = vertical ? plane.offsetMm : plane.offsetMm - maps.cellU(int(c / size_t(maps.columns)));
+      onV[c] = vertical;
+    });
+  }
+
+  double volumeDiff = 0, modelVolume = 0, depthErrorSum = 0;
+  size_t surfaceMisses = 0;
+  const double normalCos = std::cos(options.surfaceNormalDeg * kPi / 180);
+  const View model45 = detail::model45View(maps);
+  View oa45(maps.columns, maps.rows);
+  for (size_t c = 0; c < cells; ++c) {
+    const double u = maps.cellU(int(c / size_t(maps.columns)));
+    const double sModel = maps.depthMm[c];
+    const double error = std::fabs(sOA[c] - sModel);
+    volumeDiff += error;
+    modelVolume += sModel - std::fmax(0.0, -u);
+    const float* n = &maps.normals[3 * c];
+    if (maps.triangle[c] >= 0) {
+      ++report.visibleModelCells;
+      depthErrorSum += error;
+      const double cosine = onV[c] ? double(n[2]) : double(n[1]);
+      if (error > options.surfaceToleranceMm || cosine < normalCos) ++surfaceMisses;
+    }
+    // Depth toward the viewer along (0, 1, 1) / sqrt 2 of the point (x, u + s, s).
+    oa45.set(c, (u + 2 * sOA[c]) / std::sqrt(2.0), 0, onV[c] ? 0 : 1, onV[c] ? 1 : 0);
+  }
+  if (report.visibleModelCells == 0 || !(modelVolume > 0))
+    return Status(ErrorCode::NoTriangles, "the placed model shows nowhere in the 45-degree view");
+  report.volumeDifferencePercent = 100 * volumeDiff / modelVolume;
+  report.surfaceDifferencePercent = 100 * double(surfaceMisses) / double(report.visibleModelCells);
+  report.meanDepthErrorMm = depthErrorSum / double(report.visibleModelCells);
+  report.contourDifference45Percent = contourDifferencePercent(
+      contourPixels(model45, options.contourDepthJumpMm, options.contourCreaseDeg),
+      contourPixels(oa45, options.contourDepthJumpMm, options.contourCreaseDeg), maps.columns, maps.rows,
+      options.contourTolerancePixels);
+  return Status::ok();
+}
+
+// The contour metric of the front view.
+double frontContourPercent(const Plan& plan, const std::vector<ParallelPlane>& planes, const Maps45& maps,
+                           const Card& card, const FidelityOptions& options) {
+  const Grid front{maps.columns, maps.frontRows, options.pitchMm, card.backHeightMm};
+  const View modelFront = detail::modelFrontView(maps);
+  View oaFront(front.columns, front.rows);
+  for (size_t c = 0; c < oaFront.depth.size(); ++c) oaFront.set(c, 0, 0, 0, 1);
+  for (size_t p = 0; p < plan.patches.size(); ++p) {
+    if (planes[p].orientation != Orientation::V) continue;
+    const double d = planes[p].offsetMm;
+    scanFill(plan.patches[p].polygon, d, front, [&](size_t c) {
+      if (d > oaFront.depth[c]) oaFront.depth[c] = d;
+    });
+  }
+  return contourDifferencePercent(
+      contourPixels(modelFront, options.contourDepthJumpMm, options.contourCreaseDeg),
+      contourPixels(oaFront, options.contourDepthJumpMm, options.contourCreaseDeg), front.columns, front.rows,
+      options.contourTolerancePixels);
+}
+
 }  // namespace
 
 Result<FidelityReport> measureFidelity(const Plan& plan, const PlacedMesh& placed, const Card& card,
@@ -168,75 +248,9 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, con
                     "patch " + std::to_string(patch.id) + " is not on a V or H plane: the metrics need parallel OA");
     planes.push_back(*plane);
   }
-  const Grid g45{maps.columns, maps.rows, maps.pitchMm, maps.uTopMm};
-
-  // The OA in the 45-degree view: the base where no patch owns the cell, else its owner.
-  std::vector<double> sOA(cells);
-  std::vector<uint8_t> onV(cells);
-  for (int j = 0; j < maps.rows; ++j) {
-    const double u = maps.cellU(j);
-    for (int i = 0; i < maps.columns; ++i) {
-      const size_t c = size_t(j) * size_t(maps.columns) + size_t(i);
-      sOA[c] = std::fmax(0.0, -u);
-      onV[c] = u > 0;
-    }
-  }
-  for (size_t p = 0; p < plan.patches.size(); ++p) {
-    const ParallelPlane plane = planes[p];
-    scanFill(plan.patches[p].polygon, 0, g45, [&](size_t c) {
-      const bool vertical = plane.orientation == Orientation::V;
-      sOA[c] = vertical ? plane.offsetMm : plane.offsetMm - maps.cellU(int(c / size_t(maps.columns)));
-      onV[c] = vertical;
-    });
-  }
-
   FidelityReport report;
-  double volumeDiff = 0, modelVolume = 0, depthErrorSum = 0;
-  size_t surfaceMisses = 0;
-  const double normalCos = std::cos(options.surfaceNormalDeg * kPi / 180);
-  const View model45 = detail::model45View(maps);
-  View oa45(maps.columns, maps.rows);
-  for (size_t c = 0; c < cells; ++c) {
-    const double u = maps.cellU(int(c / size_t(maps.columns)));
-    const double sModel = maps.depthMm[c];
-    const double error = std::fabs(sOA[c] - sModel);
-    volumeDiff += error;
-    modelVolume += sModel - std::fmax(0.0, -u);
-    const float* n = &maps.normals[3 * c];
-    if (maps.triangle[c] >= 0) {
-      ++report.visibleModelCells;
-      depthErrorSum += error;
-      const double cosine = onV[c] ? double(n[2]) : double(n[1]);
-      if (error > options.surfaceToleranceMm || cosine < normalCos) ++surfaceMisses;
-    }
-    // Depth toward the viewer along (0, 1, 1) / sqrt 2 of the point (x, u + s, s).
-    oa45.set(c, (u + 2 * sOA[c]) / std::sqrt(2.0), 0, onV[c] ? 0 : 1, onV[c] ? 1 : 0);
-  }
-  if (report.visibleModelCells == 0 || !(modelVolume > 0))
-    return Status(ErrorCode::NoTriangles, "the placed model shows nowhere in the 45-degree view");
-  report.volumeDifferencePercent = 100 * volumeDiff / modelVolume;
-  report.surfaceDifferencePercent = 100 * double(surfaceMisses) / double(report.visibleModelCells);
-  report.meanDepthErrorMm = depthErrorSum / double(report.visibleModelCells);
-  report.contourDifference45Percent = contourDifferencePercent(
-      contourPixels(model45, options.contourDepthJumpMm, options.contourCreaseDeg),
-      contourPixels(oa45, options.contourDepthJumpMm, options.contourCreaseDeg), maps.columns, maps.rows,
-      options.contourTolerancePixels);
-
-  const Grid front{maps.columns, maps.frontRows, options.pitchMm, card.backHeightMm};
-  const View modelFront = detail::modelFrontView(maps);
-  View oaFront(front.columns, front.rows);
-  for (size_t c = 0; c < oaFront.depth.size(); ++c) oaFront.set(c, 0, 0, 0, 1);
-  for (size_t p = 0; p < plan.patches.size(); ++p) {
-    if (planes[p].orientation != Orientation::V) continue;
-    const double d = planes[p].offsetMm;
-    scanFill(plan.patches[p].polygon, d, front, [&](size_t c) {
-      if (d > oaFront.depth[c]) oaFront.depth[c] = d;
-    });
-  }
-  report.contourDifferenceFrontPercent = contourDifferencePercent(
-      contourPixels(modelFront, options.contourDepthJumpMm, options.contourCreaseDeg),
-      contourPixels(oaFront, options.contourDepthJumpMm, options.contourCreaseDeg), front.columns, front.rows,
-      options.contourTolerancePixels);
+  if (Status s = measure45(plan, planes, maps, options, report); !s.isOk()) return s;
+  report.contourDifferenceFrontPercent = frontContourPercent(plan, planes, maps, card, options);
 
   report.patchCount = plan.patches.size();
   report.foldCount = plan.folds.size();
