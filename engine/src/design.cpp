@@ -63,7 +63,7 @@ class StageReporter {
 
 Status validate(const Maps45& maps, const Segmentation& segmentation, const Card& card, const DesignOptions& o) {
   if (Status s = validateCard(card); !s.isOk()) return s;
-  if (!(maps.pitchMm > 0 && std::isfinite(maps.pitchMm))) return invalid("Maps45.pitchMm must be positive");
+  if (Status s = checkMapsFitCard(maps, card); !s.isOk()) return s;
   const double p = maps.pitchMm;
   if (!inRange(o.minPatchWidthMm, p, 50))
     return invalid("DesignOptions.minPatchWidthMm must be in [pitch, 50] mm");
@@ -88,16 +88,7 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
   if (o.construction != Construction::Auto && o.construction != Construction::Staircase &&
       o.construction != Construction::Box)
     return invalid("DesignOptions.construction must be Auto, Staircase or Box");
-  const double columns = std::ceil(card.widthMm / p), rows = std::ceil((card.backHeightMm + card.floorDepthMm) / p);
-  if (maps.columns != int(columns) || maps.rows != int(rows) || maps.uTopMm != card.backHeightMm)
-    return invalid("Maps45 (" + std::to_string(maps.columns) + " x " + std::to_string(maps.rows) +
-                   " cells) was not rendered for this card at its pitch");
   const size_t cells = size_t(maps.columns) * size_t(maps.rows);
-  if (maps.depthMm.size() != cells || maps.triangle.size() != cells || maps.normals.size() != 3 * cells)
-    return invalid("Maps45 arrays disagree with columns x rows");
-  if (maps.frontRows != int(std::ceil(card.backHeightMm / p - 1e-9)) ||
-      maps.frontDepthMm.size() != size_t(maps.columns) * size_t(maps.frontRows))
-    return invalid("Maps45 front view disagrees with columns x ceil(backHeightMm / pitch)");
   if (segmentation.segmentOfCell.size() != cells)
     return invalid("Segmentation.segmentOfCell has " + std::to_string(segmentation.segmentOfCell.size()) +
                    " cells, the maps " + std::to_string(cells));

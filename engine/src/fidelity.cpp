@@ -230,16 +230,10 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const PlacedMesh& place
 Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, const Card& card,
                                        const FidelityOptions& options) {
   if (Status s = validate(plan, card, options); !s.isOk()) return s;
-  const size_t cells = size_t(maps.columns) * size_t(maps.rows);
-  if (maps.pitchMm != options.pitchMm || maps.uTopMm != card.backHeightMm ||
-      maps.columns != int(std::ceil(card.widthMm / maps.pitchMm - 1e-9)) ||
-      maps.rows != int(std::ceil((card.backHeightMm + card.floorDepthMm) / maps.pitchMm - 1e-9)) ||
-      maps.depthMm.size() != cells || maps.triangle.size() != cells || maps.normals.size() != 3 * cells ||
-      maps.frontRows != int(std::ceil(card.backHeightMm / maps.pitchMm - 1e-9)) ||
-      maps.frontDepthMm.size() != size_t(maps.columns) * size_t(maps.frontRows) ||
-      maps.frontNormals.size() != 3 * maps.frontDepthMm.size())
-    return Status(ErrorCode::InvalidArgument,
-                  "the maps were not rendered for this card at FidelityOptions.pitchMm (" + num(options.pitchMm) + " mm)");
+  if (maps.pitchMm != options.pitchMm)
+    return Status(ErrorCode::InvalidArgument, "the maps were rendered at " + num(maps.pitchMm) +
+                                                  " mm, not at FidelityOptions.pitchMm (" + num(options.pitchMm) + " mm)");
+  if (Status s = checkMapsFitCard(maps, card); !s.isOk()) return s;
   std::vector<ParallelPlane> planes;
   for (const Patch& patch : plan.patches) {
     const std::optional<ParallelPlane> plane = parallelPlaneOf(patch.frame);

@@ -396,6 +396,24 @@ void renderFront(const std::vector<Triangle>& triangles, const Card& card, Maps4
 
 }  // namespace
 
+Status checkMapsFitCard(const Maps45& maps, const Card& card) {
+  const double p = maps.pitchMm;
+  if (!(p > 0 && std::isfinite(p))) return Status(ErrorCode::InvalidArgument, "Maps45.pitchMm must be positive");
+  const double columns = std::ceil(card.widthMm / p), rows = std::ceil((card.backHeightMm + card.floorDepthMm) / p);
+  if (maps.columns != int(columns) || maps.rows != int(rows) || maps.uTopMm != card.backHeightMm)
+    return Status(ErrorCode::InvalidArgument, "Maps45 (" + std::to_string(maps.columns) + " x " +
+                                                  std::to_string(maps.rows) +
+                                                  " cells) was not rendered for this card at its pitch");
+  const size_t cells = size_t(maps.columns) * size_t(maps.rows);
+  if (maps.depthMm.size() != cells || maps.triangle.size() != cells || maps.normals.size() != 3 * cells)
+    return Status(ErrorCode::InvalidArgument, "Maps45 arrays disagree with columns x rows");
+  const size_t frontCells = size_t(maps.columns) * size_t(maps.frontRows);
+  if (maps.frontRows != int(std::ceil(card.backHeightMm / p - 1e-9)) || maps.frontDepthMm.size() != frontCells ||
+      maps.frontNormals.size() != 3 * frontCells)
+    return Status(ErrorCode::InvalidArgument, "Maps45 front view disagrees with columns x ceil(backHeightMm / pitch)");
+  return Status::ok();
+}
+
 Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptions& options) {
   if (Status s = validate(mesh, card, options); !s.isOk()) return s;
   Maps45 maps;

@@ -90,4 +90,10 @@ struct Maps45 {
 /// disagreeing lengths; IndexOutOfRange / NonFiniteVertex for a malformed PlacedMesh.
 Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptions& options = {});
 
+/// Ok when `maps` has the shape render45 gives on `card` at maps.pitchMm: a positive finite
+/// pitch, columns x rows and the front rows for the card, uTopMm = card.backHeightMm, and every
+/// array of that length. InvalidArgument naming what disagrees (each message names Maps45).
+/// For stages that take maps as input (the designer, the metrics).
+Status checkMapsFitCard(const Maps45& maps, const Card& card);
+
 }  // namespace popcard
