@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -179,7 +180,8 @@ Comparison compareOnSharedModel(const std::string& file) {
 // on every shared and assimp model. Where it does today by a clear margin is pinned here, so
 // none of it regresses unnoticed; where it does not yet (the torus' cuts and surface, the
 // sphere seen from in front, the spider's surface), or only by a hair (the spider's front), the
-// table of scripts/bench shows by how much. Volume, which the issue does not ask for, is beaten
+// table of scripts/bench shows by how much. The torus' surface cannot be beaten by any card of
+// per-column staircases: the baseline's is the bound (next case). Volume, which the issue does not ask for, is beaten
 // everywhere. The design's report carries the same metrics as measureFidelity gives.
 TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fidelity]") {
   struct Expected {
@@ -206,6 +208,52 @@ TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fid
     if (e.front) CHECK(c.ours.contourDifferenceFrontPercent < c.naive.contourDifferenceFrontPercent);
     if (e.view45) CHECK(c.ours.contourDifference45Percent < c.naive.contourDifference45Percent);
   }
+}
+
+// The best surface any card of per-column staircases can reach is a bound: Popcard's designs and
+// the baseline, both such cards, never beat it, and a box model reaches 0. On the torus the
+// baseline reaches it, so there no card of this kind beats the baseline's surface (a cut would
+// have to show the ring's inner bottom through the hole from behind the front V).
+TEST_CASE("no card of per-column staircases shows more surface than the bound", "[fidelity]") {
+  const Card card;
+  auto box = render45(placeAsIs(boxMesh(100, 160, 30, 20), card), card);
+  REQUIRE(box.isOk());
+  auto exact = bestStaircaseSurfacePercent(box.value(), card);
+  REQUIRE(exact.isOk());
+  CHECK(exact.value() == 0);
+  for (const char* file : {"bunny.glb", "torus.glb", "sphere.glb", "assimp/spider.glb"}) {
+    INFO(file);
+    const Mesh mesh = test::loadSharedModel(file);
+    auto placed = placeOnCard(mesh, card);
+    REQUIRE(placed.isOk());
+    auto maps = render45(placed.value(), card);
+    REQUIRE(maps.isOk());
+    auto bound = bestStaircaseSurfacePercent(maps.value(), card);
+    REQUIRE(bound.isOk());
+    const Comparison c = compareOnSharedModel(file);
+    CHECK(bound.value() > 0);
+    CHECK(bound.value() <= c.ours.surfaceDifferencePercent);
+    CHECK(bound.value() <= c.naive.surfaceDifferencePercent);
+    if (std::string(file) == "torus.glb") CHECK(bound.value() == c.naive.surfaceDifferencePercent);
+  }
+  FidelityOptions finer;
+  finer.pitchMm = 0.25;
+  CHECK_THAT(bestStaircaseSurfacePercent(box.value(), card, finer).status().message(),
+             Catch::Matchers::Contains("FidelityOptions.pitchMm"));
+  Maps45 shortDepths = box.value();
+  shortDepths.depthMm.pop_back();
+  CHECK(bestStaircaseSurfacePercent(shortDepths, card).status().code() == ErrorCode::InvalidArgument);
+  FidelityOptions offGrid;
+  offGrid.pitchMm = 0.3;  // 95 mm is no whole number of 0.3 mm rows
+  MapOptions mapsOffGrid;
+  mapsOffGrid.pitchMm = 0.3;
+  auto coarse = render45(placeAsIs(boxMesh(100, 160, 30, 20), card), card, mapsOffGrid);
+  REQUIRE(coarse.isOk());
+  CHECK_THAT(bestStaircaseSurfacePercent(coarse.value(), card, offGrid).status().message(),
+             Catch::Matchers::Contains("backHeightMm"));
+  Maps45 empty = box.value();
+  std::fill(empty.triangle.begin(), empty.triangle.end(), Maps45::kBack);
+  CHECK(bestStaircaseSurfacePercent(empty, card).status().code() == ErrorCode::NoTriangles);
 }
 
 // Each term of the staircase fit (slice.cpp) is there for a metric; switched off, the design

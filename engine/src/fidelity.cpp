@@ -43,7 +43,7 @@ Status checkRange(const char* name, double value, double lo, double hi) {
                 std::string("FidelityOptions.") + name + " = " + num(value) + " is outside " + num(lo) + ".." + num(hi));
 }
 
-Status validate(const Plan& plan, const Card& card, const FidelityOptions& o) {
+Status validateOptions(const Card& card, const FidelityOptions& o) {
   if (Status s = validateCard(card); !s.isOk()) return s;
   for (const Status& s : {checkRange("pitchMm", o.pitchMm, 0.05, 5),
                           checkRange("surfaceToleranceMm", o.surfaceToleranceMm, 0, 100),
@@ -52,6 +52,19 @@ Status validate(const Plan& plan, const Card& card, const FidelityOptions& o) {
                           checkRange("contourCreaseDeg", o.contourCreaseDeg, 0, 180),
                           checkRange("contourTolerancePixels", o.contourTolerancePixels, 0, 20)})
     if (!s.isOk()) return s;
+  return Status::ok();
+}
+
+// Maps given as input: rendered at the options' pitch, for this card.
+Status validateMaps(const Maps45& maps, const Card& card, const FidelityOptions& o) {
+  if (maps.pitchMm != o.pitchMm)
+    return Status(ErrorCode::InvalidArgument, "the maps were rendered at " + num(maps.pitchMm) +
+                                                  " mm, not at FidelityOptions.pitchMm (" + num(o.pitchMm) + " mm)");
+  return checkMapsFitCard(maps, card);
+}
+
+Status validate(const Plan& plan, const Card& card, const FidelityOptions& o) {
+  if (Status s = validateOptions(card, o); !s.isOk()) return s;
   const double tolerance = o.pitchMm;
   if (!(std::fabs(plan.widthMm - card.widthMm) <= tolerance &&
         std::fabs(plan.backHeightMm - card.backHeightMm) <= tolerance &&
@@ -230,10 +243,7 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const PlacedMesh& place
 Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, const Card& card,
                                        const FidelityOptions& options) {
   if (Status s = validate(plan, card, options); !s.isOk()) return s;
-  if (maps.pitchMm != options.pitchMm)
-    return Status(ErrorCode::InvalidArgument, "the maps were rendered at " + num(maps.pitchMm) +
-                                                  " mm, not at FidelityOptions.pitchMm (" + num(options.pitchMm) + " mm)");
-  if (Status s = checkMapsFitCard(maps, card); !s.isOk()) return s;
+  if (Status s = validateMaps(maps, card, options); !s.isOk()) return s;
   std::vector<ParallelPlane> planes;
   for (const Patch& patch : plan.patches) {
     const std::optional<ParallelPlane> plane = parallelPlaneOf(patch.frame);
@@ -255,6 +265,61 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, con
       report.totalCutLengthMm += std::hypot(cut.points[k].x - cut.points[k - 1].x, cut.points[k].u - cut.points[k - 1].u);
     }
   return report;
+}
+
+// Per column, a DP down the rows over what the row's cell is: a V at depth m pitches (m = 0 is
+// the back) or an H at height k pitches (k = 0 is the floor). A fold on the boundary above row
+// j (u = (T - j) pitches, T = back height in pitches) joins V(m) to H(T - j + m) and H(k) to
+// V(k - T + j), and that is the whole of a descending staircase: such a fold always lands
+// lower and further forward than the last one. The value is the most cells shown within the
+// surface tolerance and angle, counted as measure45 counts them.
+Result<double> bestStaircaseSurfacePercent(const Maps45& maps, const Card& card, const FidelityOptions& options) {
+  if (Status s = validateOptions(card, options); !s.isOk()) return s;
+  if (Status s = validateMaps(maps, card, options); !s.isOk()) return s;
+  const double p = maps.pitchMm;
+  const int top = int(std::lround(card.backHeightMm / p));
+  if (std::fabs(top * p - card.backHeightMm) > 1e-9 * std::fmax(1.0, card.backHeightMm))
+    return Status(ErrorCode::InvalidArgument, "card.backHeightMm is not a whole number of pitches (" + num(p) +
+                                                  " mm): folds on cell boundaries cannot reach the central fold");
+  const int levels = maps.rows + 1;  // every depth and height a staircase on the sheet reaches
+  const double normalCos = std::cos(options.surfaceNormalDeg * kPi / 180);
+  constexpr int kUnreached = -1;
+  std::vector<int> cur(2 * size_t(levels)), next(2 * size_t(levels));
+  size_t visible = 0, shown = 0;
+  for (int i = 0; i < maps.columns; ++i) {
+    const auto shows = [&](int j, bool vertical, int level) {
+      const size_t c = size_t(j) * size_t(maps.columns) + size_t(i);
+      if (maps.triangle[c] < 0) return 0;
+      const double s = vertical ? level * p : level * p - maps.cellU(j);
+      const double cosine = vertical ? maps.normals[3 * c + 2] : maps.normals[3 * c + 1];
+      return std::fabs(s - double(maps.depthMm[c])) <= options.surfaceToleranceMm && cosine >= normalCos ? 1 : 0;
+    };
+    const auto reach = [&](int state, int value) { next[size_t(state)] = std::max(next[size_t(state)], value); };
+    std::fill(cur.begin(), cur.end(), kUnreached);
+    cur[0] = shows(0, true, 0);                                           // the back
+    if (top < levels) cur[size_t(levels + top)] = shows(0, false, top);  // an H from the top edge
+    for (int j = 1; j < maps.rows; ++j) {
+      std::fill(next.begin(), next.end(), kUnreached);
+      for (int m = 0; m < levels; ++m) {
+        if (cur[size_t(m)] == kUnreached) continue;
+        reach(m, cur[size_t(m)] + shows(j, true, m));
+        const int k = top - j + m;
+        if (k >= 0 && k < levels) reach(levels + k, cur[size_t(m)] + shows(j, false, k));
+      }
+      for (int k = 0; k < levels; ++k) {
+        const int value = cur[size_t(levels + k)];
+        if (value == kUnreached) continue;
+        reach(levels + k, value + shows(j, false, k));
+        const int m = k - top + j;
+        if (k > 0 && m >= 0 && m < levels) reach(m, value + shows(j, true, m));
+      }
+      std::swap(cur, next);
+    }
+    shown += size_t(*std::max_element(cur.begin(), cur.end()));
+    for (int j = 0; j < maps.rows; ++j) visible += maps.triangle[size_t(j) * size_t(maps.columns) + size_t(i)] >= 0;
+  }
+  if (visible == 0) return Status(ErrorCode::NoTriangles, "the placed model shows nowhere in the 45-degree view");
+  return 100 * double(visible - shown) / double(visible);
 }
 
 }  // namespace popcard

@@ -158,6 +158,15 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
     compareRow(compare, name, pitch, "baseline",
                naive.isOk() ? popcard::measureFidelity(naive.value(), placed, card, fidelity)
                             : popcard::Result<popcard::FidelityReport>(naive.status()));
+    // What the surface metric allows at best: the baseline and both constructions are such cards.
+    if (compare) {
+      const auto bound = popcard::bestStaircaseSurfacePercent(maps, card, fidelity);
+      if (bound.isOk())
+        std::fprintf(compare, "%s\t%g\tbound\tno card of per-column staircases has surface%% under %.2f\n", name.c_str(),
+                     pitch, bound.value());
+      else
+        std::fprintf(compare, "%s\t%g\tbound\terror: %s\n", name.c_str(), pitch, bound.status().message().c_str());
+    }
   }
 }
 
