@@ -78,9 +78,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr FidelityOptions kMetrics{};
 constexpr double kJump45Mm = kMetrics.contourDepthJumpMm / 1.4142135623730951;
 // A row of false contour along a strip boundary costs contourCostMm2 / strip width (a fold's
-// false contour spans the whole strip) times these: the best of a sweep over the shared and
-// assimp models at 1 and 0.5 mm.
-constexpr double kSide45Weight = 1, kSideFrontWeight = 0.5;
+// false contour spans the whole strip) times these weights, the best of sweeps over the shared
+// and assimp models at 1, 0.5 and 0.25 mm. A box has one V for the whole strip: a step in depth
+// from its neighbour's V is seen from in front over the box's full height, where a staircase
+// can step back to it, so boxes weigh the front view more and the 45-degree view less.
+struct SideWeights {
+  double view45, front;
+};
+constexpr SideWeights kStaircaseSides{1, 0.5}, kBoxSides{0.5, 2};
 
 // What the DP fits in one strip, per row j (plan) or front row k.
 struct StripProfile {
@@ -115,7 +120,7 @@ int countWithin(const std::vector<float>& sorted, double centre, double radius) 
 class StaircaseDp {
  public:
   StaircaseDp(const GridShape& shape, bool box, const SliceSettings& settings)
-      : g_(shape), box_(box), runs_(shape.minWidthCells), settings_(settings) {}
+      : g_(shape), box_(box), sides_(box ? kBoxSides : kStaircaseSides), runs_(shape.minWidthCells), settings_(settings) {}
 
   // keysOut[j]: the plane key of row j. left[j]: the key of the same row in the strip to the
   // left, or -1. A structure plane much deeper than the strip's deepest model point can only
@@ -207,7 +212,7 @@ class StaircaseDp {
     const double side = settings_.contourCostMm2 / double(pr.width);
     const auto side45 = [&](double sCell) {
       return hasLeft && !pr.boundary45[size_t(j)] && std::fabs(sCell - pr.left45[size_t(j)]) > kJump45Mm
-                 ? kSide45Weight * side
+                 ? sides_.view45 * side
                  : 0.0;
     };
     for (int m = 0; m < levels_; ++m) {
@@ -222,7 +227,7 @@ class StaircaseDp {
         if (m > 0) v += settings_.frontWeight * weight * p * std::fabs(m * p - shown);
         if (m > 0 && j >= m && hasLeft && !pr.boundaryFront[size_t(j - m)] &&
             std::fabs(m * p - pr.leftFront[size_t(j - m)]) > kMetrics.contourDepthJumpMm)
-          v += kSideFrontWeight * side;
+          v += sides_.front * side;
       }
       vCost_[size_t(m)] = v;
       const bool hOk = m > j - t && (t - j + 2 * m + 1) <= g_.closedCells;
@@ -294,6 +299,7 @@ class StaircaseDp {
 
   const GridShape& g_;
   const bool box_;
+  const SideWeights sides_;
   const int runs_;
   int levels_ = 0, floorState_ = 0, stateCount_ = 0;
   const SliceSettings& settings_;
