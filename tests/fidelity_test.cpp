@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "contour_image.h"
 #include "popcard/baseline.h"
 #include "popcard/checks.h"
 #include "popcard/design.h"
@@ -323,6 +324,19 @@ TEST_CASE("bad inputs to the metrics and the baseline are errors", "[fidelity]")
   Maps45 shortFront = maps.value();
   shortFront.frontNormals.pop_back();
   CHECK(measureFidelity(plan, shortFront, card).status().code() == ErrorCode::InvalidArgument);
+  // With the model's contours given (the designer's path): the same numbers, and contours of
+  // another grid refused.
+  const FidelityOptions metrics;
+  const detail::ModelContours contours =
+      detail::modelContours(maps.value(), metrics.contourDepthJumpMm, metrics.contourCreaseDeg);
+  auto given = detail::measureFidelity(plan, maps.value(), card, metrics, contours);
+  REQUIRE(given.isOk());
+  CHECK(given.value().contourDifference45Percent == measureOk(plan, placed).contourDifference45Percent);
+  CHECK(given.value().contourDifferenceFrontPercent == measureOk(plan, placed).contourDifferenceFrontPercent);
+  detail::ModelContours shortContours = contours;
+  shortContours.front.pop_back();
+  CHECK(detail::measureFidelity(plan, maps.value(), card, metrics, shortContours).status().code() ==
+        ErrorCode::InvalidArgument);
   BaselineOptions narrow;
   narrow.columnWidthMm = 0;
   CHECK(designBaseline(maps.value(), card, narrow).status().code() == ErrorCode::InvalidArgument);

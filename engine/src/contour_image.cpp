@@ -49,4 +49,11 @@ std::vector<std::pair<int, int>> discOffsets(double radius) {
   return offsets;
 }
 
+ModelContours modelContours(const Maps45& maps, double jumpMm, double creaseDeg) {
+  ModelContours out;
+  out.view45 = contourPixels(model45View(maps), jumpMm, creaseDeg);
+  out.front = contourPixels(modelFrontView(maps), jumpMm, creaseDeg);
+  return out;
+}
+
 }  // namespace popcard::detail

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "popcard/fidelity.h"
 #include "popcard/maps.h"
 
 namespace popcard::detail {
@@ -38,5 +39,20 @@ std::vector<uint8_t> contourPixels(const View& view, double jumpMm, double creas
 /// The pixel offsets (di, dj) within `radius` pixels of the origin, origin included: where a
 /// contour pixel counts as matched (the chamfer tolerance of the metrics).
 std::vector<std::pair<int, int>> discOffsets(double radius);
+
+/// The model's contour pixels in both views of its maps (contourPixels of model45View and of
+/// modelFrontView). The designer computes them once and hands them to the slicing and to the
+/// metrics of every card it builds from the same maps.
+struct ModelContours {
+  std::vector<uint8_t> view45;  ///< on the plan grid
+  std::vector<uint8_t> front;   ///< on the front grid
+};
+ModelContours modelContours(const Maps45& maps, double jumpMm, double creaseDeg);
+
+/// measureFidelity against maps, with the model's contours given: `model` must be
+/// modelContours(maps, options.contourDepthJumpMm, options.contourCreaseDeg). The same errors
+/// as the public overload, and InvalidArgument when `model` is not on the grids of `maps`.
+Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, const Card& card,
+                                       const FidelityOptions& options, const ModelContours& model);
 
 }  // namespace popcard::detail

@@ -213,8 +213,9 @@ namespace {
 
 // One construction, start to finish (validated options): its stages go to `reached` with
 // fractions of its own run.
-Result<Design> designConstruction(const Maps45& maps, const Segmentation& segmentation, const Card& card,
-                                  const DesignOptions& options, Construction construction, const DesignProgress& reached) {
+Result<Design> designConstruction(const Maps45& maps, const detail::ModelContours& model, const Segmentation& segmentation,
+                                  const Card& card, const DesignOptions& options, Construction construction,
+                                  const DesignProgress& reached) {
   reached("slice", 0);
   const double p = maps.pitchMm;
   GridShape shape;
@@ -238,7 +239,7 @@ Result<Design> designConstruction(const Maps45& maps, const Segmentation& segmen
   checks.minHingeLengthMm = options.minFoldLengthMm;
 
   for (int attempt = 0; attempt < 3; ++attempt) {
-    PlaneGrid grid = detail::sliceStrips(maps, shape, strips, box, slice);
+    PlaneGrid grid = detail::sliceStrips(maps, model, shape, strips, box, slice);
     reached("stabilise", kSlicedShare);
     const detail::StabiliseOutcome outcome = detail::stabilise(grid, strips, support);
     if (!outcome.proven && attempt < 2) {
@@ -349,10 +350,12 @@ double mismatchScore(const FidelityReport& f) {
          f.contourDifference45Percent + 0.5 * double(f.cutCount);
 }
 
-Status measure(Design& design, const Maps45& maps, const Card& card) {
+// The metrics of the report, at the maps' pitch and the default tolerances; `model` is
+// modelContours at those.
+Status measure(Design& design, const Maps45& maps, const detail::ModelContours& model, const Card& card) {
   FidelityOptions options;
   options.pitchMm = maps.pitchMm;
-  auto fidelity = measureFidelity(design.plan, maps, card, options);
+  auto fidelity = detail::measureFidelity(design.plan, maps, card, options, model);
   if (!fidelity.isOk()) return fidelity.status();
   design.report.fidelity = fidelity.value();
   return Status::ok();
@@ -393,10 +396,13 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   const auto share = [&reached](double from, double to) -> DesignProgress {
     return [&reached, from, to](std::string_view stage, double fraction) { reached(stage, from + (to - from) * fraction); };
   };
+  // The model's contours, for the fit and for the metrics of every card built here.
+  constexpr FidelityOptions kMetrics{};
+  const detail::ModelContours model = detail::modelContours(maps, kMetrics.contourDepthJumpMm, kMetrics.contourCreaseDeg);
   const auto measured = [&](Construction construction, const DesignProgress& progress) -> Result<Design> {
-    auto design = designConstruction(maps, segmentation, card, options, construction, progress);
+    auto design = designConstruction(maps, model, segmentation, card, options, construction, progress);
     if (design.isOk())
-      if (Status s = measure(design.value(), maps, card); !s.isOk()) return s;
+      if (Status s = measure(design.value(), maps, model, card); !s.isOk()) return s;
     return design;
   };
   if (options.construction != Construction::Auto) {

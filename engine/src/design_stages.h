@@ -15,6 +15,7 @@
 
 #include <string>
 
+#include "contour_image.h"
 #include "popcard/checks.h"
 #include "popcard/design.h"
 #include "popcard/maps.h"
@@ -81,8 +82,9 @@ std::vector<Strip> chooseStrips(const Maps45& maps, const Segmentation& segmenta
 /// the fit is made for what fidelity.h measures. boxStrip[s] limits strip s to at most
 /// one H and one V band (a box, always stable). Every column of the result is a monotonic B-F
 /// path whose bands are >= minWidthCells rows and obey V2 and V5.
-PlaneGrid sliceStrips(const Maps45& maps, const GridShape& shape, const std::vector<Strip>& strips,
-                      const std::vector<bool>& boxStrip, const SliceSettings& settings);
+/// `model` is modelContours(maps) at the metrics' default jump and crease.
+PlaneGrid sliceStrips(const Maps45& maps, const ModelContours& model, const GridShape& shape,
+                      const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings);
 
 /// Spec 3.6: patches are the 4-connected components of equal plane keys (B and F are one
 /// each, since row 0 is always back and the last row always floor). Ids: B 0, F 1, then in

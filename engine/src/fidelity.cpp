@@ -148,10 +148,10 @@ double contourDifferencePercent(const std::vector<uint8_t>& model, const std::ve
   return 100 * (1 - f1);
 }
 
-// The 45-degree metrics: volume, surface, mean depth error and contours. Each view's images
-// live only while its metric is computed, so a fine grid holds two of them at a time.
+// The 45-degree metrics: volume, surface, mean depth error and contours. The OA's image of each
+// view lives only while its metric is computed, so a fine grid holds one at a time.
 Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, const Maps45& maps,
-                 const FidelityOptions& options, FidelityReport& report) {
+                 const FidelityOptions& options, const std::vector<uint8_t>& modelContour, FidelityReport& report) {
   const size_t cells = size_t(maps.columns) * size_t(maps.rows);
   const Grid g45{maps.columns, maps.rows, maps.pitchMm, maps.uTopMm};
 
@@ -178,7 +178,6 @@ Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, con
   double volumeDiff = 0, modelVolume = 0, depthErrorSum = 0;
   size_t surfaceMisses = 0;
   const double normalCos = std::cos(options.surfaceNormalDeg * kPi / 180);
-  const View model45 = detail::model45View(maps);
   View oa45(maps.columns, maps.rows);
   for (size_t c = 0; c < cells; ++c) {
     const double u = maps.cellU(int(c / size_t(maps.columns)));
@@ -202,17 +201,15 @@ Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, con
   report.surfaceDifferencePercent = 100 * double(surfaceMisses) / double(report.visibleModelCells);
   report.meanDepthErrorMm = depthErrorSum / double(report.visibleModelCells);
   report.contourDifference45Percent = contourDifferencePercent(
-      contourPixels(model45, options.contourDepthJumpMm, options.contourCreaseDeg),
-      contourPixels(oa45, options.contourDepthJumpMm, options.contourCreaseDeg), maps.columns, maps.rows,
-      options.contourTolerancePixels);
+      modelContour, contourPixels(oa45, options.contourDepthJumpMm, options.contourCreaseDeg), maps.columns,
+      maps.rows, options.contourTolerancePixels);
   return Status::ok();
 }
 
 // The contour metric of the front view.
 double frontContourPercent(const Plan& plan, const std::vector<ParallelPlane>& planes, const Maps45& maps,
-                           const Card& card, const FidelityOptions& options) {
+                           const Card& card, const FidelityOptions& options, const std::vector<uint8_t>& modelContour) {
   const Grid front{maps.columns, maps.frontRows, options.pitchMm, card.backHeightMm};
-  const View modelFront = detail::modelFrontView(maps);
   View oaFront(front.columns, front.rows);
   for (size_t c = 0; c < oaFront.depth.size(); ++c) oaFront.set(c, 0, 0, 0, 1);
   for (size_t p = 0; p < plan.patches.size(); ++p) {
@@ -222,10 +219,35 @@ double frontContourPercent(const Plan& plan, const std::vector<ParallelPlane>& p
       if (d > oaFront.depth[c]) oaFront.depth[c] = d;
     });
   }
-  return contourDifferencePercent(
-      contourPixels(modelFront, options.contourDepthJumpMm, options.contourCreaseDeg),
-      contourPixels(oaFront, options.contourDepthJumpMm, options.contourCreaseDeg), front.columns, front.rows,
-      options.contourTolerancePixels);
+  return contourDifferencePercent(modelContour,
+                                  contourPixels(oaFront, options.contourDepthJumpMm, options.contourCreaseDeg),
+                                  front.columns, front.rows, options.contourTolerancePixels);
+}
+
+// The metrics of a plan and maps already checked against each other.
+Result<FidelityReport> measureChecked(const Plan& plan, const Maps45& maps, const Card& card,
+                                      const FidelityOptions& options, const detail::ModelContours& model) {
+  std::vector<ParallelPlane> planes;
+  for (const Patch& patch : plan.patches) {
+    const std::optional<ParallelPlane> plane = parallelPlaneOf(patch.frame);
+    if (!plane)
+      return Status(ErrorCode::UnsupportedFeature,
+                    "patch " + std::to_string(patch.id) + " is not on a V or H plane: the metrics need parallel OA");
+    planes.push_back(*plane);
+  }
+  FidelityReport report;
+  if (Status s = measure45(plan, planes, maps, options, model.view45, report); !s.isOk()) return s;
+  report.contourDifferenceFrontPercent = frontContourPercent(plan, planes, maps, card, options, model.front);
+
+  report.patchCount = plan.patches.size();
+  report.foldCount = plan.folds.size();
+  for (const Fold& f : plan.folds) report.totalFoldLengthMm += std::hypot(f.b.x - f.a.x, f.b.u - f.a.u);
+  for (const Cut& cut : plan.cuts)
+    for (size_t k = 1; k < cut.points.size(); ++k) {
+      ++report.cutCount;
+      report.totalCutLengthMm += std::hypot(cut.points[k].x - cut.points[k - 1].x, cut.points[k].u - cut.points[k - 1].u);
+    }
+  return report;
 }
 
 }  // namespace
@@ -244,28 +266,22 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, con
                                        const FidelityOptions& options) {
   if (Status s = validate(plan, card, options); !s.isOk()) return s;
   if (Status s = validateMaps(maps, card, options); !s.isOk()) return s;
-  std::vector<ParallelPlane> planes;
-  for (const Patch& patch : plan.patches) {
-    const std::optional<ParallelPlane> plane = parallelPlaneOf(patch.frame);
-    if (!plane)
-      return Status(ErrorCode::UnsupportedFeature,
-                    "patch " + std::to_string(patch.id) + " is not on a V or H plane: the metrics need parallel OA");
-    planes.push_back(*plane);
-  }
-  FidelityReport report;
-  if (Status s = measure45(plan, planes, maps, options, report); !s.isOk()) return s;
-  report.contourDifferenceFrontPercent = frontContourPercent(plan, planes, maps, card, options);
-
-  report.patchCount = plan.patches.size();
-  report.foldCount = plan.folds.size();
-  for (const Fold& f : plan.folds) report.totalFoldLengthMm += std::hypot(f.b.x - f.a.x, f.b.u - f.a.u);
-  for (const Cut& cut : plan.cuts)
-    for (size_t k = 1; k < cut.points.size(); ++k) {
-      ++report.cutCount;
-      report.totalCutLengthMm += std::hypot(cut.points[k].x - cut.points[k - 1].x, cut.points[k].u - cut.points[k - 1].u);
-    }
-  return report;
+  return measureChecked(plan, maps, card, options,
+                        detail::modelContours(maps, options.contourDepthJumpMm, options.contourCreaseDeg));
 }
+
+namespace detail {
+
+Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, const Card& card,
+                                       const FidelityOptions& options, const ModelContours& model) {
+  if (Status s = validate(plan, card, options); !s.isOk()) return s;
+  if (Status s = validateMaps(maps, card, options); !s.isOk()) return s;
+  if (model.view45.size() != maps.depthMm.size() || model.front.size() != maps.frontDepthMm.size())
+    return Status(ErrorCode::InvalidArgument, "the model's contour images are not on the grids of the maps");
+  return measureChecked(plan, maps, card, options, model);
+}
+
+}  // namespace detail
 
 // Per column, a DP down the rows over what the row's cell is: a V at depth m pitches (m = 0 is
 // the back) or an H at height k pitches (k = 0 is the floor). A fold on the boundary above row

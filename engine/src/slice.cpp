@@ -311,18 +311,17 @@ class StaircaseDp {
   double floorCost_ = kInf;
 };
 
-// Contour pixels of a view, dilated by the metrics' chamfer radius: 1 where a contour pixel is
-// near.
-std::vector<uint8_t> nearContour(const View& view) {
-  const std::vector<uint8_t> contour = contourPixels(view, kMetrics.contourDepthJumpMm, kMetrics.contourCreaseDeg);
+// Contour pixels of a columns x rows view, dilated by the metrics' chamfer radius: 1 where a
+// contour pixel is near.
+std::vector<uint8_t> nearContour(const std::vector<uint8_t>& contour, int columns, int rows) {
   const std::vector<std::pair<int, int>> disc = discOffsets(kMetrics.contourTolerancePixels);
+  const auto index = [columns](int i, int j) { return size_t(j) * size_t(columns) + size_t(i); };
   std::vector<uint8_t> near(contour.size(), 0);
-  for (int j = 0; j < view.rows; ++j)
-    for (int i = 0; i < view.columns; ++i) {
-      if (!contour[view.index(i, j)]) continue;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) {
+      if (!contour[index(i, j)]) continue;
       for (const auto& [di, dj] : disc)
-        if (i + di >= 0 && j + dj >= 0 && i + di < view.columns && j + dj < view.rows)
-          near[view.index(i + di, j + dj)] = 1;
+        if (i + di >= 0 && j + dj >= 0 && i + di < columns && j + dj < rows) near[index(i + di, j + dj)] = 1;
     }
   return near;
 }
@@ -339,11 +338,11 @@ std::vector<double> contourShare(const std::vector<uint8_t>& near, int columns, 
   return share;
 }
 
-struct ModelContours {
+struct NearContours {
   std::vector<uint8_t> near45, nearFront;
 };
 
-StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& strip, const ModelContours& contours) {
+StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& strip, const NearContours& contours) {
   StripProfile pr;
   pr.width = strip.last - strip.first + 1;
   const auto rows = size_t(shape.rows);
@@ -402,14 +401,15 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
 
 }  // namespace
 
-PlaneGrid sliceStrips(const Maps45& maps, const GridShape& shape, const std::vector<Strip>& strips,
-                      const std::vector<bool>& boxStrip, const SliceSettings& settings) {
+PlaneGrid sliceStrips(const Maps45& maps, const ModelContours& model, const GridShape& shape,
+                      const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings) {
   PlaneGrid grid;
   grid.shape = shape;
   grid.keys.assign(size_t(shape.columns) * size_t(shape.rows), kFloorKey);
   StaircaseDp open(shape, false, settings), box(shape, true, settings);
   std::vector<int32_t> left(size_t(shape.rows), -1), keys;
-  const ModelContours contours{nearContour(model45View(maps)), nearContour(modelFrontView(maps))};
+  const NearContours contours{nearContour(model.view45, maps.columns, maps.rows),
+                              nearContour(model.front, maps.columns, maps.frontRows)};
   std::vector<double> left45, leftFront;
   for (size_t s = 0; s < strips.size(); ++s) {
     const Strip& strip = strips[s];
