@@ -230,6 +230,83 @@ TEST_CASE("the torus' hole outlines follow the model's contours, not the cell gr
   CHECK(d.report.cutCount == d.plan.cuts.size());
 }
 
+namespace {
+
+// A house body with a cross on its roof, in card mm: the stem stands on the roof, the bar's
+// arms float above it. Closed boxes; `bar` is the arms' thickness.
+Mesh houseWithCross(float bar) {
+  std::vector<float> positions;
+  std::vector<uint32_t> indices;
+  const auto box = [&](float x0, float x1, float y0, float y1, float z0, float z1) {
+    const auto base = uint32_t(positions.size() / 3);
+    for (const float z : {z0, z1})
+      for (const auto& [x, y] : {std::pair{x0, y0}, std::pair{x1, y0}, std::pair{x1, y1}, std::pair{x0, y1}})
+        positions.insert(positions.end(), {x, y, z});
+    for (const uint32_t k : {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 3, 7, 6, 3, 6, 2, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1, 6, 5})
+      indices.push_back(base + k);
+  };
+  box(110, 170, 0, 30, 0, 20);                        // the house
+  box(138.5f, 141.5f, 30, 52, 8, 12);                 // the stem, 3 mm wide
+  box(132, 148, 44 - bar / 2, 44 + bar / 2, 8, 12);   // the bar
+  auto mesh = meshFromArrays(positions, indices);
+  REQUIRE(mesh.isOk());
+  return std::move(mesh).value().mesh;
+}
+
+// Where the standing card (90 degrees) puts plan point p, on the patch that owns it.
+std::optional<Point3> shownAt(const Plan& plan, PlanPoint p) {
+  for (const Patch& patch : plan.patches) {
+    std::vector<PlanRing> rings{patch.polygon.outer};
+    rings.insert(rings.end(), patch.polygon.holes.begin(), patch.polygon.holes.end());
+    if (!detail::contain(rings, p).inside) continue;
+    auto point = pointAt(plan, patch.id, p, 90);
+    REQUIRE(point.isOk());
+    return point.value();
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+// Issue 4: thin features survive when at least the minimum patch width, and are reported when
+// not. A descending staircase cannot reach a cross's arms (the roof is behind and below them),
+// so they join the stem's V patch, cut free around them. At the default 0.5 mm pitch.
+TEST_CASE("a cross on a roof keeps arms of at least w_min and reports thinner ones", "[design]") {
+  const Card card;
+  DesignFromMeshOptions options;
+  options.placement.scale = 1;
+  options.placement.offsetXMm = options.placement.offsetYMm = options.placement.offsetZMm = 0;
+  const auto design = [&](float bar) {
+    auto d = designFromMesh(houseWithCross(bar), card, options);
+    INFO(d.status().message());
+    REQUIRE(d.isOk());
+    return std::move(d).value();
+  };
+  // The arms' fronts: z = 12, y = 44, so plan u = y - z = 32.
+  const PlanPoint leftArm{135, 32}, rightArm{145, 32};
+  const Design thick = design(3);
+  requireValid(thick);
+  for (const PlanPoint arm : {leftArm, rightArm}) {
+    INFO("arm at x = " << arm.x);
+    const std::optional<Point3> shown = shownAt(thick.plan, arm);
+    REQUIRE(shown);
+    CHECK(std::fabs(shown->y - 44) < 0.01);
+    CHECK(std::fabs(shown->z - 12) < 0.01);
+  }
+  const Design thin = design(1);
+  requireValid(thin);
+  for (const PlanPoint arm : {leftArm, rightArm}) {
+    INFO("arm at x = " << arm.x);
+    const std::optional<Point3> shown = shownAt(thin.plan, arm);
+    REQUIRE(shown);
+    CHECK(shown->z < 1);  // the back shows there
+    CHECK(std::any_of(thin.report.changes.begin(), thin.report.changes.end(), [&](const DesignChange& c) {
+      return c.kind == DesignChange::Kind::Dropped && c.xMinMm <= arm.x && c.xMaxMm >= arm.x &&
+             c.reason.find("thinner than the minimum patch width") != std::string::npos;
+    }));
+  }
+}
+
 TEST_CASE("the design carries the strength analysis of the plan it returns", "[design]") {
   const Card card;
   const Design d = designOk("torus.glb");

@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "design_stages.h"
+#include "plan_geometry.h"
 #include "popcard/checks.h"
 #include "popcard/fidelity.h"
 #include "popcard/plan_from_grid.h"
@@ -177,7 +178,7 @@ void segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid&
     if (2 * k >= s.cellCount) continue;
     DesignChange ch = changeOverColumns(
         k == 0 ? DesignChange::Kind::Dropped : DesignChange::Kind::Flattened, s.minColumn, s.maxColumn, g.pitchMm,
-        std::to_string(k) + " of its " + std::to_string(s.cellCount) + " cells are within " + std::to_string(gapMm) +
+        std::to_string(k) + " of its " + std::to_string(s.cellCount) + " cells are within " + detail::mm(gapMm) +
             " mm of a patch: a descending staircase cannot show it (overhang, hidden behind a "
             "nearer surface, or finer than the minimum patch width)");
     ch.segmentId = s.id;
@@ -249,18 +250,32 @@ Result<Design> designConstruction(const Maps45& maps, const detail::ModelContour
           if (attempt == 1 || outcome.unstableColumn[size_t(c)]) box[s] = more = true;
       if (more) continue;
     }
-    // Holes keep every fold and patch frame (cutHoles), so they cannot break the design; if the
-    // checks disagree all the same, the solid design is tried before any fallback.
-    const PlaneGrid solid = grid;
-    std::vector<detail::Hole> holes = detail::cutHoles(grid, maps, options.gapMm);
+    // Coplanar extensions take cells and folds from other patches, and holes keep every fold
+    // and patch frame (cutHoles); if the checks disagree all the same, the design is tried
+    // without holes, then without extensions, before any fallback.
+    const PlaneGrid stabilised = grid;
     reached("checks", kStabilisedShare);
-    Result<detail::Built> built = detail::buildChecked(grid, checks);
-    if (!built.isOk()) return built.status();
-    if (!built.value().valid && !holes.empty()) {
-      grid = solid;
-      holes.clear();
+    Result<detail::Built> built = Status(ErrorCode::Internal, "not built");
+    std::vector<detail::Hole> holes;
+    std::vector<detail::ThinPiece> thin;
+    for (const bool extend : {true, false}) {
+      grid = stabilised;
+      if (extend) {
+        detail::Extension extension = detail::extendCoplanar(grid, maps, options.gapMm);
+        thin = std::move(extension.thin);
+        if (extension.joinedCells == 0) continue;
+      }
+      const PlaneGrid solid = grid;
+      holes = detail::cutHoles(grid, maps, options.gapMm);
       built = detail::buildChecked(grid, checks);
       if (!built.isOk()) return built.status();
+      if (!built.value().valid && !holes.empty()) {
+        grid = solid;
+        holes.clear();
+        built = detail::buildChecked(grid, checks);
+        if (!built.isOk()) return built.status();
+      }
+      if (built.value().valid) break;
     }
     if (!built.value().valid) {
       if (attempt < 2) {
@@ -300,6 +315,11 @@ Result<Design> designConstruction(const Maps45& maps, const detail::ModelContour
     r.stripCount = strips.size();
     describe(plan, grid, patches, r);
     segmentLosses(maps, segmentation, grid, options.gapMm, r.changes);
+    for (const detail::ThinPiece& t : thin)
+      r.changes.push_back(changeOverColumns(
+          DesignChange::Kind::Dropped, t.first, t.last, p,
+          std::to_string(t.cells) + " cells in the plane of a patch beside them are thinner than the minimum patch width (" +
+              detail::mm(shape.minWidthCells * p) + " mm): the card cannot cut them"));
     for (const detail::Support& s : outcome.supports) {
       r.changes.push_back(changeOverColumns(
           s.leg ? DesignChange::Kind::Leg : DesignChange::Kind::Beam, s.first, s.last, p,

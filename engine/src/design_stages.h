@@ -97,6 +97,24 @@ struct Patches {
 };
 Patches connectPatches(const PlaneGrid& grid);
 
+/// Thin features a column's staircase cannot reach (extend.cpp): cells of B or F that the plane
+/// of a neighbouring structure patch would show within gapMm, at the surface metric's angle,
+/// join that patch (the arms of a cross on a roof join the stem's V). Only pieces around each
+/// of whose cells a minWidthCells square fits, inside the patch and the piece, and that reach
+/// the patch through such cells; the plane must obey V2 and V5 there, no cell on a fold is
+/// taken, and B and F each stay one piece. Pieces smaller than a 2 w_min square stay as they
+/// were; pieces too thin for a w_min square, of at least w_min^2 cells, are listed. The exact
+/// checks decide whether the result stands.
+struct ThinPiece {
+  int first = 0, last = 0;  ///< columns
+  size_t cells = 0;
+};
+struct Extension {
+  size_t joinedCells = 0;
+  std::vector<ThinPiece> thin;
+};
+Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm);
+
 /// Spec 3.5: where the model shows the back or the floor through an opening or under an
 /// overhang (a torus' hole, below a floating part), i.e. below the model's top in that column,
 /// but a patch covers it more than gapMm in front, the cells are cut out. Only cells at least minWidthCells inside one patch (every cell that near has its

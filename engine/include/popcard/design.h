@@ -7,8 +7,10 @@
 // depths, so every column is a monotonic B-F path by construction); equal planes of
 // neighbouring strips are one patch; long chains get legs (a V extended down to the floor) or
 // beams (an H extended back to the back) until 1-/2-path propagation proves every patch rigid;
-// openings through which the model shows the back or floor are cut out where that leaves every
-// fold in place. Strips that still fail fall back to boxes B - H - V - F (always stable).
+// features no column's staircase reaches but that lie in the plane of a patch beside them (the
+// arms of a cross on a roof) join that patch, cut free around them, when at least
+// minPatchWidthMm thick (thinner ones are reported as Dropped); openings through which the
+// model shows the back or floor are cut out where that leaves every fold in place. Strips that still fail fall back to boxes B - H - V - F (always stable).
 // By default the designer also builds the card from boxes alone, measures both cards against
 // the model (fidelity.h) and keeps the one that gets less wrong (DesignOptions::construction).
 // Whatever happens, a returned Design has passed checkFoldability and checkStability.
@@ -150,7 +152,9 @@ struct DesignOptions {
 /// What the designer changed or gave up, with where (plan x-range, mm) and why.
 struct DesignChange {
   enum class Kind : uint8_t {
-    Dropped,    ///< a model segment that no patch shows within the gap (hidden, overhang, too small)
+    /// A model segment that no patch shows within the gap (hidden, overhang, too small), or a
+    /// piece in the plane of a patch beside it that is thinner than minPatchWidthMm (segmentId -1)
+    Dropped,
     Flattened,  ///< a model segment only partly shown within the gap (approximated by a neighbour)
     Leg,        ///< a V patch extended down to the floor to make it rigid
     Beam,       ///< an H patch extended back to the back to make it rigid

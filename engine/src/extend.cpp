@@ -1,0 +1,189 @@
+// Coplanar extension: features a column's staircase cannot reach join the patch whose plane they
+// lie in. A cross on a roof is the case in point: in the columns of its arms, the arm floats
+// above the roof, and a descending staircase there would have to step back behind the arm to
+// reach the roof again, so slicing drops the arm. In the plan, though, the arm's front is a
+// side branch of the stem's V patch: same plane, next to it. Cut free on its other sides, it is
+// the same rigid piece of paper as the stem, held by the stem's folds. The rail of a fence
+// standing before the back, between its posts, is the same case. Pieces only take paper from
+// the back and the floor, and no fold from anyone: a piece that took a structure patch's cells
+// would split it (a rail across a facade leaves the wall below it hanging).
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "design_stages.h"
+#include "popcard/fidelity.h"
+
+namespace popcard::detail {
+
+namespace {
+
+// The designer's own reading of "shows the model": the metrics' surface angle.
+constexpr double kNormalDeg = FidelityOptions{}.surfaceNormalDeg;
+
+// Whether a structure plane may own a cell of row j: its corners stay above the floor and behind
+// the back (V2) and the closed card stays in its border (V5), as slicing allows (slice.cpp).
+bool planeAllowed(const GridShape& g, int32_t key, int j) {
+  const int t = g.topRows, level = levelOf(key);
+  if (isV(key)) return level > 0 && level >= j - t + 1 && (t - j) + 2 * level <= g.closedCells;
+  return level > 0 && level >= t - j && 2 * level - t + j + 1 <= g.closedCells;
+}
+
+}  // namespace
+
+Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
+  const GridShape& g = grid.shape;
+  const int w = g.minWidthCells;
+  const float normalCos = float(std::cos(kNormalDeg * 3.14159265358979323846 / 180));
+  const auto showsWell = [&](int32_t key, int j, size_t c) {
+    return std::fabs(cellDepthMm(g, key, j) - double(maps.depthMm[c])) <= gapMm;
+  };
+  // Whether the cell's plane folds to the cell above or below it: taking the cell would cut that
+  // fold, which may be all that holds a patch.
+  const auto onFold = [&](int i, int j) {
+    const int32_t here = grid.keys[g.cell(i, j)];
+    const auto folds = [&](int32_t upper, int32_t lower, int boundary) {
+      if (upper == lower || upper == kHoleKey || lower == kHoleKey || isV(upper) == isV(lower)) return false;
+      const int32_t h = isV(upper) ? lower : upper, v = isV(upper) ? upper : lower;
+      return levelOf(h) - levelOf(v) == g.topRows - boundary;
+    };
+    return (j > 0 && folds(grid.keys[g.cell(i, j - 1)], here, j)) ||
+           (j + 1 < g.rows && folds(here, grid.keys[g.cell(i, j + 1)], j + 1));
+  };
+  // A cell may join `key` where the model shows there a surface of that plane's orientation and
+  // depth, and the plane it has now shows the model badly.
+  const auto joinable = [&](int32_t key, int i, int j) {
+    if (j == 0 || j + 1 == g.rows) return false;  // B's top row and F's bottom row stay theirs
+    const size_t c = g.cell(i, j);
+    const int32_t now = grid.keys[c];
+    if ((now != kBackKey && now != kFloorKey) || maps.triangle[c] < 0 || !planeAllowed(g, key, j) || onFold(i, j))
+      return false;
+    const float facing = isV(key) ? maps.normals[3 * c + 2] : maps.normals[3 * c + 1];
+    return facing >= normalCos && showsWell(key, j, c) && !showsWell(now, j, c);
+  };
+
+  const auto structure = [](int32_t key) { return key != kBackKey && key != kFloorKey && key != kHoleKey; };
+  std::vector<int32_t> keys;
+  for (int32_t key : grid.keys)
+    if (structure(key)) keys.push_back(key);
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::vector<std::vector<size_t>> cellsOfKey(keys.size());
+  for (size_t c = 0; c < grid.keys.size(); ++c)
+    if (structure(grid.keys[c]))
+      cellsOfKey[size_t(std::lower_bound(keys.begin(), keys.end(), grid.keys[c]) - keys.begin())].push_back(c);
+
+  const std::vector<int32_t> before = grid.keys;
+  Extension out;
+  std::vector<uint8_t> grown(before.size(), 0), kept(before.size(), 0);
+  std::vector<size_t> stack, cells;
+  const auto neighbours = [&](size_t c, auto&& visit) {
+    const int i = int(c % size_t(g.columns)), j = int(c / size_t(g.columns));
+    if (i > 0) visit(i - 1, j);
+    if (i + 1 < g.columns) visit(i + 1, j);
+    if (j > 0) visit(i, j - 1);
+    if (j + 1 < g.rows) visit(i, j + 1);
+  };
+  // Whether the cells of B (or F) are still one piece of paper: a joined piece must not wall
+  // off part of the back or floor, which would hang from nothing.
+  std::vector<uint8_t> seen(before.size(), 0);
+  const auto whole = [&](int32_t base, size_t from) {
+    size_t total = 0, reached = 1;
+    for (int32_t key : grid.keys) total += key == base;
+    std::fill(seen.begin(), seen.end(), 0);
+    std::vector<size_t> open{from};
+    seen[from] = 1;
+    while (!open.empty()) {
+      const size_t c = open.back();
+      open.pop_back();
+      neighbours(c, [&](int i, int j) {
+        const size_t n = g.cell(i, j);
+        if (!seen[n] && grid.keys[n] == base) seen[n] = 1, ++reached, open.push_back(n);
+      });
+    }
+    return reached == total;
+  };
+  for (size_t k = 0; k < keys.size(); ++k) {
+    const int32_t key = keys[k];
+    const std::vector<size_t>& seeds = cellsOfKey[k];
+    // Grow from the plane's cells (as sliced) over joinable cells.
+    cells.clear();
+    stack = seeds;
+    while (!stack.empty()) {
+      const size_t c = stack.back();
+      stack.pop_back();
+      neighbours(c, [&](int i, int j) {
+        const size_t n = g.cell(i, j);
+        if (!grown[n] && joinable(key, i, j)) grown[n] = 1, cells.push_back(n), stack.push_back(n);
+      });
+    }
+    if (cells.empty()) continue;
+    // Keep only what a w_min square fits around, inside the plane's cells and the grown ones,
+    // so no sliver thinner than a patch joins.
+    int i0 = g.columns, i1 = -1, j0 = g.rows, j1 = -1;
+    for (size_t c : cells) {
+      const int i = int(c % size_t(g.columns)), j = int(c / size_t(g.columns));
+      i0 = std::min(i0, i), i1 = std::max(i1, i), j0 = std::min(j0, j), j1 = std::max(j1, j);
+    }
+    const auto inPlane = [&](int i, int j) {
+      const size_t c = g.cell(i, j);
+      return grown[c] || before[c] == key;
+    };
+    for (int j = std::max(0, j0 - w + 1); j <= std::min(j1, g.rows - w); ++j)
+      for (int i = std::max(0, i0 - w + 1); i <= std::min(i1, g.columns - w); ++i) {
+        bool full = true;
+        for (int dj = 0; dj < w && full; ++dj)
+          for (int di = 0; di < w && full; ++di) full = inPlane(i + di, j + dj);
+        if (!full) continue;
+        for (int dj = 0; dj < w; ++dj)
+          for (int di = 0; di < w; ++di) {
+            const size_t c = g.cell(i + di, j + dj);
+            if (grown[c]) kept[c] = 1;
+          }
+      }
+    // ... and still reaches the plane's cells through kept cells.
+    stack = seeds;
+    while (!stack.empty()) {
+      const size_t c = stack.back();
+      stack.pop_back();
+      neighbours(c, [&](int i, int j) {
+        const size_t n = g.cell(i, j);
+        if (kept[n] == 1) kept[n] = 2, stack.push_back(n);
+      });
+    }
+    // Pieces, each of one kind: kept ones (2) join unless smaller than a square of twice w_min,
+    // which would cost their cuts for a few cells of surface, as openings that small stay solid
+    // (cutHoles); the rest (0) are too thin, and the report names those of a w_min square or more.
+    const size_t minCells = size_t(2 * w) * size_t(2 * w);
+    std::vector<size_t> piece;
+    for (size_t seed : cells) {
+      const uint8_t kind = kept[seed];
+      if (kind > 2) continue;
+      piece.assign(1, seed);
+      kept[seed] = 3;
+      int first = g.columns, last = -1;
+      for (size_t q = 0; q < piece.size(); ++q) {
+        const int column = int(piece[q] % size_t(g.columns));
+        first = std::min(first, column), last = std::max(last, column);
+        neighbours(piece[q], [&](int i, int j) {
+          const size_t n = g.cell(i, j);
+          if (grown[n] && kept[n] == kind) kept[n] = 3, piece.push_back(n);
+        });
+      }
+      if (kind == 2 && piece.size() >= minCells) {
+        for (size_t c : piece) grid.keys[c] = key;
+        if (whole(kBackKey, g.cell(0, 0)) && whole(kFloorKey, g.cell(0, g.rows - 1))) {
+          out.joinedCells += piece.size();
+        } else {
+          for (size_t c : piece) grid.keys[c] = before[c];
+        }
+      } else if (kind != 2 && piece.size() >= size_t(w) * size_t(w)) {
+        out.thin.push_back({first, last, piece.size()});
+      }
+    }
+    for (size_t c : cells) grown[c] = kept[c] = 0;
+  }
+  return out;
+}
+
+}  // namespace popcard::detail
