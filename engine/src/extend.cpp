@@ -29,6 +29,25 @@ bool planeAllowed(const GridShape& g, int32_t key, int j) {
   return level > 0 && level >= t - j && 2 * level - t + j + 1 <= g.closedCells;
 }
 
+// Visits, from `open`, every cell reachable through 4-neighbours that `enter` admits (enter
+// marks what it admits, so each cell is entered once).
+template <typename Enter>
+void flood(const GridShape& g, std::vector<size_t> open, Enter&& enter) {
+  while (!open.empty()) {
+    const size_t c = open.back();
+    open.pop_back();
+    const int i = int(c % size_t(g.columns)), j = int(c / size_t(g.columns));
+    const auto step = [&](int ni, int nj) {
+      const size_t n = g.cell(ni, nj);
+      if (enter(n, ni, nj)) open.push_back(n);
+    };
+    if (i > 0) step(i - 1, j);
+    if (i + 1 < g.columns) step(i + 1, j);
+    if (j > 0) step(i, j - 1);
+    if (j + 1 < g.rows) step(i, j + 1);
+  }
+}
+
 }  // namespace
 
 Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
@@ -76,31 +95,20 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
   const std::vector<int32_t> before = grid.keys;
   Extension out;
   std::vector<uint8_t> grown(before.size(), 0), kept(before.size(), 0);
-  std::vector<size_t> stack, cells;
-  const auto neighbours = [&](size_t c, auto&& visit) {
-    const int i = int(c % size_t(g.columns)), j = int(c / size_t(g.columns));
-    if (i > 0) visit(i - 1, j);
-    if (i + 1 < g.columns) visit(i + 1, j);
-    if (j > 0) visit(i, j - 1);
-    if (j + 1 < g.rows) visit(i, j + 1);
-  };
+  std::vector<size_t> cells, piece;
   // Whether the cells of B (or F) are still one piece of paper: a joined piece must not wall
   // off part of the back or floor, which would hang from nothing.
   std::vector<uint8_t> seen(before.size(), 0);
   const auto whole = [&](int32_t base, size_t from) {
-    size_t total = 0, reached = 1;
-    for (int32_t key : grid.keys) total += key == base;
+    const auto total = size_t(std::count(grid.keys.begin(), grid.keys.end(), base));
     std::fill(seen.begin(), seen.end(), 0);
-    std::vector<size_t> open{from};
     seen[from] = 1;
-    while (!open.empty()) {
-      const size_t c = open.back();
-      open.pop_back();
-      neighbours(c, [&](int i, int j) {
-        const size_t n = g.cell(i, j);
-        if (!seen[n] && grid.keys[n] == base) seen[n] = 1, ++reached, open.push_back(n);
-      });
-    }
+    size_t reached = 1;
+    flood(g, {from}, [&](size_t n, int, int) {
+      if (seen[n] || grid.keys[n] != base) return false;
+      seen[n] = 1, ++reached;
+      return true;
+    });
     return reached == total;
   };
   for (size_t k = 0; k < keys.size(); ++k) {
@@ -108,15 +116,11 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
     const std::vector<size_t>& seeds = cellsOfKey[k];
     // Grow from the plane's cells (as sliced) over joinable cells.
     cells.clear();
-    stack = seeds;
-    while (!stack.empty()) {
-      const size_t c = stack.back();
-      stack.pop_back();
-      neighbours(c, [&](int i, int j) {
-        const size_t n = g.cell(i, j);
-        if (!grown[n] && joinable(key, i, j)) grown[n] = 1, cells.push_back(n), stack.push_back(n);
-      });
-    }
+    flood(g, seeds, [&](size_t n, int i, int j) {
+      if (grown[n] || !joinable(key, i, j)) return false;
+      grown[n] = 1, cells.push_back(n);
+      return true;
+    });
     if (cells.empty()) continue;
     // Keep only what a w_min square fits around, inside the plane's cells and the grown ones,
     // so no sliver thinner than a patch joins.
@@ -142,34 +146,27 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
           }
       }
     // ... and still reaches the plane's cells through kept cells.
-    stack = seeds;
-    while (!stack.empty()) {
-      const size_t c = stack.back();
-      stack.pop_back();
-      neighbours(c, [&](int i, int j) {
-        const size_t n = g.cell(i, j);
-        if (kept[n] == 1) kept[n] = 2, stack.push_back(n);
-      });
-    }
+    flood(g, seeds, [&](size_t n, int, int) {
+      if (kept[n] != 1) return false;
+      kept[n] = 2;
+      return true;
+    });
     // Pieces, each of one kind: kept ones (2) join unless smaller than a square of twice w_min,
     // which would cost their cuts for a few cells of surface, as openings that small stay solid
     // (cutHoles); the rest (0) are too thin, and the report names those of a w_min square or more.
     const size_t minCells = size_t(2 * w) * size_t(2 * w);
-    std::vector<size_t> piece;
     for (size_t seed : cells) {
       const uint8_t kind = kept[seed];
       if (kind > 2) continue;
       piece.assign(1, seed);
       kept[seed] = 3;
-      int first = g.columns, last = -1;
-      for (size_t q = 0; q < piece.size(); ++q) {
-        const int column = int(piece[q] % size_t(g.columns));
-        first = std::min(first, column), last = std::max(last, column);
-        neighbours(piece[q], [&](int i, int j) {
-          const size_t n = g.cell(i, j);
-          if (grown[n] && kept[n] == kind) kept[n] = 3, piece.push_back(n);
-        });
-      }
+      int first = int(seed % size_t(g.columns)), last = first;
+      flood(g, {seed}, [&](size_t n, int i, int) {
+        if (!grown[n] || kept[n] != kind) return false;
+        kept[n] = 3, piece.push_back(n);
+        first = std::min(first, i), last = std::max(last, i);
+        return true;
+      });
       if (kind == 2 && piece.size() >= minCells) {
         for (size_t c : piece) grid.keys[c] = key;
         if (whole(kBackKey, g.cell(0, 0)) && whole(kFloorKey, g.cell(0, g.rows - 1))) {
