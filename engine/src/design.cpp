@@ -250,7 +250,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::ModelContour
           if (attempt == 1 || outcome.unstableColumn[size_t(c)]) box[s] = more = true;
       if (more) continue;
     }
-    // Coplanar extensions take cells and folds from other patches, and holes keep every fold
+    // Coplanar extensions only take cells of B and F off their folds, and holes keep every fold
     // and patch frame (cutHoles); if the checks disagree all the same, the design is tried
     // without holes, then without extensions, before any fallback.
     const PlaneGrid stabilised = grid;
