@@ -93,7 +93,7 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, con
 /// programming over the rows. The card's closed-size limit and minimum widths are ignored, so
 /// the bound may be out of reach, but no such card does better. A design at this number shows
 /// the model's surface as well as the construction can.
-/// Time: columns x rows x (backHeightMm + floorDepthMm) / pitch steps (~0.3 s on the default
+/// Time: columns x rows x (backHeightMm + floorDepthMm) / pitch steps (~0.14 s on the default
 /// card at 0.5 mm). InvalidArgument as for the maps overload of measureFidelity, and when
 /// card.backHeightMm is not a whole number of pitches; NoTriangles when the model shows nowhere.
 Result<double> bestStaircaseSurfacePercent(const Maps45& maps, const Card& card, const FidelityOptions& options = {});
