@@ -3,10 +3,10 @@
 // above the roof, and a descending staircase there would have to step back behind the arm to
 // reach the roof again, so slicing drops the arm. In the plan, though, the arm's front is a
 // side branch of the stem's V patch: same plane, next to it. Cut free on its other sides, it is
-// the same rigid piece of paper as the stem, held by the stem's folds. The rail of a fence
-// standing before the back, between its posts, is the same case. Pieces only take paper from
-// the back and the floor, and no fold from anyone: a piece that took a structure patch's cells
-// would split it (a rail across a facade leaves the wall below it hanging).
+// the same rigid piece of paper as the stem, held by the stem's folds. Pieces only take paper
+// from the back and the floor, never a fold, and never wall off part of either: a railing's
+// bar between its posts does not join them, because the floor (or the facade) between the bar
+// and the central fold would be left hanging from one fold.
 #include <algorithm>
 #include <cmath>
 #include <vector>
