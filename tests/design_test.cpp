@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -232,25 +233,46 @@ TEST_CASE("the torus' hole outlines follow the model's contours, not the cell gr
 
 namespace {
 
-// A house body with a cross on its roof, in card mm: the stem stands on the roof, the bar's
-// arms float above it. Closed boxes; `bar` is the arms' thickness.
-Mesh houseWithCross(float bar) {
+// Closed boxes {x0, x1, y0, y1, z0, z1} in card mm, as one mesh.
+Mesh boxesMesh(const std::vector<std::array<float, 6>>& boxes) {
   std::vector<float> positions;
   std::vector<uint32_t> indices;
-  const auto box = [&](float x0, float x1, float y0, float y1, float z0, float z1) {
+  for (const auto& [x0, x1, y0, y1, z0, z1] : boxes) {
     const auto base = uint32_t(positions.size() / 3);
     for (const float z : {z0, z1})
       for (const auto& [x, y] : {std::pair{x0, y0}, std::pair{x1, y0}, std::pair{x1, y1}, std::pair{x0, y1}})
         positions.insert(positions.end(), {x, y, z});
     for (const uint32_t k : {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 3, 7, 6, 3, 6, 2, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1, 6, 5})
       indices.push_back(base + k);
-  };
-  box(110, 170, 0, 30, 0, 20);                        // the house
-  box(138.5f, 141.5f, 30, 52, 8, 12);                 // the stem, 3 mm wide
-  box(132, 148, 44 - bar / 2, 44 + bar / 2, 8, 12);   // the bar
+  }
   auto mesh = meshFromArrays(positions, indices);
   REQUIRE(mesh.isOk());
   return std::move(mesh).value().mesh;
+}
+
+// A house with a cross on its roof: the stem (3 mm wide) stands on the roof, the bar's arms
+// float above it; `bar` is the arms' thickness.
+Mesh houseWithCross(float bar) {
+  return boxesMesh({{110, 170, 0, 30, 0, 20}, {138.5f, 141.5f, 30, 52, 8, 12}, {132, 148, 44 - bar / 2, 44 + bar / 2, 8, 12}});
+}
+
+// A fence on the floor, in front of the back: five 3 mm posts 12 mm high and a 3 mm bar on them.
+Mesh fence() {
+  std::vector<std::array<float, 6>> boxes;
+  for (float x = 112; x < 170; x += 12) boxes.push_back({x, x + 3, 0, 12, 22, 25});
+  boxes.push_back({112, 163, 12, 15, 22, 25});
+  return boxesMesh(boxes);
+}
+
+// designFromMesh with the mesh in card mm as it is, at the default pitch.
+Design designAsIs(const Mesh& mesh) {
+  DesignFromMeshOptions options;
+  options.placement.scale = 1;
+  options.placement.offsetXMm = options.placement.offsetYMm = options.placement.offsetZMm = 0;
+  auto d = designFromMesh(mesh, Card{}, options);
+  INFO(d.status().message());
+  REQUIRE(d.isOk());
+  return std::move(d).value();
 }
 
 // Where the standing card (90 degrees) puts plan point p, on the patch that owns it.
@@ -272,19 +294,9 @@ std::optional<Point3> shownAt(const Plan& plan, PlanPoint p) {
 // not. A descending staircase cannot reach a cross's arms (the roof is behind and below them),
 // so they join the stem's V patch, cut free around them. At the default 0.5 mm pitch.
 TEST_CASE("a cross on a roof keeps arms of at least w_min and reports thinner ones", "[design]") {
-  const Card card;
-  DesignFromMeshOptions options;
-  options.placement.scale = 1;
-  options.placement.offsetXMm = options.placement.offsetYMm = options.placement.offsetZMm = 0;
-  const auto design = [&](float bar) {
-    auto d = designFromMesh(houseWithCross(bar), card, options);
-    INFO(d.status().message());
-    REQUIRE(d.isOk());
-    return std::move(d).value();
-  };
   // The arms' fronts: z = 12, y = 44, so plan u = y - z = 32.
   const PlanPoint leftArm{135, 32}, rightArm{145, 32};
-  const Design thick = design(3);
+  const Design thick = designAsIs(houseWithCross(3));
   requireValid(thick);
   for (const PlanPoint arm : {leftArm, rightArm}) {
     INFO("arm at x = " << arm.x);
@@ -293,7 +305,7 @@ TEST_CASE("a cross on a roof keeps arms of at least w_min and reports thinner on
     CHECK(std::fabs(shown->y - 44) < 0.01);
     CHECK(std::fabs(shown->z - 12) < 0.01);
   }
-  const Design thin = design(1);
+  const Design thin = designAsIs(houseWithCross(1));
   requireValid(thin);
   for (const PlanPoint arm : {leftArm, rightArm}) {
     INFO("arm at x = " << arm.x);
@@ -305,6 +317,24 @@ TEST_CASE("a cross on a roof keeps arms of at least w_min and reports thinner on
              c.reason.find("thinner than the minimum patch width") != std::string::npos;
     }));
   }
+}
+
+// A railing: the bar between the posts floats above the floor, and the floor between it and
+// the central fold would hang from that fold alone once the bar joins the posts' V; the model
+// shows the floor there, so it is cut out.
+TEST_CASE("a fence's bar joins its posts and the floor it walls off is cut out", "[design]") {
+  const Design d = designAsIs(fence());
+  requireValid(d);
+  for (const double x : {119.0, 131.0, 143.0, 155.0}) {  // between the posts
+    INFO("bar at x = " << x);
+    const std::optional<Point3> shown = shownAt(d.plan, {x, 13.5 - 25});  // its front's middle
+    REQUIRE(shown);
+    CHECK(std::fabs(shown->y - 13.5) < 0.01);
+    CHECK(std::fabs(shown->z - 25) < 0.01);
+  }
+  CHECK(std::count_if(d.report.changes.begin(), d.report.changes.end(), [](const DesignChange& c) {
+          return c.kind == DesignChange::Kind::Hole && c.reason.find("walls it off") != std::string::npos;
+        }) == 4);
 }
 
 TEST_CASE("the design carries the strength analysis of the plan it returns", "[design]") {

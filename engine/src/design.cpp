@@ -257,13 +257,16 @@ Result<Design> designConstruction(const Maps45& maps, const detail::ModelContour
     reached("checks", kStabilisedShare);
     Result<detail::Built> built = Status(ErrorCode::Internal, "not built");
     std::vector<detail::Hole> holes;
-    std::vector<detail::ThinPiece> thin;
+    std::vector<detail::CellRegion> thin, openings;
     for (const bool extend : {true, false}) {
       grid = stabilised;
       if (extend) {
         detail::Extension extension = detail::extendCoplanar(grid, maps, options.gapMm);
         thin = std::move(extension.thin);
+        openings = std::move(extension.openings);
         if (extension.joinedCells == 0) continue;
+      } else {
+        openings.clear();
       }
       const PlaneGrid solid = grid;
       holes = detail::cutHoles(grid, maps, options.gapMm);
@@ -315,7 +318,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::ModelContour
     r.stripCount = strips.size();
     describe(plan, grid, patches, r);
     segmentLosses(maps, segmentation, grid, options.gapMm, r.changes);
-    for (const detail::ThinPiece& t : thin)
+    for (const detail::CellRegion& t : thin)
       r.changes.push_back(changeOverColumns(
           DesignChange::Kind::Dropped, t.first, t.last, p,
           std::to_string(t.cells) + " cells in the plane of a patch beside them are thinner than the minimum patch width (" +
@@ -327,6 +330,12 @@ Result<Design> designConstruction(const Maps45& maps, const detail::ModelContour
                 : "an H patch on a chain of more than two patches extended back to the back"));
       (s.leg ? r.legCount : r.beamCount) += 1;
     }
+    for (const detail::CellRegion& o : openings)
+      r.changes.push_back(changeOverColumns(DesignChange::Kind::Hole, o.first, o.last, p,
+                                            "cut out: a thin feature joined beside it walls it off, and the model shows "
+                                            "the back or floor there (" +
+                                                std::to_string(o.cells) + " cells)"));
+    r.holeCount += openings.size();
     for (const detail::Hole& h : holes) {
       r.changes.push_back(changeOverColumns(
           DesignChange::Kind::Hole, h.first, h.last, p,

@@ -52,6 +52,12 @@ inline double cellDepthMm(const GridShape& g, int32_t key, int j) {
   return isV(key) ? levelOf(key) * p : levelOf(key) * p - (g.topRows - j - 0.5) * p;
 }
 
+/// Cells the report speaks of: their columns [first, last] and how many.
+struct CellRegion {
+  int first = 0, last = 0;
+  size_t cells = 0;
+};
+
 /// An x-strip: columns [first, last], sliced as one profile.
 struct Strip {
   int first = 0, last = 0;
@@ -101,17 +107,16 @@ Patches connectPatches(const PlaneGrid& grid);
 /// of a neighbouring structure patch would show within gapMm, at the surface metric's angle,
 /// join that patch (the arms of a cross on a roof join the stem's V). Only pieces around each
 /// of whose cells a minWidthCells square fits, inside the patch and the piece, and that reach
-/// the patch through such cells; the plane must obey V2 and V5 there, no cell on a fold is
-/// taken, and B and F each stay one piece. Pieces smaller than a 2 w_min square stay as they
+/// the patch through such cells; the plane must obey V2 and V5 there, and no cell on a fold is
+/// taken. What a piece walls off from the rest of B or F is cut out if the model shows the
+/// base there, else the piece is refused. Pieces smaller than a 2 w_min square stay as they
 /// were; pieces too thin for a w_min square, of at least w_min^2 cells, are listed. The exact
 /// checks decide whether the result stands.
-struct ThinPiece {
-  int first = 0, last = 0;  ///< columns
-  size_t cells = 0;
-};
 struct Extension {
   size_t joinedCells = 0;
-  std::vector<ThinPiece> thin;
+  std::vector<CellRegion> thin;
+  /// B or F cells a joined piece walled off, where the model shows the base: cut out (kHoleKey).
+  std::vector<CellRegion> openings;
 };
 Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm);
 
@@ -122,10 +127,7 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm);
 /// frame >= w_min wide: rigidity and B-F paths are untouched. A V cell is only cut where the front
 /// view sees the back there too. A cut that would split a patch
 /// anyway (a ring-shaped opening) is not made. Openings of fewer cells than a 2 w_min square stay solid.
-struct Hole {
-  int first = 0, last = 0;  ///< columns
-  size_t cells = 0;
-};
+using Hole = CellRegion;
 std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm);
 
 /// Spec 3.5, the vector part (smooth_holes.cpp): each hole's cell-staircase outline moves onto

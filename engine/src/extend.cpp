@@ -3,10 +3,11 @@
 // above the roof, and a descending staircase there would have to step back behind the arm to
 // reach the roof again, so slicing drops the arm. In the plan, though, the arm's front is a
 // side branch of the stem's V patch: same plane, next to it. Cut free on its other sides, it is
-// the same rigid piece of paper as the stem, held by the stem's folds. Pieces only take paper
-// from the back and the floor, never a fold, and never wall off part of either: a railing's
-// bar between its posts does not join them, because the floor (or the facade) between the bar
-// and the central fold would be left hanging from one fold.
+// the same rigid piece of paper as the stem, held by the stem's folds. A fence's bar between its
+// posts is the same case, except that the floor between the bar and the central fold would then
+// hang from that fold alone: the model shows the floor there, so it is cut out. Pieces only take
+// paper from the back and the floor, never a fold: a bar across a facade would take the wall's
+// cells and leave the wall below it hanging, so it stays as sliced.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -96,20 +97,23 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
   Extension out;
   std::vector<uint8_t> grown(before.size(), 0), kept(before.size(), 0);
   std::vector<size_t> cells, piece;
-  // Whether the cells of B (or F) are still one piece of paper: a joined piece must not wall
-  // off part of the back or floor, which would hang from nothing.
+  // What a joined piece walls off from the rest of B (or F), from `from` on: paper that would
+  // hang from nothing. Where the model shows the base there too (the floor between a railing's
+  // bar and the central fold), it is cut out instead, which shows the same; elsewhere the piece
+  // is refused.
   std::vector<uint8_t> seen(before.size(), 0);
-  const auto whole = [&](int32_t base, size_t from) {
-    const auto total = size_t(std::count(grid.keys.begin(), grid.keys.end(), base));
+  const auto walledOff = [&](int32_t base, size_t from) {
     std::fill(seen.begin(), seen.end(), 0);
     seen[from] = 1;
-    size_t reached = 1;
     flood(g, {from}, [&](size_t n, int, int) {
       if (seen[n] || grid.keys[n] != base) return false;
-      seen[n] = 1, ++reached;
+      seen[n] = 1;
       return true;
     });
-    return reached == total;
+    std::vector<size_t> off;
+    for (size_t c = 0; c < grid.keys.size(); ++c)
+      if (grid.keys[c] == base && !seen[c]) off.push_back(c);
+    return off;
   };
   for (size_t k = 0; k < keys.size(); ++k) {
     const int32_t key = keys[k];
@@ -169,11 +173,22 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
       });
       if (kind == 2 && piece.size() >= minCells) {
         for (size_t c : piece) grid.keys[c] = key;
-        if (whole(kBackKey, g.cell(0, 0)) && whole(kFloorKey, g.cell(0, g.rows - 1))) {
-          out.joinedCells += piece.size();
-        } else {
+        std::vector<size_t> off = walledOff(kBackKey, g.cell(0, 0));
+        const std::vector<size_t> offFloor = walledOff(kFloorKey, g.cell(0, g.rows - 1));
+        off.insert(off.end(), offFloor.begin(), offFloor.end());
+        if (std::any_of(off.begin(), off.end(), [&](size_t c) { return maps.triangle[c] >= 0; })) {
           for (size_t c : piece) grid.keys[c] = before[c];
+          continue;
         }
+        out.joinedCells += piece.size();
+        if (off.empty()) continue;
+        CellRegion opening{g.columns, -1, off.size()};
+        for (size_t c : off) {
+          grid.keys[c] = kHoleKey;
+          const int column = int(c % size_t(g.columns));
+          opening.first = std::min(opening.first, column), opening.last = std::max(opening.last, column);
+        }
+        out.openings.push_back(opening);
       } else if (kind != 2 && piece.size() >= size_t(w) * size_t(w)) {
         out.thin.push_back({first, last, piece.size()});
       }

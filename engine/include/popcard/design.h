@@ -8,9 +8,10 @@
 // neighbouring strips are one patch; long chains get legs (a V extended down to the floor) or
 // beams (an H extended back to the back) until 1-/2-path propagation proves every patch rigid;
 // features no column's staircase reaches but that lie in the plane of a patch beside them (the
-// arms of a cross on a roof) join that patch, cut free around them, when at least
-// minPatchWidthMm thick (thinner ones are reported as Dropped); openings through which the
-// model shows the back or floor are cut out where that leaves every fold in place. Strips that still fail fall back to boxes B - H - V - F (always stable).
+// arms of a cross on a roof, a fence's bar between its posts) join that patch, cut free around
+// them, when at least minPatchWidthMm thick (thinner ones are reported as Dropped); openings
+// through which the model shows the back or floor are cut out where that leaves every fold in
+// place. Strips that still fail fall back to boxes B - H - V - F (always stable).
 // By default the designer also builds the card from boxes alone, measures both cards against
 // the model (fidelity.h) and keeps the one that gets less wrong (DesignOptions::construction).
 // Whatever happens, a returned Design has passed checkFoldability and checkStability.
