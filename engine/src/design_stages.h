@@ -52,6 +52,15 @@ inline double cellDepthMm(const GridShape& g, int32_t key, int j) {
   return isV(key) ? levelOf(key) * p : levelOf(key) * p - (g.topRows - j - 0.5) * p;
 }
 
+/// Whether a structure plane, V at depth `level` pitches or H at height `level` pitches, may own
+/// a cell of row j: its corners stay above the floor and in front of the back (V2), and the
+/// closed card stays inside its border (V5; the conditions are linear, so the corners suffice).
+inline bool structurePlaneFits(const GridShape& g, bool vertical, int level, int j) {
+  const int t = g.topRows;
+  if (vertical) return level > 0 && level >= j - t + 1 && (t - j) + 2 * level <= g.closedCells;
+  return level > 0 && level >= t - j && 2 * level - t + j + 1 <= g.closedCells;
+}
+
 /// Cells the report speaks of: their columns [first, last] and how many.
 struct CellRegion {
   int first = 0, last = 0;

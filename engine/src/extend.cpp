@@ -22,14 +22,6 @@ namespace {
 // The designer's own reading of "shows the model": the metrics' surface angle.
 constexpr double kNormalDeg = FidelityOptions{}.surfaceNormalDeg;
 
-// Whether a structure plane may own a cell of row j: its corners stay above the floor and behind
-// the back (V2) and the closed card stays in its border (V5), as slicing allows (slice.cpp).
-bool planeAllowed(const GridShape& g, int32_t key, int j) {
-  const int t = g.topRows, level = levelOf(key);
-  if (isV(key)) return level > 0 && level >= j - t + 1 && (t - j) + 2 * level <= g.closedCells;
-  return level > 0 && level >= t - j && 2 * level - t + j + 1 <= g.closedCells;
-}
-
 // Visits, from `open`, every cell reachable through 4-neighbours that `enter` admits (enter
 // marks what it admits, so each cell is entered once).
 template <typename Enter>
@@ -76,7 +68,7 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
     if (j == 0 || j + 1 == g.rows) return false;  // B's top row and F's bottom row stay theirs
     const size_t c = g.cell(i, j);
     const int32_t now = grid.keys[c];
-    if ((now != kBackKey && now != kFloorKey) || maps.triangle[c] < 0 || !planeAllowed(g, key, j) || onFold(i, j))
+    if ((now != kBackKey && now != kFloorKey) || maps.triangle[c] < 0 || !structurePlaneFits(g, isV(key), levelOf(key), j) || onFold(i, j))
       return false;
     const float facing = isV(key) ? maps.normals[3 * c + 2] : maps.normals[3 * c + 1];
     return facing >= normalCos && showsWell(key, j, c) && !showsWell(now, j, c);

@@ -216,7 +216,7 @@ class StaircaseDp {
                  : 0.0;
     };
     for (int m = 0; m < levels_; ++m) {
-      const bool vOk = m == 0 ? j < t : m >= j - t + 1 && (t - j) + 2 * m <= g_.closedCells;
+      const bool vOk = m == 0 ? j < t : structurePlaneFits(g_, true, m, j);
       double v = kInf;
       if (vOk) {
         v = cost(m * p, vKey(m), m == 0 ? 1 : weight) +
@@ -230,7 +230,7 @@ class StaircaseDp {
           v += sides_.front * side;
       }
       vCost_[size_t(m)] = v;
-      const bool hOk = m > j - t && (t - j + 2 * m + 1) <= g_.closedCells;
+      const bool hOk = structurePlaneFits(g_, false, t - j + m, j);
       hCost_[size_t(m)] = hOk ? cost((m + 0.5) * p, hKey(t - j + m), weight) +
                                     missCost * (model - countWithin(up, (m + 0.5) * p, kMetrics.surfaceToleranceMm)) +
                                     side45((m + 0.5) * p)
