@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,13 +20,6 @@ namespace popcard {
 namespace {
 
 constexpr int32_t kBackId = 0, kFloorId = 1;
-
-// Whole cells in `mm`, when it is one within rounding.
-bool wholeCells(double mm, double pitch, int& cells) {
-  const double n = mm / pitch;
-  cells = int(std::lround(n));
-  return std::fabs(n - cells) <= 1e-9 * std::fmax(1.0, n);
-}
 
 }  // namespace
 
@@ -41,10 +35,11 @@ Result<Plan> designBaseline(const Maps45& maps, const Card& card, const Baseline
       maps.rows != int(std::ceil((card.backHeightMm + card.floorDepthMm) / pitch - 1e-9)) ||
       maps.depthMm.size() != cells || maps.triangle.size() != cells || maps.uTopMm != card.backHeightMm)
     return Status(ErrorCode::InvalidArgument, "maps do not match the card at their pitch (columns x rows, arrays, uTopMm)");
-  int top = 0;
-  if (!wholeCells(card.backHeightMm, pitch, top))
+  const std::optional<int> backRows = wholePitches(card.backHeightMm, pitch);
+  if (!backRows)
     return Status(ErrorCode::InvalidArgument, "card.backHeightMm is not a whole number of pitches (" +
                                                   std::to_string(pitch) + " mm): fold rows must lie on cell boundaries");
+  const int top = *backRows;
   const int limit = int(std::floor(card.closedLimitMm() / pitch + 1e-9));
   if (limit < 2) return Status(ErrorCode::InvalidArgument, "the card's closed limit is under two pitches: no box fits");
   const int width = std::max(1, int(std::ceil(options.columnWidthMm / pitch - 1e-9)));

@@ -293,10 +293,11 @@ Result<double> bestStaircaseSurfacePercent(const Maps45& maps, const Card& card,
   if (Status s = validateOptions(card, options); !s.isOk()) return s;
   if (Status s = validateMaps(maps, card, options); !s.isOk()) return s;
   const double p = maps.pitchMm;
-  const int top = int(std::lround(card.backHeightMm / p));
-  if (std::fabs(top * p - card.backHeightMm) > 1e-9 * std::fmax(1.0, card.backHeightMm))
+  const std::optional<int> backRows = wholePitches(card.backHeightMm, p);
+  if (!backRows)
     return Status(ErrorCode::InvalidArgument, "card.backHeightMm is not a whole number of pitches (" + num(p) +
                                                   " mm): folds on cell boundaries cannot reach the central fold");
+  const int top = *backRows;
   const int levels = maps.rows + 1;  // every depth and height a staircase on the sheet reaches
   const double normalCos = std::cos(options.surfaceNormalDeg * kPi / 180);
   constexpr int kUnreached = -1;

@@ -414,6 +414,13 @@ Status checkMapsFitCard(const Maps45& maps, const Card& card) {
   return Status::ok();
 }
 
+std::optional<int> wholePitches(double mm, double pitchMm) {
+  const double n = mm / pitchMm;
+  const auto cells = int(std::lround(n));
+  if (std::fabs(n - cells) <= 1e-9 * std::fmax(1.0, n)) return cells;
+  return std::nullopt;
+}
+
 Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptions& options) {
   if (Status s = validate(mesh, card, options); !s.isOk()) return s;
   Maps45 maps;

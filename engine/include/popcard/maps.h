@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "popcard/card.h"
@@ -95,5 +96,10 @@ Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptio
 /// array of that length. InvalidArgument naming what disagrees (each message names Maps45).
 /// For stages that take maps as input (the designer, the metrics).
 Status checkMapsFitCard(const Maps45& maps, const Card& card);
+
+/// How many pitches `mm` is, when it is a whole number of them within rounding (1e-9 of the
+/// count); nullopt otherwise. Plans whose fold rows lie on cell boundaries need
+/// card.backHeightMm to be one, so that the central fold does too.
+std::optional<int> wholePitches(double mm, double pitchMm);
 
 }  // namespace popcard
