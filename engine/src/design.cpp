@@ -379,12 +379,10 @@ double mismatchScore(const FidelityReport& f) {
          f.contourDifference45Percent + 0.5 * double(f.cutCount);
 }
 
-// The metrics of the report, at the maps' pitch and the default tolerances; `model` is
-// modelContours at those.
-Status measure(Design& design, const Maps45& maps, const detail::ModelContours& model, const Card& card) {
-  FidelityOptions options;
-  options.pitchMm = maps.pitchMm;
-  auto fidelity = detail::measureFidelity(design.plan, maps, card, options, model);
+// The metrics of the report; `model` is modelContours at `metrics`.
+Status measure(Design& design, const Maps45& maps, const detail::ModelContours& model, const Card& card,
+               const FidelityOptions& metrics) {
+  auto fidelity = detail::measureFidelity(design.plan, maps, card, metrics, model);
   if (!fidelity.isOk()) return fidelity.status();
   design.report.fidelity = fidelity.value();
   return Status::ok();
@@ -425,13 +423,15 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   const auto share = [&reached](double from, double to) -> DesignProgress {
     return [&reached, from, to](std::string_view stage, double fraction) { reached(stage, from + (to - from) * fraction); };
   };
-  // The model's contours, for the fit and for the metrics of every card built here.
-  constexpr FidelityOptions kMetrics{};
-  const detail::ModelContours model = detail::modelContours(maps, kMetrics.contourDepthJumpMm, kMetrics.contourCreaseDeg);
+  // The report's metrics: the default tolerances at the maps' pitch. The model's contours at
+  // those serve the fit and the metrics of every card built here.
+  FidelityOptions metrics;
+  metrics.pitchMm = maps.pitchMm;
+  const detail::ModelContours model = detail::modelContours(maps, metrics.contourDepthJumpMm, metrics.contourCreaseDeg);
   const auto measured = [&](Construction construction, const DesignProgress& progress) -> Result<Design> {
     auto design = designConstruction(maps, model, segmentation, card, options, construction, progress);
     if (design.isOk())
-      if (Status s = measure(design.value(), maps, model, card); !s.isOk()) return s;
+      if (Status s = measure(design.value(), maps, model, card, metrics); !s.isOk()) return s;
     return design;
   };
   if (options.construction != Construction::Auto) {

@@ -233,9 +233,9 @@ struct Design {
 /// Weak patches (WeakPatchMode::Correct) get supports until none is weak, no candidate
 /// relieves any, or maxCorrectionRounds; a support whose plan fails either check is not kept.
 /// Time: about rows x that state count per strip, plus the checks and a fidelity measure, per
-/// construction; for the bunny at the default 0.5 mm pitch natively ~110 ms (staircases) and
-/// ~85 ms (boxes). Under Auto the native build runs the two on two threads (~120 ms in all);
-/// the wasm build, which has no threads, one after the other.
+/// construction; for the bunny at the default 0.5 mm pitch natively ~85 ms (staircases) and
+/// ~60 ms (boxes). Under Auto the native build runs the two on two threads (~95 ms in all);
+/// the wasm build, which has no threads, one after the other (~215 ms).
 Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
                               const DesignOptions& options = {});
 
