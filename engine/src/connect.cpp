@@ -124,9 +124,11 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm) {
     holes.back().cells = cellsOf.back().size();
   }
   std::vector<bool> keep(holes.size());
-  // An opening smaller than two minimum widths square costs a whole cut for a few pixels of
-  // contour: it stays solid.
-  for (size_t h = 0; h < holes.size(); ++h) keep[h] = holes[h].cells >= size_t(2 * w) * size_t(2 * w);
+  // An opening costs at least three or four cuts. Below two squares of side 2 w_min, what its
+  // outline adds to the contours rarely pays for them (over the shared and assimp models at 1,
+  // 0.5 and 0.25 mm, one such square instead left the torus' floor slivers and small openings
+  // of the bunny and spider cut, with more cuts and no better contours): it stays solid.
+  for (size_t h = 0; h < holes.size(); ++h) keep[h] = holes[h].cells >= 2 * size_t(2 * w) * size_t(2 * w);
   // Cut, then undo every opening inside a patch that the cutting split.
   const std::vector<int32_t> solid = grid.keys;
   for (size_t h = 0; h < holes.size(); ++h)

@@ -135,12 +135,13 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm);
 /// label), so folds and the cuts between patches stay as they were and each patch keeps a
 /// frame >= w_min wide: rigidity and B-F paths are untouched. A V cell is only cut where the front
 /// view sees the back there too. A cut that would split a patch
-/// anyway (a ring-shaped opening) is not made. Openings of fewer cells than a 2 w_min square stay solid.
+/// anyway (a ring-shaped opening) is not made. Openings of fewer cells than two 2 w_min squares stay
+/// solid.
 using Hole = CellRegion;
 std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm);
 
 /// Spec 3.5, the vector part (smooth_holes.cpp): each hole's cell-staircase outline moves onto
-/// the model's vector contours where they run within 0.75 pitch of it, simplified within 0.2
+/// the model's vector contours where they run within 0.75 pitch of it, simplified within one
 /// pitch, in the hole's ring, its patch's inner ring and the cuts. A hole whose new outline
 /// would come within half a pitch of another edge of its patch keeps its staircase. The result
 /// is returned only if it passes both checks; else `plan` unchanged. `smoothed` counts holes.

@@ -85,7 +85,7 @@ struct DesignOptions {
   /// one pitch, at most 50. Default 2 (spec 3.0). Rounded up to whole cells.
   double minPatchWidthMm = 2;
   /// G: a patch more than this in front of the back or floor that the model shows through an
-  /// opening is cut out there (openings smaller than a square of twice the larger of
+  /// opening is cut out there (openings smaller than two squares of side twice the larger of
   /// minPatchWidthMm and minFoldLengthMm stay solid); a model cell counts as shown when a patch
   /// is within this of it (DesignChange::Dropped/Flattened). mm, 0.01..50. Default 1.5 (spec 3.0).
   double gapMm = 1.5;
