@@ -471,6 +471,24 @@ TEST_CASE("designFromMesh runs the whole pipeline", "[design]") {
         ErrorCode::InvalidArgument);
 }
 
+// glTF-Asset-Generator's Mesh_PrimitiveMode_04 is one square in the plane z = 0, facing +Z. Placed
+// touching the back, it lies in the back's plane; tilted, its top leans out and it pops up.
+TEST_CASE("a flat model against the back is refused, saying so; tilted it becomes a card", "[design]") {
+  auto square = test::loadFile(test::assimpModelPath("glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_04.gltf"));
+  REQUIRE(square.isOk());
+  DesignFromMeshOptions options;
+  options.maps.pitchMm = kPitchMm;
+  auto flat = designFromMesh(square.value().mesh, Card{}, options);
+  REQUIRE_FALSE(flat.isOk());
+  CHECK(flat.status().code() == ErrorCode::NoTriangles);
+  CHECK_THAT(flat.status().message(), Catch::Matchers::Contains("lies flat against the back"));
+  options.placement.tiltDeg = 30;
+  auto tilted = designFromMesh(square.value().mesh, Card{}, options);
+  REQUIRE(tilted.isOk());
+  requireValid(tilted.value());
+  CHECK(tilted.value().plan.patches.size() > 2);
+}
+
 TEST_CASE("bad options and mismatched inputs are InvalidArgument", "[design]") {
   const Card card;
   MapOptions mapOptions;

@@ -9,30 +9,10 @@
 using namespace popcard;
 using popcard::test::assimpModelPath;
 using popcard::test::dataPath;
+using popcard::test::loadFile;
 using popcard::test::readBytes;
+using popcard::test::withSiblings;
 
-namespace {
-
-// Reads sibling files the way the CLI does, so that .gltf test files with .bin buffers load.
-LoadOptions withSiblings(const std::string& path) {
-  LoadOptions options;
-  const std::string folder = path.substr(0, path.find_last_of('/') + 1);
-  options.resolveResource = [folder](const std::string& uri) -> Result<std::vector<uint8_t>> {
-    auto bytes = readBytes(folder + uri);
-    if (bytes.empty()) return Status(ErrorCode::MissingBuffer, "no file " + uri);
-    return bytes;
-  };
-  return options;
-}
-
-Result<LoadedMesh> loadFile(const std::string& path) {
-  const auto bytes = readBytes(path);
-  INFO("reading " << path);
-  REQUIRE(!bytes.empty());
-  return loadGltf(bytes, withSiblings(path));
-}
-
-}  // namespace
 
 TEST_CASE("every shared model loads with its triangle count", "[loader]") {
   for (const auto& model : test::sharedModels()) {

@@ -65,6 +65,7 @@ class StageReporter {
 Status validate(const Maps45& maps, const Segmentation& segmentation, const Card& card, const DesignOptions& o) {
   if (Status s = validateCard(card); !s.isOk()) return s;
   if (Status s = checkMapsFitCard(maps, card); !s.isOk()) return s;
+  if (Status s = checkModelStandsOut(maps); !s.isOk()) return s;
   const double p = maps.pitchMm;
   if (!inRange(o.minPatchWidthMm, p, 50))
     return invalid("DesignOptions.minPatchWidthMm must be in [pitch, 50] mm");

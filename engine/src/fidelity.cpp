@@ -60,7 +60,8 @@ Status validateMaps(const Maps45& maps, const Card& card, const FidelityOptions&
   if (maps.pitchMm != o.pitchMm)
     return Status(ErrorCode::InvalidArgument, "the maps were rendered at " + num(maps.pitchMm) +
                                                   " mm, not at FidelityOptions.pitchMm (" + num(o.pitchMm) + " mm)");
-  return checkMapsFitCard(maps, card);
+  if (Status s = checkMapsFitCard(maps, card); !s.isOk()) return s;
+  return checkModelStandsOut(maps);
 }
 
 Status validate(const Plan& plan, const Card& card, const FidelityOptions& o) {

@@ -414,6 +414,23 @@ Status checkMapsFitCard(const Maps45& maps, const Card& card) {
   return Status::ok();
 }
 
+Status checkModelStandsOut(const Maps45& maps) {
+  bool shown = false;
+  for (int j = 0; j < maps.rows; ++j) {
+    const double base = std::fmax(0.0, -maps.cellU(j));
+    for (int i = 0; i < maps.columns; ++i) {
+      const size_t c = size_t(j) * size_t(maps.columns) + size_t(i);
+      if (maps.triangle[c] < 0) continue;
+      if (double(maps.depthMm[c]) > base) return Status::ok();
+      shown = true;
+    }
+  }
+  if (!shown) return Status(ErrorCode::NoTriangles, "the placed model shows nowhere in the 45-degree view");
+  return Status(ErrorCode::NoTriangles,
+                "the placed model lies flat against the back or the floor: nothing of it stands out to pop up "
+                "(tilt or turn it, or give it depth)");
+}
+
 std::optional<int> wholePitches(double mm, double pitchMm) {
   const double n = mm / pitchMm;
   const auto cells = int(std::lround(n));

@@ -97,6 +97,12 @@ Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptio
 /// For stages that take maps as input (the designer, the metrics).
 Status checkMapsFitCard(const Maps45& maps, const Card& card);
 
+/// Ok when some cell of `maps` shows the model in front of the back or above the floor, so
+/// something can pop up. NoTriangles otherwise, saying which: the model shows nowhere in the
+/// 45-degree view, or it lies flat against the back or floor (a flat model facing the front is
+/// placed touching the back). For stages that take maps as input (the designer, the metrics).
+Status checkModelStandsOut(const Maps45& maps);
+
 /// How many pitches `mm` is, when it is a whole number of them within rounding (1e-9 of the
 /// count); nullopt otherwise. Plans whose fold rows lie on cell boundaries need
 /// card.backHeightMm to be one, so that the central fold does too.
