@@ -472,8 +472,9 @@ TEST_CASE("designFromMesh runs the whole pipeline", "[design]") {
 }
 
 // glTF-Asset-Generator's Mesh_PrimitiveMode_04 is one square in the plane z = 0, facing +Z. Placed
-// touching the back, it lies in the back's plane; tilted, its top leans out and it pops up.
-TEST_CASE("a flat model against the back is refused, saying so; tilted it becomes a card", "[design]") {
+// touching the back, it lies in the back's plane; turned 90 degrees, it is seen edge-on; tilted,
+// its top leans out and it pops up.
+TEST_CASE("a flat model against the back or edge-on is refused, saying so; tilted it becomes a card", "[design]") {
   auto square = test::loadFile(test::assimpModelPath("glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_04.gltf"));
   REQUIRE(square.isOk());
   DesignFromMeshOptions options;
@@ -482,6 +483,11 @@ TEST_CASE("a flat model against the back is refused, saying so; tilted it become
   REQUIRE_FALSE(flat.isOk());
   CHECK(flat.status().code() == ErrorCode::NoTriangles);
   CHECK_THAT(flat.status().message(), Catch::Matchers::Contains("lies flat against the back"));
+  options.placement.yawDeg = 90;
+  auto edgeOn = designFromMesh(square.value().mesh, Card{}, options);
+  CHECK(edgeOn.status().code() == ErrorCode::NoTriangles);
+  CHECK_THAT(edgeOn.status().message(), Catch::Matchers::Contains("seen edge-on"));
+  options.placement.yawDeg = 0;
   options.placement.tiltDeg = 30;
   auto tilted = designFromMesh(square.value().mesh, Card{}, options);
   REQUIRE(tilted.isOk());

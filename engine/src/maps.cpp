@@ -425,7 +425,10 @@ Status checkModelStandsOut(const Maps45& maps) {
       shown = true;
     }
   }
-  if (!shown) return Status(ErrorCode::NoTriangles, "the placed model shows nowhere in the 45-degree view");
+  if (!shown)
+    return Status(ErrorCode::NoTriangles,
+                  "the placed model shows nowhere in the 45-degree view (a flat model seen edge-on has no area "
+                  "there: turn it)");
   return Status(ErrorCode::NoTriangles,
                 "the placed model lies flat against the back or the floor: nothing of it stands out to pop up "
                 "(tilt or turn it, or give it depth)");

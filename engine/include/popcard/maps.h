@@ -99,8 +99,9 @@ Status checkMapsFitCard(const Maps45& maps, const Card& card);
 
 /// Ok when some cell of `maps` shows the model in front of the back or above the floor, so
 /// something can pop up. NoTriangles otherwise, saying which: the model shows nowhere in the
-/// 45-degree view, or it lies flat against the back or floor (a flat model facing the front is
-/// placed touching the back). For stages that take maps as input (the designer, the metrics).
+/// 45-degree view (a flat model seen edge-on), or it lies flat against the back or floor (a
+/// flat model facing the front is placed touching the back). For stages that take maps as
+/// input (the designer, the metrics).
 Status checkModelStandsOut(const Maps45& maps);
 
 /// How many pitches `mm` is, when it is a whole number of them within rounding (1e-9 of the
