@@ -17,9 +17,11 @@ namespace {
 
 // Snap radius: a staircase corner lies within sqrt(2)/2 pitch of the curve it steps along.
 constexpr double kSnapPitches = 0.75;
-// Simplification tolerance: one cell, about what the cell staircase is off already; it also turns the
-// stairs of outline stretches that follow no contour into straight slanted cuts.
-constexpr double kSimplifyPitches = 1;
+// Simplification tolerance: inside the 2-pixel radius within which the contour metrics match
+// (fidelity.h), so the outline still reads as the model's contour; it also turns the stairs of
+// outline stretches that follow no contour into straight slanted cuts. At one pitch the torus'
+// hole took 13 more cuts at 0.25 mm (3 at 1 mm) for no better contour metric.
+constexpr double kSimplifyPitches = 1.5;
 // Clearance kept from the patch's other edges; cutHoles leaves at least w_min (>= 1 pitch).
 constexpr double kClearancePitches = 0.5;
 
