@@ -70,6 +70,22 @@ test('a malformed file shows a readable error and the page still works', async (
   await page.close();
 });
 
+// assimp's triangle.stl is one flat triangle: placed on the card it lies against the back or the
+// floor, so there is nothing to pop up. The page says so and keeps the card it had.
+test('a flat model gets an error that says why, and the previous card stays', async () => {
+  const { page, errors } = await openPage(app.browser, app.server.url);
+  await waitForStatus(page, 'ready');
+  const before = await page.locator('#report').textContent();
+  await page.setInputFiles('#file-input', '/usr/share/assimp/models/STL/triangle.stl');
+  await waitForStatus(page, 'error');
+  const message = await page.locator('#error').textContent();
+  assert.match(message, /lies flat against the back or the floor/);
+  assert.match(message, /turn or tilt a flat one/);
+  assert.equal(await page.locator('#report').textContent(), before);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('the app is served under a strict Content-Security-Policy and .wasm as application/wasm', async () => {
   const page = await fetch(app.server.url);
   const csp = page.headers.get('content-security-policy');

@@ -41,7 +41,8 @@ const ADVICE = {
   NonFiniteVertex: 'The model contains broken coordinates (NaN or infinity). Repair or re-export it.',
   RecursiveNodes: 'The model\'s node hierarchy loops back on itself. Re-export it.',
   NoScene: 'The file holds no scene to show. Check that the export included your objects.',
-  NoTriangles: 'The model has no surfaces (only points or lines, or nothing). Choose a solid model.',
+  NoTriangles: 'Nothing of the model can stand out of the card: it has no surfaces (only points or lines), or it is ' +
+    'flat and lies against the back or is seen edge-on. Choose a solid model, or turn or tilt a flat one.',
   TooLarge: 'The model is too large. Simplify it (fewer triangles) and try again.',
   UnsupportedFeature: 'The model uses a feature Popcard cannot read yet.',
   InvalidArgument: 'An option is out of range. Reset the options and try again.',
