@@ -61,7 +61,7 @@ test('a malformed file shows a readable error and the page still works', async (
   });
   await waitForStatus(page, 'error');
   const message = await page.locator('#error').textContent();
-  assert.match(message, /Could not load broken\.glb/);
+  assert.match(message, /Could not make a card from broken\.glb/);
   assert.match(message, /not a glTF/);
   await page.setInputFiles('#file-input', path.join(repoRoot, 'tests', 'data', 'models', 'house.glb'));
   await waitForStatus(page, 'ready');
@@ -79,6 +79,7 @@ test('a flat model gets an error that says why, and the previous card stays', as
   await page.setInputFiles('#file-input', '/usr/share/assimp/models/STL/triangle.stl');
   await waitForStatus(page, 'error');
   const message = await page.locator('#error').textContent();
+  assert.match(message, /Could not make a card from triangle\.stl/);
   assert.match(message, /lies flat against the back or the floor/);
   assert.match(message, /turn or tilt a flat one/);
   assert.equal(await page.locator('#report').textContent(), before);

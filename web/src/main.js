@@ -48,13 +48,14 @@ const ADVICE = {
   InvalidArgument: 'An option is out of range. Reset the options and try again.',
 };
 
-function showError(fileName, error) {
+/** Shows what went wrong with `fileName`; `failed` says what could not be done with it. */
+function showError(fileName, error, failed = 'make a card from') {
   if (error?.code === 'Cancelled') return;  // a newer run replaced this one
   const box = $('error');
   box.hidden = false;
   box.replaceChildren();
   const title = document.createElement('strong');
-  title.textContent = `Could not load ${fileName}`;
+  title.textContent = `Could not ${failed} ${fileName}`;
   const what = document.createElement('p');
   what.textContent = error.message ?? String(error);
   const advice = document.createElement('p');
@@ -270,7 +271,7 @@ $('play').addEventListener('click', () => {
 watchOptionState(() => { currentMaps = null; if (currentModel) design(); });
 $('downloads').addEventListener('click', (event) => {
   const format = event.target.closest('button')?.dataset.format;
-  if (format) download(format).catch((error) => showError(currentModel.name, error));
+  if (format) download(format).catch((error) => showError(currentModel.name, error, 'export'));
 });
 
 $('file-input').addEventListener('change', async () => {
