@@ -32,27 +32,14 @@ Patches connectPatches(const PlaneGrid& grid) {
     out.keyOf.push_back(key);
     return id;
   };
-  std::vector<size_t> stack;
   const auto flood = [&](size_t seed, int32_t id) {
     const int32_t key = grid.keys[seed];
     labels[seed] = id;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      const size_t c = stack.back();
-      stack.pop_back();
-      const int i = int(c % size_t(g.columns)), j = int(c / size_t(g.columns));
-      const auto visit = [&](int ni, int nj) {
-        if (ni < 0 || nj < 0 || ni >= g.columns || nj >= g.rows) return;
-        const size_t n = g.cell(ni, nj);
-        if (labels[n] != LabelGrid::kNoPaper || grid.keys[n] != key) return;
-        labels[n] = id;
-        stack.push_back(n);
-      };
-      visit(i - 1, j);
-      visit(i + 1, j);
-      visit(i, j - 1);
-      visit(i, j + 1);
-    }
+    floodCells(g, {seed}, [&](size_t n, int, int) {
+      if (labels[n] != LabelGrid::kNoPaper || grid.keys[n] != key) return false;
+      labels[n] = id;
+      return true;
+    });
   };
   // Row 0 is back and the last row floor in every column (V5 leaves no structure there), so
   // each of B and F is one component.
@@ -101,26 +88,21 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm) {
   std::vector<int32_t> region(grid.keys.size(), -1);
   std::vector<Hole> holes;
   std::vector<std::vector<size_t>> cellsOf;
-  std::vector<size_t> stack;
   for (size_t seed = 0; seed < core.size(); ++seed) {
     if (!core[seed] || region[seed] >= 0) continue;
     const int32_t id = int32_t(holes.size());
-    holes.push_back({g.columns, -1, 0});
-    cellsOf.emplace_back();
+    const int column = int(seed % size_t(g.columns));
+    holes.push_back({column, column, 0});
+    cellsOf.emplace_back(1, seed);
     region[seed] = id;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      const size_t c = stack.back();
-      stack.pop_back();
-      cellsOf.back().push_back(c);
-      const int i = int(c % size_t(g.columns)), j = int(c / size_t(g.columns));
+    floodCells(g, {seed}, [&](size_t n, int i, int) {
+      if (!core[n] || region[n] >= 0) return false;
+      region[n] = id;
+      cellsOf.back().push_back(n);
       holes.back().first = std::min(holes.back().first, i);
       holes.back().last = std::max(holes.back().last, i);
-      for (const auto& [ni, nj] : {std::pair{i - 1, j}, std::pair{i + 1, j}, std::pair{i, j - 1}, std::pair{i, j + 1}}) {
-        const size_t n = g.cell(ni, nj);  // core cells are >= w from the grid edge
-        if (core[n] && region[n] < 0) region[n] = id, stack.push_back(n);
-      }
-    }
+      return true;
+    });
     holes.back().cells = cellsOf.back().size();
   }
   std::vector<bool> keep(holes.size());

@@ -52,6 +52,26 @@ inline double cellDepthMm(const GridShape& g, int32_t key, int j) {
   return isV(key) ? levelOf(key) * p : levelOf(key) * p - (g.topRows - j - 0.5) * p;
 }
 
+/// Visits, from the cells `open`, every cell of `g` reachable through 4-neighbours that
+/// `enter(cell, i, j)` admits; enter marks what it admits, so each cell is entered once. The
+/// cells of `open` themselves are not passed to enter.
+template <typename Enter>
+void floodCells(const GridShape& g, std::vector<size_t> open, Enter&& enter) {
+  while (!open.empty()) {
+    const size_t c = open.back();
+    open.pop_back();
+    const int i = int(c % size_t(g.columns)), j = int(c / size_t(g.columns));
+    const auto step = [&](int ni, int nj) {
+      const size_t n = g.cell(ni, nj);
+      if (enter(n, ni, nj)) open.push_back(n);
+    };
+    if (i > 0) step(i - 1, j);
+    if (i + 1 < g.columns) step(i + 1, j);
+    if (j > 0) step(i, j - 1);
+    if (j + 1 < g.rows) step(i, j + 1);
+  }
+}
+
 /// Whether a structure plane, V at depth `level` pitches or H at height `level` pitches, may own
 /// a cell of row j: its corners stay above the floor and in front of the back (V2), and the
 /// closed card stays inside its border (V5; the conditions are linear, so the corners suffice).

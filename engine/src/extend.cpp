@@ -22,25 +22,6 @@ namespace {
 // The designer's own reading of "shows the model": the metrics' surface angle.
 constexpr double kNormalDeg = FidelityOptions{}.surfaceNormalDeg;
 
-// Visits, from `open`, every cell reachable through 4-neighbours that `enter` admits (enter
-// marks what it admits, so each cell is entered once).
-template <typename Enter>
-void flood(const GridShape& g, std::vector<size_t> open, Enter&& enter) {
-  while (!open.empty()) {
-    const size_t c = open.back();
-    open.pop_back();
-    const int i = int(c % size_t(g.columns)), j = int(c / size_t(g.columns));
-    const auto step = [&](int ni, int nj) {
-      const size_t n = g.cell(ni, nj);
-      if (enter(n, ni, nj)) open.push_back(n);
-    };
-    if (i > 0) step(i - 1, j);
-    if (i + 1 < g.columns) step(i + 1, j);
-    if (j > 0) step(i, j - 1);
-    if (j + 1 < g.rows) step(i, j + 1);
-  }
-}
-
 }  // namespace
 
 Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
@@ -97,7 +78,7 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
   const auto walledOff = [&](int32_t base, size_t from) {
     std::fill(seen.begin(), seen.end(), 0);
     seen[from] = 1;
-    flood(g, {from}, [&](size_t n, int, int) {
+    floodCells(g, {from}, [&](size_t n, int, int) {
       if (seen[n] || grid.keys[n] != base) return false;
       seen[n] = 1;
       return true;
@@ -112,7 +93,7 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
     const std::vector<size_t>& seeds = cellsOfKey[k];
     // Grow from the plane's cells (as sliced) over joinable cells.
     cells.clear();
-    flood(g, seeds, [&](size_t n, int i, int j) {
+    floodCells(g, seeds, [&](size_t n, int i, int j) {
       if (grown[n] || !joinable(key, i, j)) return false;
       grown[n] = 1, cells.push_back(n);
       return true;
@@ -142,7 +123,7 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
           }
       }
     // ... and still reaches the plane's cells through kept cells.
-    flood(g, seeds, [&](size_t n, int, int) {
+    floodCells(g, seeds, [&](size_t n, int, int) {
       if (kept[n] != 1) return false;
       kept[n] = 2;
       return true;
@@ -157,7 +138,7 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
       piece.assign(1, seed);
       kept[seed] = 3;
       int first = int(seed % size_t(g.columns)), last = first;
-      flood(g, {seed}, [&](size_t n, int i, int) {
+      floodCells(g, {seed}, [&](size_t n, int i, int) {
         if (!grown[n] || kept[n] != kind) return false;
         kept[n] = 3, piece.push_back(n);
         first = std::min(first, i), last = std::max(last, i);
