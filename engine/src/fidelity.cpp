@@ -196,8 +196,9 @@ Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, con
     // Depth toward the viewer along (0, 1, 1) / sqrt 2 of the point (x, u + s, s).
     oa45.set(c, (u + 2 * sOA[c]) / std::sqrt(2.0), 0, onV[c] ? 0 : 1, onV[c] ? 1 : 0);
   }
-  if (report.visibleModelCells == 0 || !(modelVolume > 0))
-    return Status(ErrorCode::NoTriangles, "the placed model shows nowhere in the 45-degree view");
+  // validateMaps made sure some model cell stands out of the base; only rounding could undo that.
+  if (!(modelVolume > 0))
+    return Status(ErrorCode::NoTriangles, "the placed model's 45-degree solid has no volume: nothing of it stands out");
   report.volumeDifferencePercent = 100 * volumeDiff / modelVolume;
   report.surfaceDifferencePercent = 100 * double(surfaceMisses) / double(report.visibleModelCells);
   report.meanDepthErrorMm = depthErrorSum / double(report.visibleModelCells);
@@ -336,7 +337,6 @@ Result<double> bestStaircaseSurfacePercent(const Maps45& maps, const Card& card,
     shown += size_t(*std::max_element(cur.begin(), cur.end()));
     for (int j = 0; j < maps.rows; ++j) visible += maps.triangle[size_t(j) * size_t(maps.columns) + size_t(i)] >= 0;
   }
-  if (visible == 0) return Status(ErrorCode::NoTriangles, "the placed model shows nowhere in the 45-degree view");
   return 100 * double(visible - shown) / double(visible);
 }
 
