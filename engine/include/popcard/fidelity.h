@@ -72,8 +72,9 @@ struct FidelityReport {
 /// InvalidArgument for a bad card or option (the message names it), a plan whose sheet size
 /// differs from the card by more than options.pitchMm (a grid plan rounds the card up to whole
 /// cells), or an evaluation grid over 50 million cells;
-/// UnsupportedFeature naming the first patch that is not on a V or H plane; NoTriangles when
-/// the model shows nowhere in the 45-degree view (there is no volume to compare with); and
+/// UnsupportedFeature naming the first patch that is not on a V or H plane; NoTriangles as
+/// checkModelStandsOut (maps.h) when nothing of the model stands out of the base (there is no
+/// volume to compare with); and
 /// render45's errors for a malformed PlacedMesh.
 Result<FidelityReport> measureFidelity(const Plan& plan, const PlacedMesh& placed, const Card& card,
                                        const FidelityOptions& options = {});
@@ -95,7 +96,7 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, con
 /// the model's surface as well as the construction can.
 /// Time: columns x rows x (backHeightMm + floorDepthMm) / pitch steps (~0.14 s on the default
 /// card at 0.5 mm). InvalidArgument as for the maps overload of measureFidelity, and when
-/// card.backHeightMm is not a whole number of pitches; NoTriangles when the model shows nowhere.
+/// card.backHeightMm is not a whole number of pitches; NoTriangles as checkModelStandsOut (maps.h).
 Result<double> bestStaircaseSurfacePercent(const Maps45& maps, const Card& card, const FidelityOptions& options = {});
 
 }  // namespace popcard
