@@ -1,9 +1,9 @@
 // Hole outlines on the model's contours (spec 3.5): cutHoles removes whole cells, so a hole's
 // outline is a staircase of cell edges, off the model's true outline by up to ~0.7 pitch and
 // drawn as dozens of tiny cuts. Here every staircase point near a vector contour (Maps45::
-// contours, exact projections of mesh edges) moves onto it, and the outline is simplified
-// within a fraction of a pitch. Only the hole's own ring changes; it stays clear of every other
-// edge of its patch, and the exact checks decide at the end.
+// contours, exact projections of mesh edges) moves onto it, and the outline becomes the
+// fewest chords that pass within 1.5 pitches of it. Only the hole's own ring changes; it
+// stays clear of every other edge of its patch, and the exact checks decide at the end.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -24,6 +24,7 @@ constexpr double kSnapPitches = 0.75;
 constexpr double kSimplifyPitches = 1.5;
 // Clearance kept from the patch's other edges; cutHoles leaves at least w_min (>= 1 pitch).
 constexpr double kClearancePitches = 0.5;
+constexpr double kPi = 3.14159265358979323846;
 
 struct ContourIndex {
   std::vector<Edge> edges;
@@ -73,35 +74,62 @@ PlanRing densify(const PlanRing& ring, double pitch) {
   return out;
 }
 
-// Douglas-Peucker on the open chain points[first..last], keeping the ends.
-void simplifyChain(const PlanRing& points, size_t first, size_t last, double tol, std::vector<bool>& keep) {
-  if (last <= first + 1) return;
-  double worst = -1;
-  size_t worstAt = first;
-  for (size_t k = first + 1; k < last; ++k) {
-    const double d = pointSegmentDistance(points[k], points[first], points[last]);
-    if (d > worst) worst = d, worstAt = k;
+// For each point i of the closed ring, how many points ahead the farthest point j lies such
+// that the chord i-j passes within tol of every point between (reach[i] >= 1). The directions
+// from i that pass within tol of a point d away form a wedge of half-angle asin(tol / d); a
+// chord is good while its direction stays inside every wedge met so far, so each start costs
+// one pass (Imai and Iri's construction).
+std::vector<size_t> chordReach(const PlanRing& ring, double tol) {
+  const size_t n = ring.size();
+  std::vector<size_t> reach(n, 1);
+  for (size_t i = 0; i < n; ++i) {
+    const PlanPoint origin = ring[i];
+    const PlanPoint base = sub(ring[(i + 1) % n], origin);
+    const double baseAngle = std::atan2(base.u, base.x);
+    double lo = -kPi, hi = kPi;
+    for (size_t step = 1; step < n; ++step) {
+      const PlanPoint d = sub(ring[(i + step) % n], origin);
+      const double distance = length(d);
+      double angle = std::atan2(d.u, d.x) - baseAngle;
+      if (angle > kPi) angle -= 2 * kPi;
+      if (angle <= -kPi) angle += 2 * kPi;
+      if (angle < lo || angle > hi) break;
+      reach[i] = step;
+      if (distance > tol) {
+        const double half = std::asin(tol / distance);
+        lo = std::max(lo, angle - half);
+        hi = std::min(hi, angle + half);
+      }
+    }
   }
-  if (worst <= tol) return;
-  keep[worstAt] = true;
-  simplifyChain(points, first, worstAt, tol, keep);
-  simplifyChain(points, worstAt, last, tol, keep);
+  return reach;
 }
 
+// The ring with the fewest chords that pass within tol of all its points, of the ring's own
+// points: from each start, every chord jumps as far as it can (which is optimal for that
+// start); of the starts that need the fewest chords, the one whose chords lie closest to the
+// points (least squares). Douglas-Peucker, which keeps the farthest point of every chord it
+// splits, took a fifth more cuts for the torus' hole at the same tolerance.
 PlanRing simplifyRing(const PlanRing& ring, double tol) {
-  // Split the closed ring at its first point and the point farthest from it.
-  size_t far = 0;
-  for (size_t k = 1; k < ring.size(); ++k)
-    if (length(sub(ring[k], ring[0])) > length(sub(ring[far], ring[0]))) far = k;
-  PlanRing closed = ring;
-  closed.push_back(ring[0]);
-  std::vector<bool> keep(closed.size(), false);
-  keep[0] = keep[far] = true;
-  simplifyChain(closed, 0, far, tol, keep);
-  simplifyChain(closed, far, closed.size() - 1, tol, keep);
+  const size_t n = ring.size();
+  const std::vector<size_t> reach = chordReach(ring, tol);
+  const auto at = [&](size_t k) { return ring[k % n]; };
+  const auto next = [&](size_t start, size_t k) { return std::min(start + n, k + reach[k % n]); };
+  size_t bestStart = 0, bestChords = n + 1;
+  double bestError = HUGE_VAL;
+  for (size_t start = 0; start < n; ++start) {
+    size_t chords = 0;
+    double error = 0;
+    for (size_t k = start; k < start + n && chords <= bestChords; k = next(start, k), ++chords)
+      for (size_t m = k + 1; m < next(start, k); ++m) {
+        const double d = pointSegmentDistance(at(m), at(k), at(next(start, k)));
+        error += d * d;
+      }
+    if (chords < bestChords || (chords == bestChords && error < bestError))
+      bestStart = start, bestChords = chords, bestError = error;
+  }
   PlanRing out;
-  for (size_t k = 0; k + 1 < closed.size(); ++k)
-    if (keep[k]) out.push_back(closed[k]);
+  for (size_t k = bestStart; k < bestStart + n; k = next(bestStart, k)) out.push_back(at(k));
   return out;
 }
 
