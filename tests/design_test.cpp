@@ -97,30 +97,40 @@ TEST_CASE("every shared model becomes a foldable, stable design whose folds stay
   }
 }
 
+// The staircase steps down the house's roof. (Under Auto at 1 mm the box card wins instead: one
+// roof H and no steps score 202 against 206, mostly by a 45-degree contour difference of 30 %
+// against 40 %; at the default 0.5 mm Auto keeps the steps, 211 against 218.)
 TEST_CASE("the house keeps its roof and front wall", "[design]") {
-  const Design d = designOk("house.glb");
-  requireValid(d);
+  const PlacedMesh placed = test::placeSharedModel("house.glb");
   // The front wall stands on the floor: its depth is the largest z of a vertex at y = 0 (the
   // roof's eaves reach further forward). The roof spans the upper part of the house.
-  const PlacedMesh placed = test::placeSharedModel("house.glb");
   double frontMm = 0;
   for (size_t v = 0; v < placed.positions.size(); v += 3)
     if (placed.positions[v + 1] < 1e-6) frontMm = std::max(frontMm, placed.positions[v + 2]);
   const double topMm = placed.boundsMaxMm[1];
   REQUIRE(frontMm > 10);
-  size_t roofHs = 0;
-  bool frontWall = false;
-  for (const Patch& p : d.plan.patches) {
-    if (p.role != PatchRole::Structure) continue;
-    const auto plane = planeOf(p);
-    REQUIRE(plane);
-    const double area = polygonAreaMm2(p.polygon);
-    if (plane->orientation == Orientation::H && plane->offsetMm > 0.5 * topMm && area > 100) ++roofHs;
-    if (plane->orientation == Orientation::V && std::fabs(plane->offsetMm - frontMm) <= 2 && area > 500)
-      frontWall = true;
-  }
-  CHECK(roofHs >= 2);
-  CHECK(frontWall);
+  const auto check = [&](const Design& d) {
+    requireValid(d);
+    size_t roofHs = 0;
+    bool frontWall = false;
+    for (const Patch& p : d.plan.patches) {
+      if (p.role != PatchRole::Structure) continue;
+      const auto plane = planeOf(p);
+      REQUIRE(plane);
+      const double area = polygonAreaMm2(p.polygon);
+      if (plane->orientation == Orientation::H && plane->offsetMm > 0.5 * topMm && area > 100) ++roofHs;
+      if (plane->orientation == Orientation::V && std::fabs(plane->offsetMm - frontMm) <= 2 && area > 500)
+        frontWall = true;
+    }
+    CHECK(roofHs >= 2);
+    CHECK(frontWall);
+  };
+  DesignOptions stairs;
+  stairs.construction = Construction::Staircase;
+  check(designOk("house.glb", {}, stairs));
+  auto atDefaultPitch = designFromMesh(test::loadSharedModel("house.glb"), Card{}, {});
+  REQUIRE(atDefaultPitch.isOk());
+  check(atDefaultPitch.value());
 }
 
 // Under Auto the designer keeps whichever construction the report's metrics score lower (the

@@ -25,9 +25,12 @@ namespace {
 constexpr double kBoundarySegmentSquares = 4;
 
 // Weight of the depth error of a structure plane over a row where the strip sees the base
-// through an opening of the model (rows between its first and last model rows): cutHoles will
-// usually cut such cells out, so covering them costs little, while dropping the model above
-// the opening (the arch of a torus, a lintel) to avoid covering it costs a lot.
+// past the model: through an opening (cutHoles cuts it out if the model encloses it) or below
+// the model, down to the floor. Covering the base there costs little next to dropping the
+// model above it to avoid covering it: the arch of a torus, a lintel, or a part that floats or
+// juts out of the back, whose only support is a wall down to the floor. At full weight a
+// 10 mm slab floating 20 mm above the floor, or jutting 16 mm out of the back, got no patch at
+// all; seen from in front, the wall weighs the same.
 constexpr double kSeeThroughWeight = 0.25;
 
 // Columns stay in one strip while they differ by more than the gap on at most this many
@@ -91,11 +94,12 @@ constexpr SideWeights kStaircaseSides{1, 0.5}, kBoxSides{0.5, 2};
 struct StripProfile {
   int width = 0;                       ///< columns
   std::vector<float> target;           ///< median 45-degree depth, mm
-  std::vector<bool> seeThrough;        ///< the row looks through an opening of the model
+  std::vector<bool> seeThrough;        ///< the row sees past the model (kSeeThroughWeight)
   std::vector<int> modelCells;         ///< columns showing the model
   /// Sorted depths of the row's model cells whose normal suits a V (facingFront) or an H.
   std::vector<std::vector<float>> facingFront, facingUp;
   std::vector<float> front;            ///< median front depth per front row
+  std::vector<bool> frontSeeThrough;   ///< the front row sees past the model (kSeeThroughWeight)
   std::vector<double> frontAbove;      ///< sum of front[k] for k < index: what rows above a first V hide
   /// Share of the strip's columns with a model contour pixel near row j (45-degree view) or
   /// front row k (front view), within the metrics' chamfer radius.
@@ -224,7 +228,8 @@ class StaircaseDp {
         // Through an opening, the hole cut there shows the back in front too (cutHoles);
         // above the card's top (j < m) the model has nothing to show.
         const double shown = j >= m ? double(pr.front[size_t(j - m)]) : 0.0;
-        if (m > 0) v += settings_.frontWeight * weight * p * std::fabs(m * p - shown);
+        const double frontWeight = j >= m && pr.frontSeeThrough[size_t(j - m)] ? kSeeThroughWeight : weight;
+        if (m > 0) v += settings_.frontWeight * frontWeight * p * std::fabs(m * p - shown);
         if (m > 0 && j >= m && hasLeft && !pr.boundaryFront[size_t(j - m)] &&
             std::fabs(m * p - pr.leftFront[size_t(j - m)]) > kMetrics.contourDepthJumpMm)
           v += sides_.front * side;
@@ -342,7 +347,30 @@ struct NearContours {
   std::vector<uint8_t> near45, nearFront;
 };
 
-StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& strip, const NearContours& contours) {
+// Front cells that see the back through an opening the model encloses in the front view: not
+// linked to the view's border through other cells that see the back.
+std::vector<bool> enclosedFrontOpenings(const Maps45& maps) {
+  GridShape front;
+  front.columns = maps.columns;
+  front.rows = maps.frontRows;
+  std::vector<bool> open(maps.frontDepthMm.size());
+  for (size_t c = 0; c < open.size(); ++c) open[c] = maps.frontDepthMm[c] <= 0;
+  const auto reach = [&](size_t c) {
+    if (!open[c]) return false;
+    open[c] = false;
+    return true;
+  };
+  for (int i = 0; i < front.columns; ++i)
+    for (const int k : {0, front.rows - 1})
+      if (reach(front.cell(i, k))) floodCells(front, {front.cell(i, k)}, [&](size_t n, int, int) { return reach(n); });
+  for (int k = 0; k < front.rows; ++k)
+    for (const int i : {0, front.columns - 1})
+      if (reach(front.cell(i, k))) floodCells(front, {front.cell(i, k)}, [&](size_t n, int, int) { return reach(n); });
+  return open;
+}
+
+StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& strip, const NearContours& contours,
+                       const std::vector<bool>& enclosedFront) {
   StripProfile pr;
   pr.width = strip.last - strip.first + 1;
   const auto rows = size_t(shape.rows);
@@ -353,7 +381,7 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
   pr.facingUp.resize(rows);
   const float cosine = float(std::cos(kMetrics.surfaceNormalDeg * 3.14159265358979323846 / 180));
   std::vector<float> column;
-  int firstModel = shape.rows, lastModel = -1;
+  int firstModel = shape.rows;
   for (int j = 0; j < shape.rows; ++j) {
     column.clear();
     for (int i = strip.first; i <= strip.last; ++i) {
@@ -368,13 +396,13 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
     }
     std::sort(pr.facingFront[size_t(j)].begin(), pr.facingFront[size_t(j)].end());
     std::sort(pr.facingUp[size_t(j)].begin(), pr.facingUp[size_t(j)].end());
-    if (pr.modelCells[size_t(j)] > 0) firstModel = std::min(firstModel, j), lastModel = j;
+    if (pr.modelCells[size_t(j)] > 0) firstModel = std::min(firstModel, j);
     const auto mid = column.begin() + std::ptrdiff_t(column.size() / 2);
     std::nth_element(column.begin(), mid, column.end());
     pr.target[size_t(j)] = *mid;
   }
   for (int j = 0; j < shape.rows; ++j)
-    pr.seeThrough[size_t(j)] = j > firstModel && j < lastModel && 2 * pr.modelCells[size_t(j)] < pr.width;
+    pr.seeThrough[size_t(j)] = j > firstModel && 2 * pr.modelCells[size_t(j)] < pr.width;
   pr.front.resize(size_t(maps.frontRows));
   pr.frontAbove.assign(size_t(maps.frontRows) + 1, 0.0);
   for (int k = 0; k < maps.frontRows; ++k) {
@@ -386,6 +414,19 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
     pr.front[size_t(k)] = *mid;
     pr.frontAbove[size_t(k) + 1] = pr.frontAbove[size_t(k)] + double(*mid);
   }
+  // Past the model in front: below its lowest row in the strip, or through an enclosed opening
+  // in at least half the strip's columns.
+  int lowestFront = -1;
+  std::vector<int> enclosed(size_t(maps.frontRows), 0);
+  for (int k = 0; k < maps.frontRows; ++k)
+    for (int i = strip.first; i <= strip.last; ++i) {
+      const size_t c = size_t(k) * size_t(maps.columns) + size_t(i);
+      if (maps.frontDepthMm[c] > 0) lowestFront = k;
+      enclosed[size_t(k)] += enclosedFront[c];
+    }
+  pr.frontSeeThrough.resize(size_t(maps.frontRows));
+  for (int k = 0; k < maps.frontRows; ++k)
+    pr.frontSeeThrough[size_t(k)] = (lowestFront >= 0 && k > lowestFront) || 2 * enclosed[size_t(k)] >= pr.width;
   pr.contour45 = contourShare(contours.near45, maps.columns, maps.rows, strip);
   pr.contourFront = contourShare(contours.nearFront, maps.columns, maps.frontRows, strip);
   if (strip.first > 0) {
@@ -410,10 +451,11 @@ PlaneGrid sliceStrips(const Maps45& maps, const ModelContours& model, const Grid
   std::vector<int32_t> left(size_t(shape.rows), -1), keys;
   const NearContours contours{nearContour(model.view45, maps.columns, maps.rows),
                               nearContour(model.front, maps.columns, maps.frontRows)};
+  const std::vector<bool> enclosedFront = enclosedFrontOpenings(maps);
   std::vector<double> left45, leftFront;
   for (size_t s = 0; s < strips.size(); ++s) {
     const Strip& strip = strips[s];
-    StripProfile profile = profileOf(maps, shape, strip, contours);
+    StripProfile profile = profileOf(maps, shape, strip, contours, enclosedFront);
     profile.left45 = left45;
     profile.leftFront = leftFront;
     (boxStrip[s] ? box : open).solve(profile, left, keys);
