@@ -347,6 +347,47 @@ TEST_CASE("a fence's bar joins its posts and the floor it walls off is cut out",
         }) == 4);
 }
 
+// Openings (spec 3.5). A window frame 6 mm thick, 10 mm in front of the back: through it the
+// 45-degree view sees the back, enclosed by the frame, so the opening is cut out. A slab as
+// thick floating 20 mm above the floor stands on a wall down to the floor; the wall under the
+// slab covers what the model leaves open, so its middle is cut out too, leaving legs. Under
+// the torus' flanks the walls cover too little to pay for the cuts: its one opening is the
+// ring's.
+TEST_CASE("openings: a frame's and a floating slab's are cut, the torus' flanks' are not", "[design]") {
+  const auto holesIn = [](const Design& d) {
+    return std::count_if(d.report.changes.begin(), d.report.changes.end(),
+                         [](const DesignChange& c) { return c.kind == DesignChange::Kind::Hole; });
+  };
+  // On a V patch at z = 16, plan u = y - 16.
+  const auto onFace = [](const Design& d, double x, double y) {
+    const std::optional<Point3> shown = shownAt(d.plan, {x, y - 16});
+    return shown && std::fabs(shown->y - y) < 0.01 && std::fabs(shown->z - 16) < 0.01;
+  };
+  const Design framed = designAsIs(
+      boxesMesh({{110, 116, 0, 40, 10, 16}, {144, 150, 0, 40, 10, 16}, {110, 150, 34, 40, 10, 16}, {110, 150, 0, 6, 10, 16}}));
+  requireValid(framed);
+  CHECK(!shownAt(framed.plan, {130, 20 - 16}));  // the opening's middle
+  CHECK(onFace(framed, 113, 20));                // a post
+  CHECK(holesIn(framed) == 1);
+  const Design slab = designAsIs(boxesMesh({{110, 150, 20, 30, 10, 16}}));
+  requireValid(slab);
+  CHECK(onFace(slab, 130, 25));                // the slab
+  CHECK(!shownAt(slab.plan, {130, 10 - 16}));  // under it
+  CHECK(onFace(slab, 111, 10));                // a leg, w_min wide
+  CHECK(holesIn(slab) == 1);
+  const Design torus = designOk("torus.glb");
+  requireValid(torus);
+  const PlacedMesh placed = test::placeSharedModel("torus.glb");
+  REQUIRE(torus.plan.holes.size() == 1);
+  CHECK(holesIn(torus) == 1);
+  // The ring's opening spans the middle of the ring's width; the flanks are within 15 mm of
+  // its sides.
+  for (const PlanPoint& p : torus.plan.holes.front().outer) {
+    CHECK(p.x > placed.boundsMinMm[0] + 15);
+    CHECK(p.x < placed.boundsMaxMm[0] - 15);
+  }
+}
+
 TEST_CASE("the design carries the strength analysis of the plan it returns", "[design]") {
   const Card card;
   const Design d = designOk("torus.glb");

@@ -105,12 +105,48 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm) {
     });
     holes.back().cells = cellsOf.back().size();
   }
+  // Where the 45-degree view sees past the model to the card's edge: the space around the
+  // model, under its overhangs included.
+  std::vector<bool> outside(grid.keys.size(), false);
+  const auto openAir = [&](size_t c) {
+    if (maps.triangle[c] >= 0 || outside[c]) return false;
+    outside[c] = true;
+    return true;
+  };
+  for (int i = 0; i < g.columns; ++i)
+    for (const int j : {0, g.rows - 1})
+      if (openAir(g.cell(i, j))) floodCells(g, {g.cell(i, j)}, [&](size_t n, int, int) { return openAir(n); });
+  for (int j = 0; j < g.rows; ++j)
+    for (const int i : {0, g.columns - 1})
+      if (openAir(g.cell(i, j))) floodCells(g, {g.cell(i, j)}, [&](size_t n, int, int) { return openAir(n); });
+  // The volume metric's denominator (fidelity.h): how far the model stands out of the base.
+  double modelVolume = 0;
+  for (int j = 0; j < g.rows; ++j)
+    for (int i = 0; i < g.columns; ++i) modelVolume += double(maps.depthMm[g.cell(i, j)]) - std::fmax(0.0, -maps.cellU(j));
   std::vector<bool> keep(holes.size());
-  // An opening costs at least three or four cuts. Below two squares of side 2 w_min, what its
-  // outline adds to the contours rarely pays for them (over the shared and assimp models at 1,
-  // 0.5 and 0.25 mm, one such square instead left the torus' floor slivers and small openings
-  // of the bunny and spider cut, with more cuts and no better contours): it stays solid.
-  for (size_t h = 0; h < holes.size(); ++h) keep[h] = holes[h].cells >= 2 * size_t(2 * w) * size_t(2 * w);
+  for (size_t h = 0; h < holes.size(); ++h) {
+    // An opening costs at least three or four cuts. Below two squares of side 2 w_min, what its
+    // outline adds to the contours rarely pays for them (over the shared and assimp models at
+    // 1, 0.5 and 0.25 mm, one such square instead left the torus' floor slivers and small
+    // openings of the bunny and spider cut, with more cuts and no better contours).
+    if (holes[h].cells < 2 * size_t(2 * w) * size_t(2 * w)) continue;
+    // An opening the model encloses (a torus' hole, a window) shows the model's own outline.
+    // One under an overhang mostly gives back the volume the wall down to the floor covers: it
+    // is cut only if that pays for its cuts at the price the designer's score puts on them.
+    // Contours are not counted. On the shared and assimp models at 1, 0.5 and 0.25 mm most such
+    // openings give back 0.02-1.3 points; all cut, the bunny's and spider's scores were 4 and
+    // 3 points worse, the torus' 1.4 better (of 261, for 8 more cuts at 0.5 mm). Under a slab
+    // 10 mm thick floating 5 mm over the floor the opening gives back 5 points, 72 at 20 mm.
+    const size_t open = size_t(std::count_if(cellsOf[h].begin(), cellsOf[h].end(), [&](size_t c) { return outside[c]; }));
+    if (2 * open <= cellsOf[h].size()) {
+      keep[h] = true;
+      continue;
+    }
+    double covered = 0;
+    for (size_t c : cellsOf[h])
+      covered += std::fabs(cellDepthMm(g, grid.keys[c], int(c / size_t(g.columns))) - double(maps.depthMm[c]));
+    keep[h] = 100 * covered / modelVolume > kOpeningCuts * kScorePerCut;
+  }
   // Cut, then undo every opening inside a patch that the cutting split.
   const std::vector<int32_t> solid = grid.keys;
   for (size_t h = 0; h < holes.size(); ++h)

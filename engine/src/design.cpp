@@ -377,7 +377,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::ModelContour
 // reads on the card).
 double mismatchScore(const FidelityReport& f) {
   return f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent +
-         f.contourDifference45Percent + 0.5 * double(f.cutCount);
+         f.contourDifference45Percent + detail::kScorePerCut * double(f.cutCount);
 }
 
 // The metrics of the report; `model` is modelContours at `metrics`.

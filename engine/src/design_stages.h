@@ -27,6 +27,10 @@ namespace popcard::detail {
 constexpr int32_t kBackKey = 0;
 constexpr int32_t kFloorKey = 1;
 constexpr int32_t kHoleKey = -1;  ///< a cell cut out of the sheet (spec 3.5)
+/// What one cut adds to the score by which the designer compares cards (design.cpp's
+/// mismatchScore, in percent points of the fidelity metrics), and the cuts an opening takes.
+constexpr double kScorePerCut = 0.5;
+constexpr double kOpeningCuts = 4;
 inline int32_t vKey(int32_t level) { return 2 * level; }
 inline int32_t hKey(int32_t level) { return 2 * level + 1; }
 inline bool isV(int32_t key) { return key % 2 == 0; }
@@ -149,14 +153,16 @@ struct Extension {
 };
 Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm);
 
-/// Spec 3.5: where the model shows the back or the floor through an opening or under an
-/// overhang (a torus' hole, below a floating part), i.e. below the model's top in that column,
-/// but a patch covers it more than gapMm in front, the cells are cut out. Only cells at least minWidthCells inside one patch (every cell that near has its
-/// label), so folds and the cuts between patches stay as they were and each patch keeps a
-/// frame >= w_min wide: rigidity and B-F paths are untouched. A V cell is only cut where the front
-/// view sees the back there too. A cut that would split a patch
-/// anyway (a ring-shaped opening) is not made. Openings of fewer cells than two 2 w_min squares stay
-/// solid.
+/// Spec 3.5: where the model shows the back or the floor through an opening it encloses (a
+/// torus' hole, a window), below the model's top in that column, but a patch covers it more
+/// than gapMm in front, the cells are cut out. Only cells at least minWidthCells inside one
+/// patch (every cell that near has its label), so folds and the cuts between patches stay as
+/// they were and each patch keeps a frame >= w_min wide: rigidity and B-F paths are untouched.
+/// A V cell is only cut where the front view sees the back there too. An opening more than
+/// half of whose cells the 45-degree view links to the card's edge past the model (under an
+/// overhang, in the wall down to the floor that carries it) is cut only if the volume metric it
+/// gives back exceeds kOpeningCuts * kScorePerCut points. Not cut either: an opening that would
+/// split a patch anyway (a ring-shaped opening), or of fewer cells than two 2 w_min squares.
 using Hole = CellRegion;
 std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm);
 
