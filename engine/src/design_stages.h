@@ -168,9 +168,10 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm);
 
 /// Spec 3.5, the vector part (smooth_holes.cpp): each hole's cell-staircase outline moves onto
 /// the model's vector contours where they run within 0.75 pitch of it, then becomes the fewest
-/// chords within 1.5 pitches of it, in the hole's ring, its patch's inner ring and the cuts. A hole whose new outline
-/// would come within half a pitch of another edge of its patch keeps its staircase. The result
-/// is returned only if it passes both checks; else `plan` unchanged. `smoothed` counts holes.
+/// chords within 1.75 pitches of it, in the hole's ring, its patch's inner ring and the cuts.
+/// A hole whose new outline would come within half a pitch of another edge of its patch keeps
+/// its staircase. The result is returned only if it passes both checks; else `plan`
+/// unchanged. `smoothed` counts holes.
 Plan smoothHoleOutlines(const Plan& plan, const Maps45& maps, const CheckOptions& checks, size_t& smoothed);
 
 /// Spec 3.10: legs and beams until 1-/2-path propagation from {B, F} proves every patch rigid,

@@ -2,7 +2,7 @@
 // outline is a staircase of cell edges, off the model's true outline by up to ~0.7 pitch and
 // drawn as dozens of tiny cuts. Here every staircase point near a vector contour (Maps45::
 // contours, exact projections of mesh edges) moves onto it, and the outline becomes the
-// fewest chords that pass within 1.5 pitches of it. Only the hole's own ring changes; it
+// fewest chords that pass within 1.75 pitches of it. Only the hole's own ring changes; it
 // stays clear of every other edge of its patch, and the exact checks decide at the end.
 #include <algorithm>
 #include <cmath>
@@ -19,9 +19,10 @@ namespace {
 constexpr double kSnapPitches = 0.75;
 // Simplification tolerance: inside the 2-pixel radius within which the contour metrics match
 // (fidelity.h), so the outline still reads as the model's contour; it also turns the stairs of
-// outline stretches that follow no contour into straight slanted cuts. At one pitch the torus'
-// hole took 13 more cuts at 0.25 mm (3 at 1 mm) for no better contour metric.
-constexpr double kSimplifyPitches = 1.5;
+// outline stretches that follow no contour into straight slanted cuts. Against 1.5 pitches it
+// saves the torus' hole 1-2 cuts at 0.25, 0.5 and 1 mm, its contour metrics moving by at most
+// 0.6 point; 2 pitches, the radius itself, saved 1-2 more for up to 0.8 point.
+constexpr double kSimplifyPitches = 1.75;
 // Clearance kept from the patch's other edges; cutHoles leaves at least w_min (>= 1 pitch).
 constexpr double kClearancePitches = 0.5;
 constexpr double kPi = 3.14159265358979323846;
