@@ -107,18 +107,9 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm) {
   }
   // Where the 45-degree view sees past the model to the card's edge: the space around the
   // model, under its overhangs included.
-  std::vector<bool> outside(grid.keys.size(), false);
-  const auto openAir = [&](size_t c) {
-    if (maps.triangle[c] >= 0 || outside[c]) return false;
-    outside[c] = true;
-    return true;
-  };
-  for (int i = 0; i < g.columns; ++i)
-    for (const int j : {0, g.rows - 1})
-      if (openAir(g.cell(i, j))) floodCells(g, {g.cell(i, j)}, [&](size_t n, int, int) { return openAir(n); });
-  for (int j = 0; j < g.rows; ++j)
-    for (const int i : {0, g.columns - 1})
-      if (openAir(g.cell(i, j))) floodCells(g, {g.cell(i, j)}, [&](size_t n, int, int) { return openAir(n); });
+  std::vector<bool> pastModel(grid.keys.size());
+  for (size_t c = 0; c < pastModel.size(); ++c) pastModel[c] = maps.triangle[c] < 0;
+  const std::vector<bool> outside = reachedFromBorder(g, pastModel);
   // The volume metric's denominator (fidelity.h): how far the model stands out of the base.
   double modelVolume = 0;
   for (int j = 0; j < g.rows; ++j)

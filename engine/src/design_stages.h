@@ -76,6 +76,23 @@ void floodCells(const GridShape& g, std::vector<size_t> open, Enter&& enter) {
   }
 }
 
+/// The cells of `g` that `passable` cells link to its border, through 4-neighbours that are
+/// passable too: the space around a model, where `passable` says a cell sees past it.
+inline std::vector<bool> reachedFromBorder(const GridShape& g, const std::vector<bool>& passable) {
+  std::vector<bool> reached(passable.size(), false);
+  const auto enter = [&](size_t c) {
+    if (!passable[c] || reached[c]) return false;
+    reached[c] = true;
+    return true;
+  };
+  const auto from = [&](int i, int j) {
+    if (enter(g.cell(i, j))) floodCells(g, {g.cell(i, j)}, [&](size_t n, int, int) { return enter(n); });
+  };
+  for (int i = 0; i < g.columns; ++i) from(i, 0), from(i, g.rows - 1);
+  for (int j = 0; j < g.rows; ++j) from(0, j), from(g.columns - 1, j);
+  return reached;
+}
+
 /// Whether a structure plane, V at depth `level` pitches or H at height `level` pitches, may own
 /// a cell of row j: its corners stay above the floor and in front of the back (V2), and the
 /// closed card stays inside its border (V5; the conditions are linear, so the corners suffice).

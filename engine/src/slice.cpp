@@ -355,17 +355,8 @@ std::vector<bool> enclosedFrontOpenings(const Maps45& maps) {
   front.rows = maps.frontRows;
   std::vector<bool> open(maps.frontDepthMm.size());
   for (size_t c = 0; c < open.size(); ++c) open[c] = maps.frontDepthMm[c] <= 0;
-  const auto reach = [&](size_t c) {
-    if (!open[c]) return false;
-    open[c] = false;
-    return true;
-  };
-  for (int i = 0; i < front.columns; ++i)
-    for (const int k : {0, front.rows - 1})
-      if (reach(front.cell(i, k))) floodCells(front, {front.cell(i, k)}, [&](size_t n, int, int) { return reach(n); });
-  for (int k = 0; k < front.rows; ++k)
-    for (const int i : {0, front.columns - 1})
-      if (reach(front.cell(i, k))) floodCells(front, {front.cell(i, k)}, [&](size_t n, int, int) { return reach(n); });
+  const std::vector<bool> outside = reachedFromBorder(front, open);
+  for (size_t c = 0; c < open.size(); ++c) open[c] = open[c] && !outside[c];
   return open;
 }
 
