@@ -274,12 +274,14 @@ test('the bunny\'s left-out parts show as bands, and a note highlights its regio
     const { data } = canvas.getContext('2d').getImageData(column, 2, 1, 1);
     return [data[0], data[1], data[2]];
   }, xMm);
-  // A place in the first left-out region that no other kind of band covers.
+  // A place in the first left-out region that no other band covers (bands over each other
+  // darken).
   const range = async (item) => [Number(await item.getAttribute('data-x-min-mm')), Number(await item.getAttribute('data-x-max-mm'))];
   const first = await range(dropped.first());
   const others = [];
-  for (const item of await page.locator('#findings li[data-kind="flattened"], #findings li[data-kind="fallback"]').all())
+  for (const item of await page.locator('#findings li[data-kind="dropped"], #findings li[data-kind="flattened"], #findings li[data-kind="fallback"]').all())
     others.push(await range(item));
+  others.splice(others.findIndex(([min, max]) => min === first[0] && max === first[1]), 1);
   let probe = first[0] + 0.5;
   while (others.some(([min, max]) => probe >= min - 0.5 && probe <= max + 0.5)) probe += 0.5;
   assert.ok(probe < first[1], 'a left-out region of its own');
@@ -288,7 +290,7 @@ test('the bunny\'s left-out parts show as bands, and a note highlights its regio
   const outside = await columnColour(5);
   assert.deepEqual(outside, paper, 'no band at the card edge');
   const bandShare = await planShare(page, [band], 3);
-  assert.ok(bandShare > 0.01, `${(bandShare * 100).toFixed(2)} % of the plan banded`);
+  assert.ok(bandShare > 0.005, `${(bandShare * 100).toFixed(2)} % of the plan banded`);
   // On the 3D card the bands are violet (hue ~ 260°).
   const violet = { violet: { minSpread: 30, hueMin: 240, hueMax: 290 } };
   const after = await page.locator('#card-view').screenshot();

@@ -214,7 +214,9 @@ export class PlanOverlay {
 
   #paintBands(context) {
     const plan = this.#plan;
-    for (const change of this.#report.changes) {
+    // One band per place of the findings list: overlapping changes of a kind would darken
+    // where they overlap.
+    for (const change of mergeChanges(this.#report.changes)) {
       const colour = BAND_COLOURS[change.kind];
       if (!colour) continue;
       context.fillStyle = rgb(colour, 0.45);
