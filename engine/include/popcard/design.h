@@ -9,9 +9,11 @@
 // beams (an H extended back to the back) until 1-/2-path propagation proves every patch rigid;
 // features no column's staircase reaches but that lie in the plane of a patch beside them (the
 // arms of a cross on a roof, a fence's bar between its posts) join that patch, cut free around
-// them, when at least minPatchWidthMm thick (thinner ones are reported as Dropped); openings
-// through which the model shows the back or floor are cut out where that leaves every fold in
-// place. Strips that still fail fall back to boxes B - H - V - F (always stable).
+// them, when at least minPatchWidthMm thick (thinner ones are reported as Dropped); a part
+// that floats or juts out of the back stands on a wall down to the floor; openings through
+// which the model shows the back or floor are cut out where that leaves every fold in place
+// (under an overhang, in such a wall, only where the volume they give back pays for their
+// cuts). Strips that still fail fall back to boxes B - H - V - F (always stable).
 // By default the designer also builds the card from boxes alone, measures both cards against
 // the model (fidelity.h) and keeps the one that gets less wrong (DesignOptions::construction).
 // Whatever happens, a returned Design has passed checkFoldability and checkStability.
