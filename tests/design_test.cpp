@@ -388,6 +388,23 @@ TEST_CASE("openings: a frame's and a floating slab's are cut, the torus' flanks'
   }
 }
 
+// A slab 5 mm thick floating 50 mm up, beside a box on the floor: the fit alone dropped it (the
+// wall down to the floor cost more than leaving it out), so its strips are tried again carrying
+// it, and that card scores better. The same slab jutting out of the back 70 mm up.
+TEST_CASE("a part floating high over the floor or jutting out of the back is carried", "[design]") {
+  const auto onFace = [](const Design& d, double x, double y, double z) {
+    const std::optional<Point3> shown = shownAt(d.plan, {x, y - z});
+    return shown && std::fabs(shown->y - y) < 0.01 && std::fabs(shown->z - z) < 0.01;
+  };
+  const Design floating = designAsIs(boxesMesh({{110, 130, 0, 20, 0, 20}, {150, 190, 50, 55, 10, 16}}));
+  requireValid(floating);
+  CHECK(onFace(floating, 120, 10, 20));    // the box
+  CHECK(onFace(floating, 170, 52.5, 16));  // the slab's face
+  const Design jutting = designAsIs(boxesMesh({{110, 150, 70, 75, 0, 10}}));
+  requireValid(jutting);
+  CHECK(onFace(jutting, 130, 72.5, 10));
+}
+
 TEST_CASE("the design carries the strength analysis of the plan it returns", "[design]") {
   const Card card;
   const Design d = designOk("torus.glb");

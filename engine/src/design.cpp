@@ -214,10 +214,11 @@ Result<Built> buildChecked(const PlaneGrid& grid, const CheckOptions& checks) {
 namespace {
 
 // One construction, start to finish (validated options): its stages go to `reached` with
-// fractions of its own run.
+// fractions of its own run. The strips over any of carryColumns (empty: none) carry floating
+// parts (sliceStrips).
 Result<Design> designConstruction(const Maps45& maps, const detail::ModelContours& model, const Segmentation& segmentation,
                                   const Card& card, const DesignOptions& options, Construction construction,
-                                  const DesignProgress& reached) {
+                                  const DesignProgress& reached, const std::vector<bool>& carryColumns = {}) {
   reached("slice", 0);
   const double p = maps.pitchMm;
   GridShape shape;
@@ -237,11 +238,16 @@ Result<Design> designConstruction(const Maps45& maps, const detail::ModelContour
   const std::vector<Strip> strips = detail::chooseStrips(maps, segmentation, shape, slice);
   const bool boxesChosen = construction == Construction::Box;
   std::vector<bool> box(strips.size(), boxesChosen);
+  std::vector<bool> carry;
+  if (!carryColumns.empty())
+    for (const Strip& strip : strips)
+      carry.push_back(std::find(carryColumns.begin() + strip.first, carryColumns.begin() + strip.last + 1, true) !=
+                      carryColumns.begin() + strip.last + 1);
   CheckOptions checks;
   checks.minHingeLengthMm = options.minFoldLengthMm;
 
   for (int attempt = 0; attempt < 3; ++attempt) {
-    PlaneGrid grid = detail::sliceStrips(maps, model, shape, strips, box, slice);
+    PlaneGrid grid = detail::sliceStrips(maps, model, shape, strips, box, slice, carry);
     reached("stabilise", kSlicedShare);
     const detail::StabiliseOutcome outcome = detail::stabilise(grid, strips, support);
     if (!outcome.proven && attempt < 2) {
@@ -380,6 +386,21 @@ double mismatchScore(const FidelityReport& f) {
          f.contourDifference45Percent + detail::kScorePerCut * double(f.cutCount);
 }
 
+// The columns of the model segments the report says were dropped whole, of at least
+// kCarriedSegmentMm2 in the 45-degree view; empty when there are none.
+constexpr double kCarriedSegmentMm2 = 16;
+std::vector<bool> droppedColumns(const DesignReport& report, const Segmentation& segmentation, const Maps45& maps) {
+  std::vector<bool> out;
+  for (const DesignChange& change : report.changes) {
+    if (change.kind != DesignChange::Kind::Dropped || change.segmentId < 0) continue;
+    const Segment& s = segmentation.segments[size_t(change.segmentId)];
+    if (double(s.cellCount) * maps.pitchMm * maps.pitchMm < kCarriedSegmentMm2) continue;
+    out.resize(size_t(maps.columns), false);
+    std::fill(out.begin() + s.minColumn, out.begin() + s.maxColumn + 1, true);
+  }
+  return out;
+}
+
 // The metrics of the report; `model` is modelContours at `metrics`.
 Status measure(Design& design, const Maps45& maps, const detail::ModelContours& model, const Card& card,
                const FidelityOptions& metrics) {
@@ -431,8 +452,18 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   const detail::ModelContours model = detail::modelContours(maps, metrics.contourDepthJumpMm, metrics.contourCreaseDeg);
   const auto measured = [&](Construction construction, const DesignProgress& progress) -> Result<Design> {
     auto design = designConstruction(maps, model, segmentation, card, options, construction, progress);
-    if (design.isOk())
-      if (Status s = measure(design.value(), maps, model, card, metrics); !s.isOk()) return s;
+    if (!design.isOk()) return design;
+    if (Status s = measure(design.value(), maps, model, card, metrics); !s.isOk()) return s;
+    // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
+    // down to the floor, which the fit priced too high to build. Its strips are tried again
+    // carrying it, and the card that gets less wrong is kept.
+    const std::vector<bool> carried = droppedColumns(design.value().report, segmentation, maps);
+    if (carried.empty()) return design;
+    const DesignProgress silent = [](std::string_view, double) {};
+    auto again = designConstruction(maps, model, segmentation, card, options, construction, silent, carried);
+    if (!again.isOk()) return again.status();
+    if (Status s = measure(again.value(), maps, model, card, metrics); !s.isOk()) return s;
+    if (mismatchScore(again.value().report.fidelity) < mismatchScore(design.value().report.fidelity)) return again;
     return design;
   };
   if (options.construction != Construction::Auto) {

@@ -138,9 +138,13 @@ std::vector<Strip> chooseStrips(const Maps45& maps, const Segmentation& segmenta
 /// the fit is made for what fidelity.h measures. boxStrip[s] limits strip s to at most
 /// one H and one V band (a box, always stable). Every column of the result is a monotonic B-F
 /// path whose bands are >= minWidthCells rows and obey V2 and V5.
-/// `model` is modelContours(maps) at the metrics' default jump and crease.
+/// `model` is modelContours(maps) at the metrics' default jump and crease. In a strip with
+/// carryStrip[s] (empty: none), the rows below the model, in both views, weigh less still: a
+/// wall down to the floor there costs next to nothing, so a floating part the fit would drop
+/// is carried (cutHoles then opens the wall if that pays).
 PlaneGrid sliceStrips(const Maps45& maps, const ModelContours& model, const GridShape& shape,
-                      const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings);
+                      const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings,
+                      const std::vector<bool>& carryStrip = {});
 
 /// Spec 3.6: patches are the 4-connected components of equal plane keys (B and F are one
 /// each, since row 0 is always back and the last row always floor). Ids: B 0, F 1, then in

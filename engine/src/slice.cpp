@@ -32,6 +32,10 @@ constexpr double kBoundarySegmentSquares = 4;
 // 10 mm slab floating 20 mm above the floor, or jutting 16 mm out of the back, got no patch at
 // all; seen from in front, the wall weighs the same.
 constexpr double kSeeThroughWeight = 0.25;
+// The same below the model in a strip that carries a floating part (sliceStrips' carryStrip):
+// at 0.25, slabs 5 mm thick floating 40-80 mm up, or jutting out of the back that high, still
+// got no patch; at 0.05 all of them stand on legs.
+constexpr double kCarryWeight = 0.05;
 
 // Columns stay in one strip while they differ by more than the gap on at most this many
 // minimum widths of rows; a contour crossing the profile obliquely differs on a few rows only.
@@ -94,12 +98,12 @@ constexpr SideWeights kStaircaseSides{1, 0.5}, kBoxSides{0.5, 2};
 struct StripProfile {
   int width = 0;                       ///< columns
   std::vector<float> target;           ///< median 45-degree depth, mm
-  std::vector<bool> seeThrough;        ///< the row sees past the model (kSeeThroughWeight)
+  std::vector<float> seeThrough;       ///< weight of a row that sees past the model, else 1
   std::vector<int> modelCells;         ///< columns showing the model
   /// Sorted depths of the row's model cells whose normal suits a V (facingFront) or an H.
   std::vector<std::vector<float>> facingFront, facingUp;
   std::vector<float> front;            ///< median front depth per front row
-  std::vector<bool> frontSeeThrough;   ///< the front row sees past the model (kSeeThroughWeight)
+  std::vector<float> frontSeeThrough;  ///< weight of a front row that sees past the model, else 1
   std::vector<double> frontAbove;      ///< sum of front[k] for k < index: what rows above a first V hide
   /// Share of the strip's columns with a model contour pixel near row j (45-degree view) or
   /// front row k (front view), within the metrics' chamfer radius.
@@ -202,7 +206,7 @@ class StaircaseDp {
     const double p = g_.pitchMm, tgt = double(pr.target[size_t(j)]), coherence = settings_.coherenceCostMm * p;
     const int t = g_.topRows;
     const int32_t l = left[size_t(j)];
-    const double weight = pr.seeThrough[size_t(j)] ? kSeeThroughWeight : 1;
+    const double weight = pr.seeThrough[size_t(j)];
     const double missCost = settings_.surfaceMissCostMm * p / double(pr.width);
     const int model = pr.modelCells[size_t(j)];
     const auto& front = pr.facingFront[size_t(j)];
@@ -228,7 +232,7 @@ class StaircaseDp {
         // Through an opening, the hole cut there shows the back in front too (cutHoles);
         // above the card's top (j < m) the model has nothing to show.
         const double shown = j >= m ? double(pr.front[size_t(j - m)]) : 0.0;
-        const double frontWeight = j >= m && pr.frontSeeThrough[size_t(j - m)] ? kSeeThroughWeight : weight;
+        const double frontWeight = j >= m ? std::min(double(pr.frontSeeThrough[size_t(j - m)]), weight) : weight;
         if (m > 0) v += settings_.frontWeight * frontWeight * p * std::fabs(m * p - shown);
         if (m > 0 && j >= m && hasLeft && !pr.boundaryFront[size_t(j - m)] &&
             std::fabs(m * p - pr.leftFront[size_t(j - m)]) > kMetrics.contourDepthJumpMm)
@@ -361,7 +365,7 @@ std::vector<bool> enclosedFrontOpenings(const Maps45& maps) {
 }
 
 StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& strip, const NearContours& contours,
-                       const std::vector<bool>& enclosedFront) {
+                       const std::vector<bool>& enclosedFront, bool carry) {
   StripProfile pr;
   pr.width = strip.last - strip.first + 1;
   const auto rows = size_t(shape.rows);
@@ -372,7 +376,7 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
   pr.facingUp.resize(rows);
   const float cosine = float(std::cos(kMetrics.surfaceNormalDeg * 3.14159265358979323846 / 180));
   std::vector<float> column;
-  int firstModel = shape.rows;
+  int firstModel = shape.rows, lastModel = -1;
   for (int j = 0; j < shape.rows; ++j) {
     column.clear();
     for (int i = strip.first; i <= strip.last; ++i) {
@@ -387,13 +391,16 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
     }
     std::sort(pr.facingFront[size_t(j)].begin(), pr.facingFront[size_t(j)].end());
     std::sort(pr.facingUp[size_t(j)].begin(), pr.facingUp[size_t(j)].end());
-    if (pr.modelCells[size_t(j)] > 0) firstModel = std::min(firstModel, j);
+    if (pr.modelCells[size_t(j)] > 0) firstModel = std::min(firstModel, j), lastModel = j;
     const auto mid = column.begin() + std::ptrdiff_t(column.size() / 2);
     std::nth_element(column.begin(), mid, column.end());
     pr.target[size_t(j)] = *mid;
   }
+  const double below = carry ? kCarryWeight : kSeeThroughWeight;
   for (int j = 0; j < shape.rows; ++j)
-    pr.seeThrough[size_t(j)] = j > firstModel && 2 * pr.modelCells[size_t(j)] < pr.width;
+    pr.seeThrough[size_t(j)] = float(j > lastModel && lastModel >= 0 ? below
+                                     : j > firstModel && 2 * pr.modelCells[size_t(j)] < pr.width ? kSeeThroughWeight
+                                                                                                 : 1);
   pr.front.resize(size_t(maps.frontRows));
   pr.frontAbove.assign(size_t(maps.frontRows) + 1, 0.0);
   for (int k = 0; k < maps.frontRows; ++k) {
@@ -417,7 +424,9 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
     }
   pr.frontSeeThrough.resize(size_t(maps.frontRows));
   for (int k = 0; k < maps.frontRows; ++k)
-    pr.frontSeeThrough[size_t(k)] = (lowestFront >= 0 && k > lowestFront) || 2 * enclosed[size_t(k)] >= pr.width;
+    pr.frontSeeThrough[size_t(k)] = float(lowestFront >= 0 && k > lowestFront ? below
+                                          : 2 * enclosed[size_t(k)] >= pr.width ? kSeeThroughWeight
+                                                                               : 1);
   pr.contour45 = contourShare(contours.near45, maps.columns, maps.rows, strip);
   pr.contourFront = contourShare(contours.nearFront, maps.columns, maps.frontRows, strip);
   if (strip.first > 0) {
@@ -434,7 +443,8 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
 }  // namespace
 
 PlaneGrid sliceStrips(const Maps45& maps, const ModelContours& model, const GridShape& shape,
-                      const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings) {
+                      const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings,
+                      const std::vector<bool>& carryStrip) {
   PlaneGrid grid;
   grid.shape = shape;
   grid.keys.assign(size_t(shape.columns) * size_t(shape.rows), kFloorKey);
@@ -446,7 +456,7 @@ PlaneGrid sliceStrips(const Maps45& maps, const ModelContours& model, const Grid
   std::vector<double> left45, leftFront;
   for (size_t s = 0; s < strips.size(); ++s) {
     const Strip& strip = strips[s];
-    StripProfile profile = profileOf(maps, shape, strip, contours, enclosedFront);
+    StripProfile profile = profileOf(maps, shape, strip, contours, enclosedFront, !carryStrip.empty() && carryStrip[s]);
     profile.left45 = left45;
     profile.leftFront = leftFront;
     (boxStrip[s] ? box : open).solve(profile, left, keys);
