@@ -387,7 +387,9 @@ double mismatchScore(const FidelityReport& f) {
 }
 
 // The columns of the model segments the report says were dropped whole, of at least
-// kCarriedSegmentMm2 in the 45-degree view; empty when there are none.
+// kCarriedSegmentMm2 in the 45-degree view, that float: in most of their columns the
+// 45-degree view sees past the model just below them (a segment hidden behind a nearer
+// surface has that surface there). Empty when there are none.
 constexpr double kCarriedSegmentMm2 = 16;
 std::vector<bool> droppedColumns(const DesignReport& report, const Segmentation& segmentation, const Maps45& maps) {
   std::vector<bool> out;
@@ -395,6 +397,15 @@ std::vector<bool> droppedColumns(const DesignReport& report, const Segmentation&
     if (change.kind != DesignChange::Kind::Dropped || change.segmentId < 0) continue;
     const Segment& s = segmentation.segments[size_t(change.segmentId)];
     if (double(s.cellCount) * maps.pitchMm * maps.pitchMm < kCarriedSegmentMm2) continue;
+    int columns = 0, overAir = 0;
+    for (int i = s.minColumn; i <= s.maxColumn; ++i)
+      for (int j = s.maxRow; j >= s.minRow; --j)
+        if (segmentation.segmentOfCell[size_t(j) * size_t(maps.columns) + size_t(i)] == s.id) {
+          ++columns;
+          overAir += j + 1 < maps.rows && !maps.hitsModel(i, j + 1);
+          break;
+        }
+    if (2 * overAir <= columns) continue;
     out.resize(size_t(maps.columns), false);
     std::fill(out.begin() + s.minColumn, out.begin() + s.maxColumn + 1, true);
   }
