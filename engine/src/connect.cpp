@@ -113,7 +113,7 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm) {
   // The volume metric's denominator (fidelity.h): how far the model stands out of the base.
   double modelVolume = 0;
   for (int j = 0; j < g.rows; ++j)
-    for (int i = 0; i < g.columns; ++i) modelVolume += double(maps.depthMm[g.cell(i, j)]) - std::fmax(0.0, -maps.cellU(j));
+    for (int i = 0; i < g.columns; ++i) modelVolume += double(maps.depthMm[g.cell(i, j)]) - maps.baseDepthMm(j);
   std::vector<bool> keep(holes.size());
   for (size_t h = 0; h < holes.size(); ++h) {
     // An opening costs at least three or four cuts. Below two squares of side 2 w_min, what its

@@ -163,7 +163,7 @@ Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, con
     const double u = maps.cellU(j);
     for (int i = 0; i < maps.columns; ++i) {
       const size_t c = size_t(j) * size_t(maps.columns) + size_t(i);
-      sOA[c] = std::fmax(0.0, -u);
+      sOA[c] = maps.baseDepthMm(j);
       onV[c] = u > 0;
     }
   }
@@ -181,11 +181,12 @@ Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, con
   const double normalCos = std::cos(options.surfaceNormalDeg * kPi / 180);
   View oa45(maps.columns, maps.rows);
   for (size_t c = 0; c < cells; ++c) {
-    const double u = maps.cellU(int(c / size_t(maps.columns)));
+    const int j = int(c / size_t(maps.columns));
+    const double u = maps.cellU(j);
     const double sModel = maps.depthMm[c];
     const double error = std::fabs(sOA[c] - sModel);
     volumeDiff += error;
-    modelVolume += sModel - std::fmax(0.0, -u);
+    modelVolume += sModel - maps.baseDepthMm(j);
     const float* n = &maps.normals[3 * c];
     if (maps.triangle[c] >= 0) {
       ++report.visibleModelCells;

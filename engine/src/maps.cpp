@@ -417,7 +417,7 @@ Status checkMapsFitCard(const Maps45& maps, const Card& card) {
 Status checkModelStandsOut(const Maps45& maps) {
   bool shown = false;
   for (int j = 0; j < maps.rows; ++j) {
-    const double base = std::fmax(0.0, -maps.cellU(j));
+    const double base = maps.baseDepthMm(j);
     for (int i = 0; i < maps.columns; ++i) {
       const size_t c = size_t(j) * size_t(maps.columns) + size_t(i);
       if (maps.triangle[c] < 0) continue;

@@ -74,6 +74,9 @@ struct Maps45 {
 
   double cellX(int i) const { return (i + 0.5) * pitchMm; }
   double cellU(int j) const { return uTopMm - (j + 0.5) * pitchMm; }
+  /// s of the base at the centre of row j, mm: the back (0) above the central fold, the floor
+  /// (-u) below it; what depthMm holds where no model shows.
+  double baseDepthMm(int j) const { return cellU(j) < 0 ? -cellU(j) : 0.0; }
   bool hitsModel(int i, int j) const { return triangle[size_t(j) * size_t(columns) + size_t(i)] >= 0; }
 };
 
