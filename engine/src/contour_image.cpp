@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "numbers.h"
+
 namespace popcard::detail {
 
 View model45View(const Maps45& maps) {
@@ -24,7 +26,7 @@ View modelFrontView(const Maps45& maps) {
 
 std::vector<uint8_t> contourPixels(const View& view, double jumpMm, double creaseDeg) {
   std::vector<uint8_t> contour(view.depth.size(), 0);
-  const double creaseCos = std::cos(creaseDeg * 3.14159265358979323846 / 180);
+  const double creaseCos = std::cos(creaseDeg * kPi / 180);
   auto test = [&](size_t a, size_t b) {
     const double dot = double(view.normals[3 * a]) * view.normals[3 * b] +
                        double(view.normals[3 * a + 1]) * view.normals[3 * b + 1] +

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "design_stages.h"
+#include "numbers.h"
 #include "popcard/fidelity.h"
 
 namespace popcard::detail {
@@ -27,7 +28,7 @@ constexpr double kNormalDeg = FidelityOptions{}.surfaceNormalDeg;
 Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
   const GridShape& g = grid.shape;
   const int w = g.minWidthCells;
-  const float normalCos = float(std::cos(kNormalDeg * 3.14159265358979323846 / 180));
+  const float normalCos = float(std::cos(kNormalDeg * kPi / 180));
   const auto showsWell = [&](int32_t key, int j, size_t c) {
     return std::fabs(cellDepthMm(g, key, j) - double(maps.depthMm[c])) <= gapMm;
   };

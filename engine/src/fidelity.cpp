@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "contour_image.h"
+#include "numbers.h"
 #include "popcard/maps.h"
 
 namespace popcard {
@@ -24,8 +25,6 @@ namespace {
 
 using detail::contourPixels;
 using detail::View;
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Cell centres of a grid: x = (i + 0.5) pitch, v = vTop - (j + 0.5) pitch (v is u or y).
 struct Grid {

@@ -39,13 +39,13 @@
 #include <utility>
 #include <vector>
 
+#include "numbers.h"
+
 namespace popcard {
 
 namespace {
 
 using Vec3 = std::array<double, 3>;
-
-constexpr double kPi = 3.14159265358979323846;
 
 // s(x, u) on a triangle's plane, relative to its first vertex for accuracy.
 struct PlaneS {

@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "numbers.h"
+
 namespace popcard {
 
 namespace {
 
 using Vec3 = std::array<double, 3>;
-
-constexpr double kPi = 3.14159265358979323846;
 
 Status badOption(const char* name, double value, const char* range) {
   return Status(ErrorCode::InvalidArgument,

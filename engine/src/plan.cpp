@@ -3,11 +3,11 @@
 #include <cmath>
 #include <string>
 
+#include "numbers.h"
+
 namespace popcard {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Point3 add(Point3 a, Point3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 Point3 scale(Point3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }

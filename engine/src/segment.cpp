@@ -13,11 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "numbers.h"
+
 namespace popcard {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int32_t kNone = -1;
 
 enum class CellKind : uint8_t { Back, Floor, Side, Model };

@@ -14,6 +14,7 @@
 
 #include "contour_image.h"
 #include "design_stages.h"
+#include "numbers.h"
 #include "popcard/fidelity.h"
 
 namespace popcard::detail {
@@ -374,7 +375,7 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
   pr.modelCells.assign(rows, 0);
   pr.facingFront.resize(rows);
   pr.facingUp.resize(rows);
-  const float cosine = float(std::cos(kMetrics.surfaceNormalDeg * 3.14159265358979323846 / 180));
+  const float cosine = float(std::cos(kMetrics.surfaceNormalDeg * kPi / 180));
   std::vector<float> column;
   int firstModel = shape.rows, lastModel = -1;
   for (int j = 0; j < shape.rows; ++j) {

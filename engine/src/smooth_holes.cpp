@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "design_stages.h"
+#include "numbers.h"
 #include "plan_geometry.h"
 
 namespace popcard::detail {
@@ -25,7 +26,6 @@ constexpr double kSnapPitches = 0.75;
 constexpr double kSimplifyPitches = 1.75;
 // Clearance kept from the patch's other edges; cutHoles leaves at least w_min (>= 1 pitch).
 constexpr double kClearancePitches = 0.5;
-constexpr double kPi = 3.14159265358979323846;
 
 struct ContourIndex {
   std::vector<Edge> edges;
