@@ -241,8 +241,8 @@ Result<Design> designConstruction(const Maps45& maps, const detail::ModelContour
   std::vector<bool> carry;
   if (!carryColumns.empty())
     for (const Strip& strip : strips)
-      carry.push_back(std::find(carryColumns.begin() + strip.first, carryColumns.begin() + strip.last + 1, true) !=
-                      carryColumns.begin() + strip.last + 1);
+      carry.push_back(std::any_of(carryColumns.begin() + strip.first, carryColumns.begin() + strip.last + 1,
+                                  [](bool carried) { return carried; }));
   CheckOptions checks;
   checks.minHingeLengthMm = options.minFoldLengthMm;
 
@@ -461,6 +461,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   FidelityOptions metrics;
   metrics.pitchMm = maps.pitchMm;
   const detail::ModelContours model = detail::modelContours(maps, metrics.contourDepthJumpMm, metrics.contourCreaseDeg);
+  const DesignProgress silent = [](std::string_view, double) {};
   const auto measured = [&](Construction construction, const DesignProgress& progress) -> Result<Design> {
     auto design = designConstruction(maps, model, segmentation, card, options, construction, progress);
     if (!design.isOk()) return design;
@@ -470,7 +471,6 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     // carrying it, and the card that gets less wrong is kept.
     const std::vector<bool> carried = droppedColumns(design.value().report, segmentation, maps);
     if (carried.empty()) return design;
-    const DesignProgress silent = [](std::string_view, double) {};
     auto again = designConstruction(maps, model, segmentation, card, options, construction, silent, carried);
     if (!again.isOk()) return again.status();
     if (Status s = measure(again.value(), maps, model, card, metrics); !s.isOk()) return s;
@@ -483,7 +483,6 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     return one;
   }
   // Only the staircases report their stages: progress is told on the calling thread.
-  const DesignProgress silent = [](std::string_view, double) {};
   auto second = std::async(kSecondConstruction, measured, Construction::Box, silent);
   auto stairs = measured(Construction::Staircase, share(0, kStaircaseShare));
   reached("compare", kStaircaseShare);

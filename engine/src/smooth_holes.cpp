@@ -121,11 +121,13 @@ PlanRing simplifyRing(const PlanRing& ring, double tol) {
   for (size_t start = 0; start < n; ++start) {
     size_t chords = 0;
     double error = 0;
-    for (size_t k = start; k < start + n && chords <= bestChords; k = next(start, k), ++chords)
-      for (size_t m = k + 1; m < next(start, k); ++m) {
-        const double d = pointSegmentDistance(at(m), at(k), at(next(start, k)));
+    for (size_t k = start; k < start + n && chords <= bestChords; k = next(start, k), ++chords) {
+      const size_t end = next(start, k);
+      for (size_t m = k + 1; m < end; ++m) {
+        const double d = pointSegmentDistance(at(m), at(k), at(end));
         error += d * d;
       }
+    }
     if (chords < bestChords || (chords == bestChords && error < bestError))
       bestStart = start, bestChords = chords, bestError = error;
   }
