@@ -149,12 +149,20 @@ class StaircaseDp {
     next_.assign(size_t(stateCount_), kInf);
     const int backState = index(0, 0, runs_ - 1);
     prepareRow(0, left);
-    cur_[size_t(backState)] = costAt(backState);
+    cur_[size_t(backState)] = vCost_[0];
     for (int j = 1; j < rows; ++j) {
       prepareRow(j, left);
       std::fill(next_.begin(), next_.end(), kInf);
-      for (int st = 0; st < stateCount_; ++st)
-        if (cur_[size_t(st)] != kInf) expand(j, st, cur_[size_t(st)]);
+      // In state order (ties go to the first), without decoding each state by division.
+      int st = 0;
+      for (int mode = 0; mode < 2; ++mode)
+        for (int m = 0; m < levels_; ++m)
+          for (int r = 0; r < runs_; ++r, ++st)
+            if (cur_[size_t(st)] != kInf) expand(j, st, mode, m, r, cur_[size_t(st)]);
+      if (cur_[size_t(floorState_)] != kInf) {
+        alignedAbove_ = matchesLeft(j - 1, floorState_);
+        relax(j, floorState_, floorState_, floorCost_, cur_[size_t(floorState_)]);
+      }
       std::swap(cur_, next_);
     }
     // The floor state is always reachable: B can fold onto F at the central fold.
@@ -172,7 +180,6 @@ class StaircaseDp {
   }
   int modeOf(int st) const { return st / (levels_ * runs_); }
   int levelOf(int st) const { return (st / runs_) % levels_; }
-  int runOf(int st) const { return st % runs_; }
 
   // The states [first, last) that give row j this key (one mode and level, every run length;
   // or the floor state); empty for no key (-1) or a level the DP does not reach.
@@ -255,14 +262,10 @@ class StaircaseDp {
   // height (t - j) pitch, or to F at the central fold) hides the model above that height.
   double hiddenAbove(int j) const { return settings_.frontWeight * g_.pitchMm * profile_->frontAbove[size_t(j)]; }
 
-  double costAt(int st) const {
-    if (st == floorState_) return floorCost_;
-    return (modeOf(st) == 0 ? vCost_ : hCost_)[size_t(levelOf(st))];
-  }
-
-  void relax(int j, int from, int to, double cost) {
-    if (to < 0) return;
-    double c = cost + costAt(to);
+  // Moves from state `from` (path cost `cost`) into state `to`, whose plane costs `rowCost` in
+  // row j.
+  void relax(int j, int from, int to, double rowCost, double cost) {
+    double c = cost + rowCost;
     // Row j - 1 matched the strip to the left and row j does not: a cut line starts here.
     if (alignedAbove_ && !matchesLeft(j, to)) c += settings_.cutCostMm2;
     if (c < next_[size_t(to)]) {
@@ -273,37 +276,32 @@ class StaircaseDp {
 
   // A box needs no band counter: its structure H is the one after B and its structure V the
   // one after that H, so it only forbids V -> structure H.
-  void expand(int j, int st, double c) {
+  void expand(int j, int st, int mode, int m, int r, double c) {
     const double bandCost = settings_.bandCostMm2;
     alignedAbove_ = matchesLeft(j - 1, st);
-    if (st == floorState_) {
-      relax(j, st, st, c);
-      return;
-    }
-    const int mode = modeOf(st), m = levelOf(st), r = runOf(st);
     const int longer = std::min(r + 1, runs_ - 1);
     const bool full = r == runs_ - 1;
     // A fold is a crease in the 45-degree view; off the model's contours it is a false one.
     const double fold = settings_.contourCostMm2 * (1 - profile_->contour45[size_t(j)]);
     if (mode == 0) {
-      relax(j, st, index(0, m, longer), c);
+      relax(j, st, index(0, m, longer), vCost_[size_t(m)], c);
       if (!full && m != 0) return;
       // V -> H at the boundary above row j: the H starts at level m; it is F when it lies on
       // the floor plane (the last V meets the floor at u = -d).
       const double leaving = m == 0 ? hiddenAbove(j) : 0;
       if (m == j - g_.topRows)
-        relax(j, st, floorState_, c + leaving + fold);
+        relax(j, st, floorState_, floorCost_, c + leaving + fold);
       else if (m == 0 || !box_)
-        relax(j, st, index(1, m, 0), c + bandCost + leaving + fold);
+        relax(j, st, index(1, m, 0), hCost_[size_t(m)], c + bandCost + leaving + fold);
       return;
     }
     if (m + 1 >= levels_) return;
-    relax(j, st, index(1, m + 1, longer), c);
+    relax(j, st, index(1, m + 1, longer), hCost_[size_t(m + 1)], c);
     // H -> V: the new V's top is a step in the front view too, at front row j - (m + 1).
     if (full) {
       const int k = j - (m + 1);
       const double step = settings_.contourCostMm2 * (1 - (k >= 0 ? profile_->contourFront[size_t(k)] : 0.0));
-      relax(j, st, index(0, m + 1, 0), c + bandCost + fold + step);
+      relax(j, st, index(0, m + 1, 0), vCost_[size_t(m + 1)], c + bandCost + fold + step);
     }
   }
 
