@@ -131,6 +131,17 @@ struct SliceSettings {
 std::vector<Strip> chooseStrips(const Maps45& maps, const Segmentation& segmentation, const GridShape& shape,
                                 const SliceSettings& settings);
 
+/// What the fit reads of the maps besides their depths and normals. It depends on the maps
+/// alone, so a design computes it once for all its slicings.
+struct SliceGuides {
+  /// The model's contour pixels (45-degree view, front view) dilated by the metrics' chamfer
+  /// radius: 1 where a contour pixel is near.
+  std::vector<uint8_t> nearContour45, nearContourFront;
+  /// Front cells that see the back through an opening the model encloses in the front view.
+  std::vector<bool> enclosedFront;
+};
+SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model);
+
 /// Spec 3.4 (i): each strip's median depth profile becomes the least-cost descending staircase
 /// (1D DP over rows x depth level x V/H x band length). Besides the 45-degree depth error, a
 /// plane pays for the model cells it shows badly (surface metric), a V for its error in the
@@ -138,11 +149,11 @@ std::vector<Strip> chooseStrips(const Maps45& maps, const Segmentation& segmenta
 /// the fit is made for what fidelity.h measures. boxStrip[s] limits strip s to at most
 /// one H and one V band (a box, always stable). Every column of the result is a monotonic B-F
 /// path whose bands are >= minWidthCells rows and obey V2 and V5.
-/// `model` is modelContours(maps) at the metrics' default jump and crease. In a strip with
-/// carryStrip[s] (empty: none), the rows below the model, in both views, weigh less still: a
-/// wall down to the floor there costs next to nothing, so a floating part the fit would drop
-/// is carried (cutHoles then opens the wall if that pays).
-PlaneGrid sliceStrips(const Maps45& maps, const ModelContours& model, const GridShape& shape,
+/// `guides` is sliceGuides of the maps and of modelContours at the metrics' default jump and
+/// crease. In a strip with carryStrip[s] (empty: none), the rows below the model, in both
+/// views, weigh less still: a wall down to the floor there costs next to nothing, so a
+/// floating part the fit would drop is carried (cutHoles then opens the wall if that pays).
+PlaneGrid sliceStrips(const Maps45& maps, const SliceGuides& guides, const GridShape& shape,
                       const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings,
                       const std::vector<bool>& carryStrip = {});
 

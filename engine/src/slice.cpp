@@ -346,10 +346,6 @@ std::vector<double> contourShare(const std::vector<uint8_t>& near, int columns, 
   return share;
 }
 
-struct NearContours {
-  std::vector<uint8_t> near45, nearFront;
-};
-
 // Front cells that see the back through an opening the model encloses in the front view: not
 // linked to the view's border through other cells that see the back.
 std::vector<bool> enclosedFrontOpenings(const Maps45& maps) {
@@ -363,8 +359,8 @@ std::vector<bool> enclosedFrontOpenings(const Maps45& maps) {
   return open;
 }
 
-StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& strip, const NearContours& contours,
-                       const std::vector<bool>& enclosedFront, bool carry) {
+StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& strip, const SliceGuides& guides,
+                       bool carry) {
   StripProfile pr;
   pr.width = strip.last - strip.first + 1;
   const auto rows = size_t(shape.rows);
@@ -419,29 +415,34 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
     for (int i = strip.first; i <= strip.last; ++i) {
       const size_t c = size_t(k) * size_t(maps.columns) + size_t(i);
       if (maps.frontDepthMm[c] > 0) lowestFront = k;
-      enclosed[size_t(k)] += enclosedFront[c];
+      enclosed[size_t(k)] += guides.enclosedFront[c];
     }
   pr.frontSeeThrough.resize(size_t(maps.frontRows));
   for (int k = 0; k < maps.frontRows; ++k)
     pr.frontSeeThrough[size_t(k)] = float(lowestFront >= 0 && k > lowestFront ? below
                                           : 2 * enclosed[size_t(k)] >= pr.width ? kSeeThroughWeight
                                                                                : 1);
-  pr.contour45 = contourShare(contours.near45, maps.columns, maps.rows, strip);
-  pr.contourFront = contourShare(contours.nearFront, maps.columns, maps.frontRows, strip);
+  pr.contour45 = contourShare(guides.nearContour45, maps.columns, maps.rows, strip);
+  pr.contourFront = contourShare(guides.nearContourFront, maps.columns, maps.frontRows, strip);
   if (strip.first > 0) {
     pr.boundary45.resize(size_t(maps.rows));
     pr.boundaryFront.resize(size_t(maps.frontRows));
     for (int j = 0; j < maps.rows; ++j)
-      pr.boundary45[size_t(j)] = contours.near45[size_t(j) * size_t(maps.columns) + size_t(strip.first)];
+      pr.boundary45[size_t(j)] = guides.nearContour45[size_t(j) * size_t(maps.columns) + size_t(strip.first)];
     for (int k = 0; k < maps.frontRows; ++k)
-      pr.boundaryFront[size_t(k)] = contours.nearFront[size_t(k) * size_t(maps.columns) + size_t(strip.first)];
+      pr.boundaryFront[size_t(k)] = guides.nearContourFront[size_t(k) * size_t(maps.columns) + size_t(strip.first)];
   }
   return pr;
 }
 
 }  // namespace
 
-PlaneGrid sliceStrips(const Maps45& maps, const ModelContours& model, const GridShape& shape,
+SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model) {
+  return {nearContour(model.view45, maps.columns, maps.rows), nearContour(model.front, maps.columns, maps.frontRows),
+          enclosedFrontOpenings(maps)};
+}
+
+PlaneGrid sliceStrips(const Maps45& maps, const SliceGuides& guides, const GridShape& shape,
                       const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings,
                       const std::vector<bool>& carryStrip) {
   PlaneGrid grid;
@@ -449,13 +450,10 @@ PlaneGrid sliceStrips(const Maps45& maps, const ModelContours& model, const Grid
   grid.keys.assign(size_t(shape.columns) * size_t(shape.rows), kFloorKey);
   StaircaseDp open(shape, false, settings), box(shape, true, settings);
   std::vector<int32_t> left(size_t(shape.rows), -1), keys;
-  const NearContours contours{nearContour(model.view45, maps.columns, maps.rows),
-                              nearContour(model.front, maps.columns, maps.frontRows)};
-  const std::vector<bool> enclosedFront = enclosedFrontOpenings(maps);
   std::vector<double> left45, leftFront;
   for (size_t s = 0; s < strips.size(); ++s) {
     const Strip& strip = strips[s];
-    StripProfile profile = profileOf(maps, shape, strip, contours, enclosedFront, !carryStrip.empty() && carryStrip[s]);
+    StripProfile profile = profileOf(maps, shape, strip, guides, !carryStrip.empty() && carryStrip[s]);
     profile.left45 = left45;
     profile.leftFront = leftFront;
     (boxStrip[s] ? box : open).solve(profile, left, keys);
