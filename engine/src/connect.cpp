@@ -23,31 +23,65 @@ Patches connectPatches(const PlaneGrid& grid) {
   out.labels.pitchMm = g.pitchMm;
   out.labels.uTopMm = g.topRows * g.pitchMm;
   out.labels.labels.assign(grid.keys.size(), LabelGrid::kNoPaper);
-  auto& labels = out.labels.labels;
 
-  const auto addPatch = [&](int32_t key, PatchRole role) {
+  // Components over runs of equal keys along the rows, not over cells: the planes change along a
+  // row only at strip edges, and every stabilisation round labels the grid again. A run joins
+  // the runs of the row above that it touches with the same key; each component's root is its
+  // first run in raster order, so patch ids follow the order of first cells.
+  struct Run {
+    int first, last, row;
+    int32_t key;
+  };
+  std::vector<Run> runs;
+  std::vector<size_t> rowStart(size_t(g.rows) + 1);
+  for (int j = 0; j < g.rows; ++j) {
+    rowStart[size_t(j)] = runs.size();
+    for (int i = 0; i < g.columns;) {
+      const int32_t key = grid.keys[g.cell(i, j)];
+      int last = i;
+      while (last + 1 < g.columns && grid.keys[g.cell(last + 1, j)] == key) ++last;
+      runs.push_back({i, last, j, key});
+      i = last + 1;
+    }
+  }
+  rowStart[size_t(g.rows)] = runs.size();
+  std::vector<size_t> parent(runs.size());
+  for (size_t r = 0; r < runs.size(); ++r) parent[r] = r;
+  const auto root = [&parent](size_t r) {
+    while (parent[r] != r) r = parent[r] = parent[parent[r]];
+    return r;
+  };
+  for (int j = 1; j < g.rows; ++j) {
+    size_t above = rowStart[size_t(j) - 1];
+    for (size_t r = rowStart[size_t(j)]; r < rowStart[size_t(j) + 1]; ++r) {
+      while (runs[above].last < runs[r].first) ++above;
+      for (size_t a = above; a < rowStart[size_t(j)] && runs[a].first <= runs[r].last; ++a) {
+        if (runs[a].key != runs[r].key || runs[r].key == kHoleKey) continue;
+        const size_t ra = root(a), rr = root(r);
+        if (ra != rr) parent[std::max(ra, rr)] = std::min(ra, rr);
+      }
+    }
+  }
+
+  std::vector<int32_t> idOfRoot(runs.size(), LabelGrid::kNoPaper);
+  const auto addPatch = [&](size_t run, PatchRole role) {
+    const int32_t key = runs[run].key;
     const int32_t id = int32_t(out.patches.size());
     const Orientation o = isV(key) ? Orientation::V : Orientation::H;
     out.patches.push_back({id, role, {o, levelOf(key) * g.pitchMm}});
     out.keyOf.push_back(key);
-    return id;
-  };
-  const auto flood = [&](size_t seed, int32_t id) {
-    const int32_t key = grid.keys[seed];
-    labels[seed] = id;
-    floodCells(g, {seed}, [&](size_t n, int, int) {
-      if (labels[n] != LabelGrid::kNoPaper || grid.keys[n] != key) return false;
-      labels[n] = id;
-      return true;
-    });
+    idOfRoot[root(run)] = id;
   };
   // Row 0 is back and the last row floor in every column (V5 leaves no structure there), so
   // each of B and F is one component.
-  flood(g.cell(0, 0), addPatch(kBackKey, PatchRole::Back));
-  flood(g.cell(0, g.rows - 1), addPatch(kFloorKey, PatchRole::Floor));
-  for (size_t c = 0; c < labels.size(); ++c)
-    if (labels[c] == LabelGrid::kNoPaper && grid.keys[c] != kHoleKey)
-      flood(c, addPatch(grid.keys[c], PatchRole::Structure));
+  addPatch(rowStart[0], PatchRole::Back);
+  addPatch(rowStart[size_t(g.rows) - 1], PatchRole::Floor);
+  for (size_t r = 0; r < runs.size(); ++r) {
+    if (runs[r].key == kHoleKey) continue;
+    if (idOfRoot[root(r)] == LabelGrid::kNoPaper) addPatch(r, PatchRole::Structure);
+    const int32_t id = idOfRoot[root(r)];
+    for (int i = runs[r].first; i <= runs[r].last; ++i) out.labels.labels[g.cell(i, runs[r].row)] = id;
+  }
   return out;
 }
 
