@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "design_stages.h"
+#include "union_find.h"
 
 namespace popcard::detail {
 
@@ -45,20 +46,15 @@ Patches connectPatches(const PlaneGrid& grid) {
     }
   }
   rowStart[size_t(g.rows)] = runs.size();
-  std::vector<size_t> parent(runs.size());
-  for (size_t r = 0; r < runs.size(); ++r) parent[r] = r;
-  const auto root = [&parent](size_t r) {
-    while (parent[r] != r) r = parent[r] = parent[parent[r]];
-    return r;
-  };
+  UnionFind components(runs.size());
   for (int j = 1; j < g.rows; ++j) {
     size_t above = rowStart[size_t(j) - 1];
     for (size_t r = rowStart[size_t(j)]; r < rowStart[size_t(j) + 1]; ++r) {
       while (runs[above].last < runs[r].first) ++above;
       for (size_t a = above; a < rowStart[size_t(j)] && runs[a].first <= runs[r].last; ++a) {
         if (runs[a].key != runs[r].key || runs[r].key == kHoleKey) continue;
-        const size_t ra = root(a), rr = root(r);
-        if (ra != rr) parent[std::max(ra, rr)] = std::min(ra, rr);
+        const size_t ra = components.find(a), rr = components.find(r);
+        components.join(std::max(ra, rr), std::min(ra, rr));
       }
     }
   }
@@ -70,7 +66,7 @@ Patches connectPatches(const PlaneGrid& grid) {
     const Orientation o = isV(key) ? Orientation::V : Orientation::H;
     out.patches.push_back({id, role, {o, levelOf(key) * g.pitchMm}});
     out.keyOf.push_back(key);
-    idOfRoot[root(run)] = id;
+    idOfRoot[components.find(run)] = id;
   };
   // Row 0 is back and the last row floor in every column (V5 leaves no structure there), so
   // each of B and F is one component.
@@ -78,8 +74,8 @@ Patches connectPatches(const PlaneGrid& grid) {
   addPatch(rowStart[size_t(g.rows) - 1], PatchRole::Floor);
   for (size_t r = 0; r < runs.size(); ++r) {
     if (runs[r].key == kHoleKey) continue;
-    if (idOfRoot[root(r)] == LabelGrid::kNoPaper) addPatch(r, PatchRole::Structure);
-    const int32_t id = idOfRoot[root(r)];
+    if (idOfRoot[components.find(r)] == LabelGrid::kNoPaper) addPatch(r, PatchRole::Structure);
+    const int32_t id = idOfRoot[components.find(r)];
     for (int i = runs[r].first; i <= runs[r].last; ++i) out.labels.labels[g.cell(i, runs[r].row)] = id;
   }
   return out;

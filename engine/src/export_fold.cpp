@@ -7,7 +7,6 @@
 #include <cmath>
 #include <exception>
 #include <map>
-#include <numeric>
 #include <set>
 #include <tuple>
 #include <utility>
@@ -16,6 +15,7 @@
 
 #include "export_graph.h"
 #include "plan_geometry.h"
+#include "union_find.h"
 #include "popcard/exports.h"
 
 namespace popcard {
@@ -40,13 +40,6 @@ const char* assignmentOf(EdgeKind kind) {
   return "U";
 }
 
-struct UnionFind {
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), size_t(0)); }
-  size_t find(size_t i) { return parent[i] == i ? i : parent[i] = find(parent[i]); }
-  void join(size_t a, size_t b) { parent[find(a)] = find(b); }
-  std::vector<size_t> parent;
-};
-
 // The card at 90 degrees as its own mesh. A cut separates the paper on its two sides, so one
 // crease-pattern vertex can stand at several places: the corners of the triangles around a
 // vertex are one folded vertex only where they are joined across non-cut edges.
@@ -62,7 +55,7 @@ FoldedForm foldedForm(const Plan& plan, const detail::PlanGraph& graph, const st
   std::map<std::pair<size_t, size_t>, size_t> sideOf;  // directed side -> corner item 3 t + k
   for (size_t t = 0; t < triangles.size(); ++t)
     for (size_t k = 0; k < 3; ++k) sideOf[{triangles[t].v[k], triangles[t].v[(k + 1) % 3]}] = 3 * t + k;
-  UnionFind corners(3 * triangles.size());
+  detail::UnionFind corners(3 * triangles.size());
   auto next = [](size_t item) { return item - item % 3 + (item % 3 + 1) % 3; };
   for (const auto& [side, item] : sideOf) {
     const auto twin = sideOf.find({side.second, side.first});
@@ -295,7 +288,7 @@ PlanRing simplified(const std::vector<PlanPoint>& V, const std::vector<size_t>& 
 
 // Maximal straight runs of undirected edges: edges meeting head-on at a vertex join.
 std::vector<std::pair<PlanPoint, PlanPoint>> straightRuns(const std::vector<PlanPoint>& V, const std::vector<Directed>& edges) {
-  UnionFind runs(edges.size());
+  detail::UnionFind runs(edges.size());
   std::map<size_t, std::vector<size_t>> at;
   for (size_t i = 0; i < edges.size(); ++i) at[edges[i].first].push_back(i), at[edges[i].second].push_back(i);
   auto away = [&](size_t e, size_t v) {
@@ -414,7 +407,7 @@ Plan readPlan(const Json& doc) {
   }
 
   // Faces joined by F/J edges, or by a shared side with no edge, are one patch.
-  UnionFind patches(faces.size());
+  detail::UnionFind patches(faces.size());
   for (const auto& [side, f] : faceOf) {
     const auto twin = faceOf.find({side.second, side.first});
     if (twin == faceOf.end()) continue;

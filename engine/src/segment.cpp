@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "numbers.h"
+#include "union_find.h"
 
 namespace popcard {
 
@@ -47,15 +48,6 @@ Status validate(const Maps45& maps, const SegmentOptions& o) {
                   "Maps45 is inconsistent (grid size, pitch or per-cell array lengths)");
   return Status::ok();
 }
-
-struct UnionFind {
-  std::vector<int32_t> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int32_t find(int32_t a) {
-    while (parent[size_t(a)] != a) a = parent[size_t(a)] = parent[size_t(parent[size_t(a)])];
-    return a;
-  }
-};
 
 class Segmenter {
  public:
@@ -230,17 +222,15 @@ class Segmenter {
         consider(label_[c], label_[n]);
         consider(label_[n], label_[c]);
       });
-      UnionFind sets(static_cast<size_t>(nextLabel_));
+      detail::UnionFind sets(static_cast<size_t>(nextLabel_));
       bool merged = false;
       for (int32_t s = 0; s < nextLabel_; ++s) {
-        if (target[size_t(s)] == kNone) continue;
-        const int32_t a = sets.find(s), b = sets.find(target[size_t(s)]);
-        if (a == b) continue;
-        sets.parent[size_t(a)] = b;
+        if (target[size_t(s)] == kNone || sets.find(size_t(s)) == sets.find(size_t(target[size_t(s)]))) continue;
+        sets.join(size_t(s), size_t(target[size_t(s)]));
         merged = true;
       }
       if (!merged) return;
-      for (size_t c = 0; c < cells_; ++c) label_[c] = sets.find(label_[c]);
+      for (size_t c = 0; c < cells_; ++c) label_[c] = int32_t(sets.find(size_t(label_[c])));
     }
   }
 
