@@ -31,7 +31,9 @@ using detail::GridShape;
 using detail::PlaneGrid;
 using detail::Strip;
 
-// 100 million back pointers (400 MB): the default card down to a pitch of about 0.1 mm.
+// The staircase DP's size, rows x states x w_min: at most 100 million steps per strip, the
+// default card down to a pitch of about 0.1 mm. Its back pointers, 4 bytes per row and state,
+// take a w_min-th of that.
 constexpr double kMaxDpEntries = 1e8;
 
 Status invalid(const std::string& message) { return Status(ErrorCode::InvalidArgument, message); }
@@ -101,7 +103,7 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
   if (std::fabs(t - std::round(t)) > 1e-6)
     return invalid("card.backHeightMm (" + std::to_string(card.backHeightMm) +
                    ") must be a whole number of pitches (" + std::to_string(p) + " mm)");
-  // The staircase DP keeps a back pointer per row and state (slice.cpp).
+  // Per row, the staircase DP (slice.cpp) sums each state's new band over w_min rows.
   const double states = 2.0 * (std::floor(card.closedLimitMm() / p) + 1) *
                         cellsFor(std::max(o.minPatchWidthMm, o.minFoldLengthMm), p);
   if (double(maps.rows) * states > kMaxDpEntries)

@@ -124,12 +124,13 @@ int countWithin(const std::vector<float>& sorted, double centre, double radius) 
 // The DP of one strip. Rows run top to bottom; the state at row j is what that row's cells are:
 //   back B (V level 0), floor F, a structure V at level m (depth m * pitch), or a structure H
 //   whose level at the row's top edge is m (its cells show depth (m + 0.5) * pitch, and its
-//   height is (topRows - j + m) * pitch); plus the band's run length so far (capped at the
-//   minimum width).
+//   height is (topRows - j + m) * pitch). A band may end only once it is the minimum width
+//   (w rows) wide, so a state stands for a band at least that wide: a new band is entered w rows
+//   at once, its cost summed row by row, and lands in its state at its w-th row.
 class StaircaseDp {
  public:
   StaircaseDp(const GridShape& shape, bool box, const SliceSettings& settings)
-      : g_(shape), box_(box), sides_(box ? kBoxSides : kStaircaseSides), runs_(shape.minWidthCells), settings_(settings) {}
+      : g_(shape), box_(box), sides_(box ? kBoxSides : kStaircaseSides), bandRows_(shape.minWidthCells), settings_(settings) {}
 
   // keysOut[j]: the plane key of row j. left[j]: the key of the same row in the strip to the
   // left, or -1. A structure plane much deeper than the strip's deepest model point can only
@@ -137,70 +138,84 @@ class StaircaseDp {
   void solve(const StripProfile& profile, const std::vector<int32_t>& left, std::vector<int32_t>& keysOut) {
     profile_ = &profile;
     const int rows = g_.rows;
-    levels_ = std::min(g_.closedCells + 1, int(std::ceil(profile.deepestMm / g_.pitchMm)) + 2 * runs_ + 2);
-    floorState_ = 2 * levels_ * runs_;
+    levels_ = std::min(g_.closedCells + 1, int(std::ceil(profile.deepestMm / g_.pitchMm)) + 2 * bandRows_ + 2);
+    floorState_ = 2 * levels_;
     stateCount_ = floorState_ + 1;
-    leftStates_.resize(size_t(rows));
-    for (int j = 0; j < rows; ++j) leftStates_[size_t(j)] = statesOfKey(j, left[size_t(j)]);
-    vCost_.resize(size_t(levels_));
-    hCost_.resize(size_t(levels_));
+    leftState_.resize(size_t(rows));
+    for (int j = 0; j < rows; ++j) leftState_[size_t(j)] = stateOfKey(j, left[size_t(j)]);
+    // Row costs run w rows ahead of the DP, for the bands entered at the current row.
+    vCosts_.assign(size_t(bandRows_) * size_t(levels_), kInf);
+    hCosts_.assign(size_t(bandRows_) * size_t(levels_), kInf);
+    floorCosts_.assign(size_t(bandRows_), kInf);
+    landing_.assign(size_t(bandRows_) * size_t(stateCount_), kInf);
+    landingFrom_.assign(size_t(bandRows_) * size_t(stateCount_), 0);
     back_.resize(size_t(rows) * size_t(stateCount_));
     cur_.assign(size_t(stateCount_), kInf);
     next_.assign(size_t(stateCount_), kInf);
-    const int backState = index(0, 0, runs_ - 1);
-    prepareRow(0, left);
-    cur_[size_t(backState)] = vCost_[0];
+    for (int j = 0; j < std::min(bandRows_, rows); ++j) prepareRow(j, left);
+    cur_[size_t(index(0, 0))] = vCosts_[0];
     for (int j = 1; j < rows; ++j) {
-      prepareRow(j, left);
-      std::fill(next_.begin(), next_.end(), kInf);
-      // In state order (ties go to the first), without decoding each state by division.
-      int st = 0;
-      for (int mode = 0; mode < 2; ++mode)
-        for (int m = 0; m < levels_; ++m)
-          for (int r = 0; r < runs_; ++r, ++st)
-            if (cur_[size_t(st)] != kInf) expand(j, st, mode, m, r, cur_[size_t(st)]);
+      if (j + bandRows_ - 1 < rows) prepareRow(j + bandRows_ - 1, left);
+      // Bands that entered w - 1 rows ago land first, so that at equal cost a landing band wins
+      // over one continuing from above: the choice a DP over run lengths makes.
+      slot_ = j % bandRows_;
+      double* landing = &landing_[size_t(slot_) * size_t(stateCount_)];
+      int32_t* from = &landingFrom_[size_t(slot_) * size_t(stateCount_)];
+      for (int st = 0; st < stateCount_; ++st) {
+        next_[size_t(st)] = landing[st];
+        if (landing[st] != kInf) back_[size_t(j) * size_t(stateCount_) + size_t(st)] = -1 - from[st];
+        landing[st] = kInf;
+      }
+      for (int mode = 0, st = 0; mode < 2; ++mode)
+        for (int m = 0; m < levels_; ++m, ++st)
+          if (cur_[size_t(st)] != kInf) expand(j, st, mode, m, cur_[size_t(st)]);
       if (cur_[size_t(floorState_)] != kInf) {
-        alignedAbove_ = matchesLeft(j - 1, floorState_);
-        relax(j, floorState_, floorState_, floorCost_, cur_[size_t(floorState_)]);
+        alignedAbove_ = leftState_[size_t(j - 1)] == floorState_;
+        relax(j, floorState_, floorState_, floorCosts_[size_t(slot_)], cur_[size_t(floorState_)]);
       }
       std::swap(cur_, next_);
     }
-    // The floor state is always reachable: B can fold onto F at the central fold.
+    // The floor state is always reachable: B can fold onto F at the central fold. A back
+    // pointer below zero marks a band that landed: its w rows share its plane.
     int st = floorState_;
     keysOut.assign(size_t(rows), kFloorKey);
-    for (int j = rows - 1; j >= 0; --j) {
-      keysOut[size_t(j)] = keyOf(j, st);
-      if (j > 0) st = back_[size_t(j) * size_t(stateCount_) + size_t(st)];
+    for (int j = rows - 1; j >= 0;) {
+      const int32_t pointer = j > 0 ? back_[size_t(j) * size_t(stateCount_) + size_t(st)] : 0;
+      if (pointer >= 0) {
+        keysOut[size_t(j)] = keyOf(j, st);
+        st = pointer;
+        --j;
+        continue;
+      }
+      const int mode = st / levels_;
+      for (int k = 0; k < bandRows_; ++k) keysOut[size_t(j - k)] = keyOf(j - k, index(mode, st % levels_ - mode * k));
+      st = -1 - pointer;
+      j -= bandRows_;
     }
   }
 
  private:
-  int index(int mode, int level, int run) const {
-    return (mode * levels_ + level) * runs_ + run;
+  int index(int mode, int level) const { return mode * levels_ + level; }
+  // The cost of plane (mode, m) in the row prepared in slot s (row j is in slot j mod w).
+  double rowCost(int s, int mode, int m) const {
+    return (mode == 0 ? vCosts_ : hCosts_)[size_t(s) * size_t(levels_) + size_t(m)];
   }
-  int modeOf(int st) const { return st / (levels_ * runs_); }
-  int levelOf(int st) const { return (st / runs_) % levels_; }
 
-  // The states [first, last) that give row j this key (one mode and level, every run length;
-  // or the floor state); empty for no key (-1) or a level the DP does not reach.
-  std::pair<int, int> statesOfKey(int j, int32_t key) const {
-    if (key == kFloorKey) return {floorState_, floorState_ + 1};
-    if (key < 0) return {0, 0};
-    const int planeLevel = detail::levelOf(key);  // the member levelOf decodes states
+  // The state that gives row j this key (or the floor state); -1 for no key (-1) or a level
+  // the DP does not reach.
+  int stateOfKey(int j, int32_t key) const {
+    if (key == kFloorKey) return floorState_;
+    if (key < 0) return -1;
+    const int planeLevel = detail::levelOf(key);
     const int m = isV(key) ? planeLevel : planeLevel - (g_.topRows - j);
-    if (m < 0 || m >= levels_) return {0, 0};
-    const int first = index(isV(key) ? 0 : 1, m, 0);
-    return {first, first + runs_};
-  }
-  bool matchesLeft(int j, int st) const {
-    const auto [first, last] = leftStates_[size_t(j)];
-    return st >= first && st < last;
+    if (m < 0 || m >= levels_) return -1;
+    return index(isV(key) ? 0 : 1, m);
   }
 
   int32_t keyOf(int j, int st) const {
     if (st == floorState_) return kFloorKey;
-    const int m = levelOf(st);
-    return modeOf(st) == 0 ? vKey(m) : hKey(g_.topRows - j + m);
+    const int m = st % levels_;
+    return st < levels_ ? vKey(m) : hKey(g_.topRows - j + m);
   }
 
   // Row j's cost of each plane, infinite where the plane is not allowed there: V2 and V5 at
@@ -210,6 +225,8 @@ class StaircaseDp {
   // model cells it shows badly (surfaceMissCostMm), and a V its error in the front view, where
   // plan row j at depth level m shows at front row j - m (y = u + d).
   void prepareRow(int j, const std::vector<int32_t>& left) {
+    double* vCost = &vCosts_[size_t(j % bandRows_) * size_t(levels_)];
+    double* hCost = &hCosts_[size_t(j % bandRows_) * size_t(levels_)];
     const StripProfile& pr = *profile_;
     const double p = g_.pitchMm, tgt = double(pr.target[size_t(j)]), coherence = settings_.coherenceCostMm * p;
     const int t = g_.topRows;
@@ -246,15 +263,15 @@ class StaircaseDp {
             std::fabs(m * p - pr.leftFront[size_t(j - m)]) > kMetrics.contourDepthJumpMm)
           v += sides_.front * side;
       }
-      vCost_[size_t(m)] = v;
+      vCost[m] = v;
       const bool hOk = structurePlaneFits(g_, false, t - j + m, j);
-      hCost_[size_t(m)] = hOk ? cost((m + 0.5) * p, hKey(t - j + m), weight) +
+      hCost[m] = hOk ? cost((m + 0.5) * p, hKey(t - j + m), weight) +
                                     missCost * (model - countWithin(up, (m + 0.5) * p, kMetrics.surfaceToleranceMm)) +
                                     side45((m + 0.5) * p)
                               : kInf;
     }
     const double floorS = (j - t + 0.5) * p;
-    floorCost_ = j >= t ? cost(floorS, kFloorKey, 1) + missCost * (model - countWithin(up, floorS, kMetrics.surfaceToleranceMm))
+    floorCosts_[size_t(j % bandRows_)] = j >= t ? cost(floorS, kFloorKey, 1) + missCost * (model - countWithin(up, floorS, kMetrics.surfaceToleranceMm))
                         : kInf;
   }
 
@@ -263,60 +280,85 @@ class StaircaseDp {
   double hiddenAbove(int j) const { return settings_.frontWeight * g_.pitchMm * profile_->frontAbove[size_t(j)]; }
 
   // Moves from state `from` (path cost `cost`) into state `to`, whose plane costs `rowCost` in
-  // row j.
+  // row j. Row j - 1 matched the strip to the left and row j does not: a cut line starts here.
   void relax(int j, int from, int to, double rowCost, double cost) {
     double c = cost + rowCost;
-    // Row j - 1 matched the strip to the left and row j does not: a cut line starts here.
-    if (alignedAbove_ && !matchesLeft(j, to)) c += settings_.cutCostMm2;
+    if (alignedAbove_ && leftState_[size_t(j)] != to) c += settings_.cutCostMm2;
     if (c < next_[size_t(to)]) {
       next_[size_t(to)] = c;
       back_[size_t(j) * size_t(stateCount_) + size_t(to)] = from;
     }
   }
 
+  // From state `from`, a new band of plane (mode, level m at row j) starting at row j: its w
+  // rows are summed one by one, in the order a DP over run lengths adds them, so costs and ties
+  // come out the same; it lands at its last row.
+  void enter(int j, int from, int mode, int m, double cost) {
+    if (bandRows_ == 1) return relax(j, from, index(mode, m), rowCost(slot_, mode, m), cost);
+    double c = cost + rowCost(slot_, mode, m);
+    if (alignedAbove_ && leftState_[size_t(j)] != index(mode, m)) c += settings_.cutCostMm2;
+    const int last = j + bandRows_ - 1;
+    if (last >= g_.rows) return;
+    for (int r = j + 1, s = slot_; r <= last && c != kInf; ++r) {
+      s = s + 1 == bandRows_ ? 0 : s + 1;
+      const bool aligned = leftState_[size_t(r - 1)] == index(mode, m);
+      m += mode;
+      if (m >= levels_) return;
+      c += rowCost(s, mode, m);
+      if (aligned && leftState_[size_t(r)] != index(mode, m)) c += settings_.cutCostMm2;
+    }
+    const size_t slot = size_t(slot_ == 0 ? bandRows_ - 1 : slot_ - 1) * size_t(stateCount_) + size_t(index(mode, m));
+    if (c < landing_[slot]) {
+      landing_[slot] = c;
+      landingFrom_[slot] = from;
+    }
+  }
+
   // A box needs no band counter: its structure H is the one after B and its structure V the
   // one after that H, so it only forbids V -> structure H.
-  void expand(int j, int st, int mode, int m, int r, double c) {
+  void expand(int j, int st, int mode, int m, double c) {
     const double bandCost = settings_.bandCostMm2;
-    alignedAbove_ = matchesLeft(j - 1, st);
-    const int longer = std::min(r + 1, runs_ - 1);
-    const bool full = r == runs_ - 1;
+    alignedAbove_ = leftState_[size_t(j - 1)] == st;
     // A fold is a crease in the 45-degree view; off the model's contours it is a false one.
     const double fold = settings_.contourCostMm2 * (1 - profile_->contour45[size_t(j)]);
     if (mode == 0) {
-      relax(j, st, index(0, m, longer), vCost_[size_t(m)], c);
-      if (!full && m != 0) return;
+      relax(j, st, st, rowCost(slot_, 0, m), c);
       // V -> H at the boundary above row j: the H starts at level m; it is F when it lies on
       // the floor plane (the last V meets the floor at u = -d).
       const double leaving = m == 0 ? hiddenAbove(j) : 0;
       if (m == j - g_.topRows)
-        relax(j, st, floorState_, floorCost_, c + leaving + fold);
+        relax(j, st, floorState_, floorCosts_[size_t(slot_)], c + leaving + fold);
       else if (m == 0 || !box_)
-        relax(j, st, index(1, m, 0), hCost_[size_t(m)], c + bandCost + leaving + fold);
+        enter(j, st, 1, m, c + bandCost + leaving + fold);
       return;
     }
     if (m + 1 >= levels_) return;
-    relax(j, st, index(1, m + 1, longer), hCost_[size_t(m + 1)], c);
+    relax(j, st, index(1, m + 1), rowCost(slot_, 1, m + 1), c);
     // H -> V: the new V's top is a step in the front view too, at front row j - (m + 1).
-    if (full) {
-      const int k = j - (m + 1);
-      const double step = settings_.contourCostMm2 * (1 - (k >= 0 ? profile_->contourFront[size_t(k)] : 0.0));
-      relax(j, st, index(0, m + 1, 0), vCost_[size_t(m + 1)], c + bandCost + fold + step);
-    }
+    const int k = j - (m + 1);
+    const double step = settings_.contourCostMm2 * (1 - (k >= 0 ? profile_->contourFront[size_t(k)] : 0.0));
+    enter(j, st, 0, m + 1, c + bandCost + fold + step);
   }
 
   const GridShape& g_;
   const bool box_;
   const SideWeights sides_;
-  const int runs_;
+  const int bandRows_;  ///< w: the fewest rows a band spans
   int levels_ = 0, floorState_ = 0, stateCount_ = 0;
+  int slot_ = 0;  ///< the slot of the row being solved
   const SliceSettings& settings_;
+  /// Per row and state, the state of the row above; -1 - s for a band that landed here from s,
+  /// w rows above its first row.
   std::vector<int32_t> back_;
   const StripProfile* profile_ = nullptr;
-  std::vector<std::pair<int, int>> leftStates_;  ///< per row, statesOfKey of the left strip's key
-  bool alignedAbove_ = false;                     ///< the state being expanded matches it
-  std::vector<double> cur_, next_, vCost_, hCost_;
-  double floorCost_ = kInf;
+  std::vector<int> leftState_;  ///< per row, the state of the left strip's key there, or -1
+  bool alignedAbove_ = false;   ///< the state being expanded matches it
+  std::vector<double> cur_, next_;
+  /// Row costs per plane of the last w rows prepared (row j in slot j mod w).
+  std::vector<double> vCosts_, hCosts_, floorCosts_;
+  /// Per slot (landing row mod w) and state: the cheapest band landing there, and its source.
+  std::vector<double> landing_;
+  std::vector<int32_t> landingFrom_;
 };
 
 // Contour pixels of a columns x rows view, dilated by the metrics' chamfer radius: 1 where a

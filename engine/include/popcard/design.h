@@ -227,8 +227,9 @@ struct Design {
 /// card.widthMm, backHeightMm + floorDepthMm at maps.pitchMm), or when card.backHeightMm is
 /// not a whole number of pitches (fold rows lie on cell boundaries, the central fold too).
 /// TooLarge when rows x (2 x closed-limit / pitch x w_min / pitch) exceeds 100 million (the
-/// staircase DP's memory, 4 bytes each, twice under Auto natively, where the two constructions
-/// run at once: the default card is fine down to a pitch of ~0.1 mm).
+/// staircase DP's steps per strip; its memory is 4 bytes per row and level, twice under Auto
+/// natively, where the two constructions run at once: the default card is fine down to a pitch
+/// of ~0.1 mm).
 /// Internal if even the box fallback fails the checks (a bug: no invalid plan is returned).
 /// The strength analysis' errors (bad StrengthOptions: InvalidArgument; a patch over
 /// strength.maxNodesPerPatch plate nodes: TooLarge) are returned as they are.
