@@ -81,7 +81,24 @@ Patches connectPatches(const PlaneGrid& grid) {
   return out;
 }
 
-std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm) {
+OpeningGuides openingGuides(const Maps45& maps) {
+  GridShape g;
+  g.columns = maps.columns;
+  g.rows = maps.rows;
+  OpeningGuides guides;
+  guides.topModelRow.assign(size_t(g.columns), g.rows);
+  for (int j = g.rows - 1; j >= 0; --j)
+    for (int i = 0; i < g.columns; ++i)
+      if (maps.triangle[g.cell(i, j)] >= 0) guides.topModelRow[size_t(i)] = j;
+  std::vector<bool> pastModel(maps.triangle.size());
+  for (size_t c = 0; c < pastModel.size(); ++c) pastModel[c] = maps.triangle[c] < 0;
+  guides.pastModelToEdge = reachedFromBorder(g, pastModel);
+  for (int j = 0; j < g.rows; ++j)
+    for (int i = 0; i < g.columns; ++i) guides.modelVolume += double(maps.depthMm[g.cell(i, j)]) - maps.baseDepthMm(j);
+  return guides;
+}
+
+std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGuides& guides, double gapMm) {
   const GridShape& g = grid.shape;
   const int w = g.minWidthCells;
   const Patches before = connectPatches(grid);
@@ -97,10 +114,7 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm) {
   // Only below the model's top in the column: above it a patch covers the base only where it
   // climbs to the model (the top H of a roof starts at the back), and cutting that out would
   // leave a frame of rims rather than show an opening.
-  std::vector<int> topModelRow(size_t(g.columns), g.rows);
-  for (int j = g.rows - 1; j >= 0; --j)
-    for (int i = 0; i < g.columns; ++i)
-      if (maps.triangle[g.cell(i, j)] >= 0) topModelRow[size_t(i)] = j;
+  const std::vector<int>& topModelRow = guides.topModelRow;
   std::vector<bool> core(grid.keys.size(), false);
   for (int j = 0; j < g.rows; ++j)
     for (int i = 0; i < g.columns; ++i) {
@@ -135,15 +149,7 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm) {
     });
     holes.back().cells = cellsOf.back().size();
   }
-  // Where the 45-degree view sees past the model to the card's edge: the space around the
-  // model, under its overhangs included.
-  std::vector<bool> pastModel(grid.keys.size());
-  for (size_t c = 0; c < pastModel.size(); ++c) pastModel[c] = maps.triangle[c] < 0;
-  const std::vector<bool> outside = reachedFromBorder(g, pastModel);
-  // The volume metric's denominator (fidelity.h): how far the model stands out of the base.
-  double modelVolume = 0;
-  for (int j = 0; j < g.rows; ++j)
-    for (int i = 0; i < g.columns; ++i) modelVolume += double(maps.depthMm[g.cell(i, j)]) - maps.baseDepthMm(j);
+  const std::vector<bool>& outside = guides.pastModelToEdge;
   std::vector<bool> keep(holes.size());
   for (size_t h = 0; h < holes.size(); ++h) {
     // An opening costs at least three or four cuts. Below two squares of side 2 w_min, what its
@@ -166,8 +172,9 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm) {
     double covered = 0;
     for (size_t c : cellsOf[h])
       covered += std::fabs(cellDepthMm(g, grid.keys[c], int(c / size_t(g.columns))) - double(maps.depthMm[c]));
-    keep[h] = 100 * covered / modelVolume > kOpeningCuts * kScorePerCut;
+    keep[h] = 100 * covered / guides.modelVolume > kOpeningCuts * kScorePerCut;
   }
+  if (std::none_of(keep.begin(), keep.end(), [](bool k) { return k; })) return {};  // nothing to undo
   // Cut, then undo every opening inside a patch that the cutting split.
   const std::vector<int32_t> solid = grid.keys;
   for (size_t h = 0; h < holes.size(); ++h)

@@ -218,7 +218,8 @@ namespace {
 // One construction, start to finish (validated options): its stages go to `reached` with
 // fractions of its own run. The strips over any of carryColumns (empty: none) carry floating
 // parts (sliceStrips).
-Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides& guides, const Segmentation& segmentation,
+Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides& guides,
+                                  const detail::OpeningGuides& openingGuides, const Segmentation& segmentation,
                                   const Card& card, const DesignOptions& options, Construction construction,
                                   const DesignProgress& reached, const std::vector<bool>& carryColumns = {}) {
   reached("slice", 0);
@@ -278,7 +279,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
         openings.clear();
       }
       const PlaneGrid solid = grid;
-      holes = detail::cutHoles(grid, maps, options.gapMm);
+      holes = detail::cutHoles(grid, maps, openingGuides, options.gapMm);
       built = detail::buildChecked(grid, checks);
       if (!built.isOk()) return built.status();
       if (!built.value().valid && !holes.empty()) {
@@ -464,9 +465,10 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   metrics.pitchMm = maps.pitchMm;
   const detail::ModelContours model = detail::modelContours(maps, metrics.contourDepthJumpMm, metrics.contourCreaseDeg);
   const detail::SliceGuides guides = detail::sliceGuides(maps, model);
+  const detail::OpeningGuides openingGuides = detail::openingGuides(maps);
   const DesignProgress silent = [](std::string_view, double) {};
   const auto measured = [&](Construction construction, const DesignProgress& progress) -> Result<Design> {
-    auto design = designConstruction(maps, guides, segmentation, card, options, construction, progress);
+    auto design = designConstruction(maps, guides, openingGuides, segmentation, card, options, construction, progress);
     if (!design.isOk()) return design;
     if (Status s = measure(design.value(), maps, model, card, metrics); !s.isOk()) return s;
     // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
@@ -474,7 +476,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     // carrying it, and the card that gets less wrong is kept.
     const std::vector<bool> carried = droppedColumns(design.value().report, segmentation, maps);
     if (carried.empty()) return design;
-    auto again = designConstruction(maps, guides, segmentation, card, options, construction, silent, carried);
+    auto again = designConstruction(maps, guides, openingGuides, segmentation, card, options, construction, silent, carried);
     if (!again.isOk()) return again.status();
     if (Status s = measure(again.value(), maps, model, card, metrics); !s.isOk()) return s;
     if (mismatchScore(again.value().report.fidelity) < mismatchScore(design.value().report.fidelity)) return again;

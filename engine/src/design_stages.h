@@ -185,6 +185,17 @@ struct Extension {
 };
 Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm);
 
+/// What cutHoles reads of the maps besides their depths; it depends on the maps alone, so a
+/// design computes it once for all its cuttings.
+struct OpeningGuides {
+  std::vector<int> topModelRow;  ///< per column, the first row showing the model (rows: none)
+  /// Cells from which the 45-degree view sees past the model to the card's edge, through
+  /// cells that see past it too: the space around the model, under its overhangs included.
+  std::vector<bool> pastModelToEdge;
+  double modelVolume = 0;  ///< the volume metric's denominator: sum of (s - base) over cells, mm
+};
+OpeningGuides openingGuides(const Maps45& maps);
+
 /// Spec 3.5: where the model shows the back or the floor through an opening it encloses (a
 /// torus' hole, a window), below the model's top in that column, but a patch covers it more
 /// than gapMm in front, the cells are cut out. Only cells at least minWidthCells inside one
@@ -195,8 +206,9 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm);
 /// overhang, in the wall down to the floor that carries it) is cut only if the volume metric it
 /// gives back exceeds kOpeningCuts * kScorePerCut points. Not cut either: an opening that would
 /// split a patch anyway (a ring-shaped opening), or of fewer cells than two 2 w_min squares.
+/// `guides` is openingGuides of the maps.
 using Hole = CellRegion;
-std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, double gapMm);
+std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGuides& guides, double gapMm);
 
 /// Spec 3.5, the vector part (smooth_holes.cpp): each hole's cell-staircase outline moves onto
 /// the model's vector contours where they run within 0.75 pitch of it, then becomes the fewest
