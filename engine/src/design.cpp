@@ -34,7 +34,7 @@ using detail::Strip;
 // The staircase DP's size, rows x states x w_min: at most 100 million steps per strip, the
 // default card down to a pitch of about 0.1 mm. Its back pointers, 4 bytes per row and state,
 // take a w_min-th of that.
-constexpr double kMaxDpEntries = 1e8;
+constexpr double kMaxDpSteps = 1e8;
 
 Status invalid(const std::string& message) { return Status(ErrorCode::InvalidArgument, message); }
 
@@ -104,12 +104,12 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
     return invalid("card.backHeightMm (" + std::to_string(card.backHeightMm) +
                    ") must be a whole number of pitches (" + std::to_string(p) + " mm)");
   // Per row, the staircase DP (slice.cpp) sums each state's new band over w_min rows.
-  const double states = 2.0 * (std::floor(card.closedLimitMm() / p) + 1) *
-                        cellsFor(std::max(o.minPatchWidthMm, o.minFoldLengthMm), p);
-  if (double(maps.rows) * states > kMaxDpEntries)
+  const double stepsPerRow = 2.0 * (std::floor(card.closedLimitMm() / p) + 1) *
+                             cellsFor(std::max(o.minPatchWidthMm, o.minFoldLengthMm), p);
+  if (double(maps.rows) * stepsPerRow > kMaxDpSteps)
     return Status(ErrorCode::TooLarge, "the pitch " + std::to_string(p) +
                                            " mm is too fine for the designer on this card (over " +
-                                           std::to_string(kMaxDpEntries / 1e6) + " million DP entries)");
+                                           std::to_string(kMaxDpSteps / 1e6) + " million DP steps per strip)");
   return Status::ok();
 }
 
