@@ -266,13 +266,14 @@ class StaircaseDp {
       vCost[m] = v;
       const bool hOk = structurePlaneFits(g_, false, t - j + m, j);
       hCost[m] = hOk ? cost((m + 0.5) * p, hKey(t - j + m), weight) +
-                                    missCost * (model - countWithin(up, (m + 0.5) * p, kMetrics.surfaceToleranceMm)) +
-                                    side45((m + 0.5) * p)
-                              : kInf;
+                           missCost * (model - countWithin(up, (m + 0.5) * p, kMetrics.surfaceToleranceMm)) +
+                           side45((m + 0.5) * p)
+                     : kInf;
     }
     const double floorS = (j - t + 0.5) * p;
-    floorCosts_[size_t(j % bandRows_)] = j >= t ? cost(floorS, kFloorKey, 1) + missCost * (model - countWithin(up, floorS, kMetrics.surfaceToleranceMm))
-                        : kInf;
+    floorCosts_[size_t(j % bandRows_)] =
+        j >= t ? cost(floorS, kFloorKey, 1) + missCost * (model - countWithin(up, floorS, kMetrics.surfaceToleranceMm))
+               : kInf;
   }
 
   // The front view above a column's first V shows the back: leaving B at row j (to an H of
