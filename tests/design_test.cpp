@@ -527,6 +527,24 @@ TEST_CASE("coarse settings and strict hinges still give valid designs", "[design
   requireValid(designOk("stairs.glb", {}, fine), fine);
 }
 
+TEST_CASE("every structure patch spans at least the minimum patch width at any width", "[design]") {
+  // The staircase DP enters each band w_min rows at once: one row (where a band lands the row it
+  // starts), an odd count and a wide one, for both constructions.
+  for (const char* file : {"bunny.glb", "torus.glb", "stairs.glb"})
+    for (const double widthMm : {1.0, 3.0, 5.0})
+      for (const Construction construction : {Construction::Staircase, Construction::Box}) {
+        DesignOptions options;
+        options.construction = construction;
+        options.minPatchWidthMm = widthMm;
+        options.minFoldLengthMm = std::min(options.minFoldLengthMm, widthMm);
+        options.supportWidthMm = std::max(options.supportWidthMm, widthMm);
+        INFO(file << " at w_min " << widthMm << " mm, " << constructionName(construction));
+        const Design d = designOk(file, {}, options);
+        requireValid(d, options);
+        CHECK(d.report.narrowestPatchMm >= widthMm);
+      }
+}
+
 TEST_CASE("designFromMesh runs the whole pipeline", "[design]") {
   DesignFromMeshOptions options;
   options.maps.pitchMm = kPitchMm;
