@@ -528,7 +528,7 @@ TEST_CASE("coarse settings and strict hinges still give valid designs", "[design
 }
 
 TEST_CASE("every structure patch spans at least the minimum patch width at any width", "[design]") {
-  // The staircase DP enters each band w_min rows at once: one row (where a band lands the row it
+  // The staircase DP enters each band w_min rows at once: one row (where a band lands in the row it
   // starts), an odd count and a wide one, for both constructions.
   for (const char* file : {"bunny.glb", "torus.glb", "stairs.glb"})
     for (const double widthMm : {1.0, 3.0, 5.0})

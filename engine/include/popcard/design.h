@@ -227,7 +227,7 @@ struct Design {
 /// card.widthMm, backHeightMm + floorDepthMm at maps.pitchMm), or when card.backHeightMm is
 /// not a whole number of pitches (fold rows lie on cell boundaries, the central fold too).
 /// TooLarge when rows x (2 x closed-limit / pitch x w_min / pitch) exceeds 100 million (the
-/// staircase DP's steps per strip; its memory is 4 bytes per row and level, twice under Auto
+/// staircase DP's steps per strip; its memory is 4 bytes per row and state, twice under Auto
 /// natively, where the two constructions run at once: the default card is fine down to a pitch
 /// of ~0.1 mm).
 /// Internal if even the box fallback fails the checks (a bug: no invalid plan is returned).
