@@ -221,22 +221,32 @@ TEST_CASE("the torus' hole outlines follow the model's contours, not the cell gr
       }
     return best;
   };
-  size_t slanted = 0, vertices = 0, onContour = 0;
+  // Points every tenth of a pitch along the rings: how far each is from the contours.
+  size_t slanted = 0, edges = 0, samples = 0, nearContour = 0;
+  double nearest = HUGE_VAL;
   for (const PlanPolygon& hole : d.plan.holes) {
     const PlanRing& ring = hole.outer;
     for (size_t k = 0; k < ring.size(); ++k) {
       const PlanPoint a = ring[k], b = ring[(k + 1) % ring.size()];
       slanted += a.x != b.x && a.u != b.u;
-      ++vertices;
-      onContour += toContour(a) < 1e-6;
+      ++edges;
+      const int steps = std::max(1, int(std::hypot(b.x - a.x, b.u - a.u) / (0.1 * kPitchMm)));
+      for (int s = 0; s < steps; ++s) {
+        const double t = double(s) / steps, distance = toContour({a.x + t * (b.x - a.x), a.u + t * (b.u - a.u)});
+        ++samples;
+        nearContour += distance <= 2 * kPitchMm;
+        nearest = std::min(nearest, distance);
+      }
     }
   }
-  // A staircase has no slanted edge and its corners sit off the contour by up to 0.7 pitch.
-  // The rest of a ring is where the opening ends in the front view (a V is only cut where the
-  // front also sees through), which no 45-degree contour marks; those stretches are simplified
-  // to slanted cuts as well.
-  CHECK(slanted * 2 > vertices);
-  CHECK(onContour * 3 > vertices);
+  // A staircase has no slanted edge. Most of the outline keeps within the contour metrics'
+  // 2-pixel match radius of the contour (59 % at 1 mm), and its edges cross it. The rest of a
+  // ring is where the opening ends in the front view (a V is only cut where the front also
+  // sees through), which no 45-degree contour marks; those stretches are simplified to slanted
+  // cuts as well.
+  CHECK(slanted * 2 > edges);
+  CHECK(nearContour * 2 > samples);
+  CHECK(nearest < 1e-3);
   // The hole's cuts are its ring's edges, and the cut count is what the report says.
   CHECK(d.report.cutCount == d.plan.cuts.size());
 }

@@ -211,8 +211,9 @@ using Hole = CellRegion;
 std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGuides& guides, double gapMm);
 
 /// Spec 3.5, the vector part (smooth_holes.cpp): each hole's cell-staircase outline moves onto
-/// the model's vector contours where they run within 0.75 pitch of it, then becomes the fewest
-/// chords within 1.75 pitches of it, in the hole's ring, its patch's inner ring and the cuts.
+/// the model's vector contours where they run within 0.75 pitch of it, then becomes the polygon
+/// of fewest edges within 2 pitches of it (chords between its points, or edges that straddle
+/// it with free corners), in the hole's ring, its patch's inner ring and the cuts.
 /// A hole whose new outline would come within half a pitch of another edge of its patch keeps
 /// its staircase. The result is returned only if it passes both checks; else `plan`
 /// unchanged. `smoothed` counts holes.

@@ -2,8 +2,9 @@
 // outline is a staircase of cell edges, off the model's true outline by up to ~0.7 pitch and
 // drawn as dozens of tiny cuts. Here every staircase point near a vector contour (Maps45::
 // contours, exact projections of mesh edges) moves onto it, and the outline becomes the
-// fewest chords that pass within 1.75 pitches of it. Only the hole's own ring changes; it
-// stays clear of every other edge of its patch, and the exact checks decide at the end.
+// polygon of fewest edges that stays within the contour metrics' match radius of it, its
+// corners free to leave the points. Only the hole's own ring changes; it stays clear of every
+// other edge of its patch, and the exact checks decide at the end.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -18,12 +19,19 @@ namespace {
 
 // Snap radius: a staircase corner lies within sqrt(2)/2 pitch of the curve it steps along.
 constexpr double kSnapPitches = 0.75;
-// Simplification tolerance: inside the 2-pixel radius within which the contour metrics match
-// (fidelity.h), so the outline still reads as the model's contour; it also turns the stairs of
-// outline stretches that follow no contour into straight slanted cuts. Against 1.5 pitches it
-// saves the torus' hole 1-2 cuts at 0.25, 0.5 and 1 mm, its contour metrics moving by at most
-// 0.6 point; 2 pitches, the radius itself, saved 1-2 more for up to 0.8 point.
+// Tolerance of chords between the outline's own points: inside the 2-pixel radius within
+// which the contour metrics match (fidelity.h), so the outline still reads as the model's
+// contour; it also turns the stairs of outline stretches that follow no contour into straight
+// slanted cuts. Against 1.5 pitches it saved the torus' hole 1-2 cuts at 0.25, 0.5 and 1 mm,
+// its contour metrics moving by at most 0.6 point.
 constexpr double kSimplifyPitches = 1.75;
+// The contour metrics' match radius (fidelity.h): an outline whose corners may leave the
+// points stays within it of them, and they within it of the outline.
+constexpr double kMatchPitches = 2;
+// Half-widths of the strips tried for such an outline, as shares of the radius: the widest
+// that keeps every corner inside it depends on the curve. On the torus' hole these give
+// 6 / 7 / 9 edges at 1 / 0.5 / 0.25 mm against 8 / 10 / 15 chords between its own points.
+constexpr double kStripShares[] = {0.95, 0.85, 0.75};
 // Clearance kept from the patch's other edges; cutHoles leaves at least w_min (>= 1 pitch).
 constexpr double kClearancePitches = 0.5;
 
@@ -136,6 +144,175 @@ PlanRing simplifyRing(const PlanRing& ring, double tol) {
   return out;
 }
 
+// The narrowest strip holding `points`: its width and centre line (a point and a unit
+// direction). One side of the narrowest strip runs along an edge of the convex hull, so
+// rotating calipers over the hull find it.
+struct StripFit {
+  double width = HUGE_VAL;
+  PlanPoint origin, direction;
+};
+
+std::vector<PlanPoint> convexHull(std::vector<PlanPoint> points) {
+  std::sort(points.begin(), points.end(), [](PlanPoint a, PlanPoint b) { return a.x < b.x || (a.x == b.x && a.u < b.u); });
+  if (points.size() < 3) return points;
+  // Andrew's monotone chain, counter-clockwise.
+  std::vector<PlanPoint> hull(2 * points.size());
+  size_t k = 0;
+  const auto turnsLeft = [&](PlanPoint p) { return cross(sub(hull[k - 1], hull[k - 2]), sub(p, hull[k - 2])) > 0; };
+  for (const PlanPoint& p : points) {
+    while (k >= 2 && !turnsLeft(p)) --k;
+    hull[k++] = p;
+  }
+  for (size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && !turnsLeft(points[i])) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+StripFit narrowestStrip(const std::vector<PlanPoint>& points) {
+  const std::vector<PlanPoint> hull = convexHull(points);
+  const size_t h = hull.size();
+  StripFit best;
+  if (h < 3) {  // collinear: a strip of no width along them
+    const PlanPoint d = h == 2 ? sub(hull[1], hull[0]) : PlanPoint{1, 0};
+    return {0, hull.empty() ? PlanPoint{} : hull[0], addScaled({0, 0}, d, 1 / std::fmax(length(d), 1e-12))};
+  }
+  size_t far = 1;
+  for (size_t i = 0; i < h; ++i) {
+    const PlanPoint a = hull[i], d = sub(hull[(i + 1) % h], a);
+    const double len = std::sqrt(dot(d, d));
+    if (len <= 0) continue;
+    const auto height = [&](size_t k) { return cross(d, sub(hull[k % h], a)) / len; };
+    for (size_t steps = 0; steps < h && height(far + 1) >= height(far); ++steps) far = (far + 1) % h;
+    if (height(far) < best.width) {
+      best.width = height(far);
+      best.direction = addScaled({0, 0}, d, 1 / len);
+      best.origin = addScaled(a, {-best.direction.u, best.direction.x}, best.width / 2);
+    }
+  }
+  return best;
+}
+
+// For each point i of the closed ring, how many points ahead the farthest point j lies such
+// that points i..j fit in a strip 2 halfWidth wide (reach[i] >= 1). A strip that holds a run
+// holds every part of it, so the end only moves forward as the start does.
+std::vector<size_t> stripReach(const PlanRing& ring, double halfWidth) {
+  const size_t n = ring.size();
+  std::vector<size_t> reach(n, 1);
+  std::vector<PlanPoint> run;
+  const auto fits = [&](size_t i, size_t j) {
+    run.clear();
+    for (size_t k = i; k <= j; ++k) run.push_back(ring[k % n]);
+    return narrowestStrip(run).width <= 2 * halfWidth;
+  };
+  size_t j = 1;
+  for (size_t i = 0; i < n; ++i) {
+    j = std::max(j, i + 1);
+    while (j + 1 - i < n && fits(i, j + 1)) ++j;
+    reach[i] = j - i;
+  }
+  return reach;
+}
+
+// pointSegmentDistance squared, without its square root: the outline search's inner loop.
+double squaredSegmentDistance(PlanPoint p, PlanPoint a, PlanPoint b) {
+  const PlanPoint d = sub(b, a);
+  const double l2 = dot(d, d);
+  const PlanPoint off = sub(p, addScaled(a, d, l2 > 0 ? std::clamp(dot(sub(p, a), d) / l2, 0.0, 1.0) : 0.0));
+  return dot(off, off);
+}
+
+struct Outline {
+  PlanRing ring;
+  double squaredError = HUGE_VAL;  ///< sum over the points of their squared distance to it
+};
+
+// The ring of fewer than maxEdges edges, fewest first, whose corners are free and which lies
+// within `limit` of every point while they lie within `limit` of it: each edge runs along the
+// centre line of the narrowest strip holding a run of points, a strip at most 2 halfWidth
+// wide; neighbouring runs share their end point, and a corner is where their lines meet. Of
+// equally short rings, the one closest to the points. Empty ring when there is none.
+Outline straddlingOutline(const PlanRing& ring, double halfWidth, double limit, size_t maxEdges) {
+  const size_t n = ring.size();
+  const std::vector<size_t> reach = stripReach(ring, halfWidth);
+  const auto next = [&](size_t start, size_t k) { return std::min(start + n, k + reach[k % n]); };
+  // Every closed cover has a run boundary among the first (longest reach + 1) points, and from
+  // a boundary the greedy runs are as few as any, so later starts find no fewer.
+  const size_t starts = std::min(n, *std::max_element(reach.begin(), reach.end()) + 1);
+  std::vector<size_t> runs(starts, 0);  // from each start; n + 1 for maxEdges or more
+  for (size_t start = 0; start < starts; ++start) {
+    size_t k = start;
+    for (; k < start + n && runs[start] < maxEdges; k = next(start, k)) ++runs[start];
+    if (k < start + n) runs[start] = n + 1;
+  }
+  Outline best;
+  std::vector<PlanPoint> run;
+  for (size_t edges = 3; edges < maxEdges && best.ring.empty(); ++edges)
+    for (size_t start = 0; start < starts; ++start) {
+      if (runs[start] != edges) continue;
+      std::vector<StripFit> lines;
+      std::vector<size_t> firsts;  // first point of each run; the next run's first is its last
+      for (size_t k = start; k < start + n; k = next(start, k)) {
+        run.clear();
+        for (size_t m = k; m <= next(start, k); ++m) run.push_back(ring[m % n]);
+        lines.push_back(narrowestStrip(run));
+        firsts.push_back(k);
+      }
+      const size_t count = lines.size();
+      PlanRing corners;
+      for (size_t k = 0; k < count; ++k) {
+        const StripFit& a = lines[(k + count - 1) % count];
+        const StripFit& b = lines[k];
+        const double sine = cross(a.direction, b.direction);
+        if (std::fabs(sine) < 1e-9) break;
+        corners.push_back(addScaled(b.origin, b.direction, cross(sub(b.origin, a.origin), a.direction) / sine));
+      }
+      if (corners.size() != count) continue;
+      // Each run's points against its own edge and the two beside it, and each corner against
+      // the two runs it joins: never nearer than the true distances, so passing is proof.
+      const auto runLength = [&](size_t r) { return (r + 1 < count ? firsts[r + 1] : start + n) - firsts[r]; };
+      const auto edgeDistance2 = [&](PlanPoint p, size_t e) {
+        return squaredSegmentDistance(p, corners[e % count], corners[(e + 1) % count]);
+      };
+      const double limit2 = limit * limit;
+      double error = 0;
+      bool within = true;
+      for (size_t k = 0; k < count && within; ++k) {
+        for (size_t m = firsts[k]; m < firsts[k] + runLength(k) && within; ++m) {
+          const PlanPoint p = ring[m % n];
+          const double d2 = std::fmin(edgeDistance2(p, k), std::fmin(edgeDistance2(p, k + count - 1), edgeDistance2(p, k + 1)));
+          within = d2 <= limit2;
+          error += d2;
+        }
+        const size_t previous = (k + count - 1) % count;
+        double nearest2 = HUGE_VAL;
+        for (size_t m = firsts[previous], steps = runLength(previous) + runLength(k); steps-- > 0; ++m)
+          nearest2 = std::fmin(nearest2, squaredSegmentDistance(corners[k], ring[m % n], ring[(m + 1) % n]));
+        within = within && nearest2 <= limit2;
+      }
+      if (within && error < best.squaredError) best = {std::move(corners), error};
+    }
+  return best;
+}
+
+// The outline with the fewest edges within the match radius of the points. A line through the
+// middle of a strip leaves its points within half the strip, but where two lines meet the
+// corner may stray a little further, so narrower strips are tried too.
+PlanRing fewestEdgeOutline(const PlanRing& points, double pitch) {
+  PlanRing ring = simplifyRing(points, kSimplifyPitches * pitch);
+  double bestError = HUGE_VAL;  // of the best straddling outline so far
+  for (double share : kStripShares) {
+    const size_t maxEdges = bestError < HUGE_VAL ? ring.size() + 1 : ring.size();
+    Outline straddling = straddlingOutline(points, share * kMatchPitches * pitch, kMatchPitches * pitch, maxEdges);
+    if (straddling.ring.empty()) continue;
+    if (straddling.ring.size() < ring.size() || straddling.squaredError < bestError)
+      ring = std::move(straddling.ring), bestError = straddling.squaredError;
+  }
+  return ring;
+}
+
 bool segmentsCross(PlanPoint a, PlanPoint b, PlanPoint c, PlanPoint d) {
   const double d1 = cross(sub(b, a), sub(c, a)), d2 = cross(sub(b, a), sub(d, a));
   const double d3 = cross(sub(d, c), sub(a, c)), d4 = cross(sub(d, c), sub(b, c));
@@ -182,7 +359,7 @@ PlanRing smoothedRing(const PlanRing& hole, const std::vector<PlanRing>& others,
     if (distinct.empty() || length(sub(p, distinct.back())) > 1e-6) distinct.push_back(p);
   while (distinct.size() > 1 && length(sub(distinct.front(), distinct.back())) <= 1e-6) distinct.pop_back();
   if (distinct.size() < 3) return {};
-  PlanRing ring = simplifyRing(distinct, kSimplifyPitches * pitch);
+  PlanRing ring = fewestEdgeOutline(distinct, pitch);
   if (ring.size() < 3 || std::fabs(ringAreaMm2(ring)) < pitch * pitch || !isSimple(ring)) return {};
   if ((ringAreaMm2(ring) > 0) != (ringAreaMm2(hole) > 0)) std::reverse(ring.begin(), ring.end());
   for (const PlanRing& other : others)
