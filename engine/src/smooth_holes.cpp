@@ -32,6 +32,10 @@ constexpr double kMatchPitches = 2;
 // that keeps every corner inside it depends on the curve. On the torus' hole these give
 // 6 / 7 / 9 edges at 1 / 0.5 / 0.25 mm against 8 / 10 / 15 chords between its own points.
 constexpr double kStripShares[] = {0.95, 0.85, 0.75};
+// Points one straddling edge may hold (each step of the search takes the hull of a run): 256
+// pitches of outline, more than any curve needs; a ring with a longer straight side, whose
+// pieces would meet at no corner, keeps its chords.
+constexpr size_t kMaxRunPoints = 512;
 // Clearance kept from the patch's other edges; cutHoles leaves at least w_min (>= 1 pitch).
 constexpr double kClearancePitches = 0.5;
 
@@ -196,8 +200,9 @@ StripFit narrowestStrip(const std::vector<PlanPoint>& points) {
 }
 
 // For each point i of the closed ring, how many points ahead the farthest point j lies such
-// that points i..j fit in a strip 2 halfWidth wide (reach[i] >= 1). A strip that holds a run
-// holds every part of it, so the end only moves forward as the start does.
+// that points i..j fit in a strip 2 halfWidth wide (reach[i] >= 1), up to kMaxRunPoints. A
+// strip that holds a run holds every part of it, so the end only moves forward as the start
+// does.
 std::vector<size_t> stripReach(const PlanRing& ring, double halfWidth) {
   const size_t n = ring.size();
   std::vector<size_t> reach(n, 1);
@@ -210,7 +215,7 @@ std::vector<size_t> stripReach(const PlanRing& ring, double halfWidth) {
   size_t j = 1;
   for (size_t i = 0; i < n; ++i) {
     j = std::max(j, i + 1);
-    while (j + 1 - i < n && fits(i, j + 1)) ++j;
+    while (j + 1 - i < std::min(n, kMaxRunPoints) && fits(i, j + 1)) ++j;
     reach[i] = j - i;
   }
   return reach;
