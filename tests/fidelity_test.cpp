@@ -11,6 +11,7 @@
 #include "popcard/design.h"
 #include "popcard/fidelity.h"
 #include "popcard/plan_from_grid.h"
+#include "popcard/segment.h"
 #include "support/card_models.h"
 #include "support/files.h"
 
@@ -207,6 +208,40 @@ TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fid
     if (e.surface) CHECK(c.ours.surfaceDifferencePercent < c.naive.surfaceDifferencePercent);
     if (e.front) CHECK(c.ours.contourDifferenceFrontPercent < c.naive.contourDifferenceFrontPercent);
     if (e.view45) CHECK(c.ours.contourDifference45Percent < c.naive.contourDifference45Percent);
+  }
+}
+
+// The torus' hole is most of its card's cuts at fine pitches, where the outline's chords get
+// short. Its edges straddle the curve (smooth_holes.cpp), so at every pitch of the bench the
+// card still cuts fewer lines than the baseline's 38-39, and its contours still beat the
+// baseline's.
+TEST_CASE("the torus cuts fewer lines than the baseline at 1, 0.5 and 0.25 mm", "[fidelity]") {
+  const Card card;
+  const Mesh mesh = test::loadSharedModel("torus.glb");
+  auto placed = placeOnCard(mesh, card);
+  REQUIRE(placed.isOk());
+  for (double pitch : {1.0, 0.5, 0.25}) {
+    INFO("pitch " << pitch << " mm");
+    MapOptions mapOptions;
+    mapOptions.pitchMm = pitch;
+    auto maps = render45(placed.value(), card, mapOptions);
+    REQUIRE(maps.isOk());
+    auto segments = segment(maps.value());
+    REQUIRE(segments.isOk());
+    auto design = designParallel(maps.value(), segments.value(), card);
+    REQUIRE(design.isOk());
+    REQUIRE(design.value().report.holeCount > 0);
+    auto baseline = designBaseline(maps.value(), card);
+    REQUIRE(baseline.isOk());
+    FidelityOptions options;
+    options.pitchMm = pitch;
+    auto ours = measureFidelity(design.value().plan, maps.value(), card, options);
+    auto naive = measureFidelity(baseline.value(), maps.value(), card, options);
+    REQUIRE(ours.isOk());
+    REQUIRE(naive.isOk());
+    CHECK(ours.value().cutCount < naive.value().cutCount);
+    CHECK(ours.value().contourDifferenceFrontPercent < naive.value().contourDifferenceFrontPercent);
+    CHECK(ours.value().contourDifference45Percent < naive.value().contourDifference45Percent);
   }
 }
 
