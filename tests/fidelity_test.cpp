@@ -292,10 +292,10 @@ TEST_CASE("no card of per-column staircases shows more surface than the bound", 
 }
 
 // Each term of the staircase fit (slice.cpp) is there for a metric; switched off, the design
-// gets worse on it: the bunny's front view without the front term, its 45-degree contours
-// (folds off the model's contours) without the contour term, the duck's cut count without the
-// cut term, and the sphere's surface (curved, so the orientation of each band matters) without
-// the miss term. (Without the front term the 45-degree contour is better: the two views pull
+// gets worse on it: the bunny's front view without the front term, the house's 45-degree
+// contours (folds off the model's contours: its roof's ridge and eaves) without the contour
+// term, the duck's cut count without the cut term, and the sphere's surface (curved, so the
+// orientation of each band matters) without the miss term. (Without the front term the 45-degree contour is better: the two views pull
 // the roofs apart, and the default weighs them together.)
 TEST_CASE("the fit's front, contour, cut and surface terms each pay off", "[fidelity]") {
   const Card card;
@@ -310,14 +310,15 @@ TEST_CASE("the fit's front, contour, cut and surface terms each pay off", "[fide
     REQUIRE(d.isOk());
     return measureOk(d.value().plan, placed.value());
   };
-  const FidelityReport bunny = measured("bunny.glb", {}), sphere = measured("sphere.glb", {});
+  const FidelityReport bunny = measured("bunny.glb", {}), house = measured("house.glb", {}),
+                       sphere = measured("sphere.glb", {});
   DesignOptions noFront, noContour, noCut, noSurface;
   noFront.frontWeight = 0;
   noContour.contourCostMm2 = 0;
   noCut.cutCostMm2 = 0;
   noSurface.surfaceMissCostMm = 0;
   CHECK(bunny.contourDifferenceFrontPercent + 5 < measured("bunny.glb", noFront).contourDifferenceFrontPercent);
-  CHECK(bunny.contourDifference45Percent + 3 < measured("bunny.glb", noContour).contourDifference45Percent);
+  CHECK(house.contourDifference45Percent + 3 < measured("house.glb", noContour).contourDifference45Percent);
   CHECK(measured("assimp/duck.glb", {}).cutCount + 2 < measured("assimp/duck.glb", noCut).cutCount);
   CHECK(sphere.surfaceDifferencePercent + 2 < measured("sphere.glb", noSurface).surfaceDifferencePercent);
 }
