@@ -180,8 +180,8 @@ Comparison compareOnSharedModel(const std::string& file) {
 
 // Issue 4 asks Popcard to beat the baseline on the contour and surface metrics with fewer cuts
 // on every shared and assimp model. Where it does today by a clear margin is pinned here, so
-// none of it regresses unnoticed; where it does not (the torus' and the spider's surface, the
-// spider's front), the table of scripts/bench shows by how much. No card of per-column
+// none of it regresses unnoticed; where it does not (the torus' and the spider's surface), the
+// table of scripts/bench shows by how much. No card of per-column
 // staircases beats the torus' surface: the baseline's is the bound (next case). Volume, which the issue does not ask for, is beaten everywhere. The
 // design's report carries the same metrics as measureFidelity gives.
 TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fidelity]") {
@@ -193,7 +193,7 @@ TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fid
       {"bunny.glb", true, true, true, true},          {"house.glb", true, true, true, true},
       {"stairs.glb", true, true, true, true},         {"assimp/teapots.glb", true, true, true, true},
       {"assimp/duck.glb", true, true, true, true},    {"sphere.glb", true, true, true, true},
-      {"torus.glb", true, false, true, true},        {"assimp/spider.glb", true, false, false, true}};
+      {"torus.glb", true, false, true, true},        {"assimp/spider.glb", true, false, true, true}};
   for (const Expected& e : expected) {
     INFO(e.file);
     const Comparison c = compareOnSharedModel(e.file);
