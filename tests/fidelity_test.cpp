@@ -181,9 +181,9 @@ Comparison compareOnSharedModel(const std::string& file) {
 // Issue 4 asks Popcard to beat the baseline on the contour and surface metrics with fewer cuts
 // on every shared and assimp model. Where it does today by a clear margin is pinned here, so
 // none of it regresses unnoticed; where it does not (the torus' and the spider's surface), the
-// table of scripts/bench shows by how much. No card of per-column
-// staircases beats the torus' surface: the baseline's is the bound (next case). Volume, which the issue does not ask for, is beaten everywhere. The
-// design's report carries the same metrics as measureFidelity gives.
+// table of scripts/bench shows by how much. No card of per-column staircases beats the torus'
+// surface: the baseline's is the bound (next case). Volume, which the issue does not ask for,
+// is beaten everywhere. The design's report carries the same metrics as measureFidelity gives.
 TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fidelity]") {
   struct Expected {
     const char* file;
