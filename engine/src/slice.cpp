@@ -98,10 +98,7 @@ constexpr SideWeights kStaircaseSides{1, 0.5}, kBoxSides{0.5, 2};
 // What the DP fits in one strip, per row j (plan) or front row k.
 struct StripProfile {
   int width = 0;                       ///< columns
-  /// Each row's 45-degree depths, ascending (width per row), and their running sums (width + 1
-  /// per row, from 0): what a plane's depth error over the row is measured against.
-  std::vector<float> depths;
-  std::vector<double> depthSums;
+  std::vector<float> target;           ///< median 45-degree depth, mm
   std::vector<float> seeThrough;       ///< weight of a row that sees past the model, else 1
   std::vector<int> modelCells;         ///< columns showing the model
   /// Sorted depths of the row's model cells whose normal suits a V (facingFront) or an H.
@@ -117,16 +114,6 @@ struct StripProfile {
   std::vector<double> left45, leftFront;
   std::vector<uint8_t> boundary45, boundaryFront;
   double deepestMm = 0;                ///< largest model depth in the strip
-
-  /// Mean |s - depth| over row j's columns: the row's share of the volume metric (fidelity.h)
-  /// for a plane showing depth s there, per column.
-  double meanDepthError(int j, double s) const {
-    const auto n = size_t(width);
-    const float* row = &depths[size_t(j) * n];
-    const double* sums = &depthSums[size_t(j) * (n + 1)];
-    const auto below = size_t(std::lower_bound(row, row + n, float(s)) - row);
-    return (s * double(below) - sums[below] + (sums[n] - sums[below]) - s * double(n - below)) / double(n);
-  }
 };
 
 int countWithin(const std::vector<float>& sorted, double centre, double radius) {
@@ -234,14 +221,14 @@ class StaircaseDp {
   // Row j's cost of each plane, infinite where the plane is not allowed there: V2 and V5 at
   // every corner of the cell (the conditions are linear, spec 2.3); B and F are exempt from V5
   // and B only lives above the central fold. Tabulated per row so the DP's inner loop is a
-  // lookup. A plane pays its mean depth error over the row's columns, the share of the row's
-  // model cells it shows badly (surfaceMissCostMm), and a V its error in the front view (against
-  // the median there), where plan row j at depth level m shows at front row j - m (y = u + d).
+  // lookup. A plane pays its depth error against the strip's median, the share of the row's
+  // model cells it shows badly (surfaceMissCostMm), and a V its error in the front view, where
+  // plan row j at depth level m shows at front row j - m (y = u + d).
   void prepareRow(int j, const std::vector<int32_t>& left) {
     double* vCost = &vCosts_[size_t(j % bandRows_) * size_t(levels_)];
     double* hCost = &hCosts_[size_t(j % bandRows_) * size_t(levels_)];
     const StripProfile& pr = *profile_;
-    const double p = g_.pitchMm, coherence = settings_.coherenceCostMm * p;
+    const double p = g_.pitchMm, tgt = double(pr.target[size_t(j)]), coherence = settings_.coherenceCostMm * p;
     const int t = g_.topRows;
     const int32_t l = left[size_t(j)];
     const double weight = pr.seeThrough[size_t(j)];
@@ -250,7 +237,7 @@ class StaircaseDp {
     const auto& front = pr.facingFront[size_t(j)];
     const auto& up = pr.facingUp[size_t(j)];
     const auto cost = [&](double s, int32_t key, double w) {
-      return pr.meanDepthError(j, s) * p * w + (l >= 0 && l != key ? coherence : 0);
+      return std::fabs(s - tgt) * p * w + (l >= 0 && l != key ? coherence : 0);
     };
     // A plane further than a contour jump from the strip to its left draws a false vertical
     // contour along this row of the boundary, unless the model has one there.
@@ -420,8 +407,7 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
   StripProfile pr;
   pr.width = strip.last - strip.first + 1;
   const auto rows = size_t(shape.rows);
-  pr.depths.reserve(rows * size_t(pr.width));
-  pr.depthSums.reserve(rows * size_t(pr.width + 1));
+  pr.target.resize(rows);
   pr.seeThrough.resize(rows);
   pr.modelCells.assign(rows, 0);
   pr.facingFront.resize(rows);
@@ -444,12 +430,9 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
     std::sort(pr.facingFront[size_t(j)].begin(), pr.facingFront[size_t(j)].end());
     std::sort(pr.facingUp[size_t(j)].begin(), pr.facingUp[size_t(j)].end());
     if (pr.modelCells[size_t(j)] > 0) firstModel = std::min(firstModel, j), lastModel = j;
-    std::sort(column.begin(), column.end());
-    pr.depthSums.push_back(0);
-    for (const float depth : column) {
-      pr.depths.push_back(depth);
-      pr.depthSums.push_back(pr.depthSums.back() + double(depth));
-    }
+    const auto mid = column.begin() + std::ptrdiff_t(column.size() / 2);
+    std::nth_element(column.begin(), mid, column.end());
+    pr.target[size_t(j)] = *mid;
   }
   const double below = carry ? kCarryWeight : kSeeThroughWeight;
   for (int j = 0; j < shape.rows; ++j)

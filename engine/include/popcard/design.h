@@ -2,9 +2,9 @@
 // passed the exact foldability and stability checks (checks.h).
 //
 // Method (a height-field reading of spec 3.4-3.10, see design.cpp): the card is cut into
-// x-strips of similar depth profile; each strip is approximated by the descending staircase
-// B - H - V - ... - V - F of least error over its cells (a 1D dynamic programme over fold rows
-// and depths, so every column is a monotonic B-F path by construction); equal planes of
+// x-strips of similar depth profile; each strip's median profile is approximated by the best
+// descending staircase B - H - V - ... - V - F (a 1D dynamic programme over fold rows and
+// depths, so every column is a monotonic B-F path by construction); equal planes of
 // neighbouring strips are one patch; long chains get legs (a V extended down to the floor) or
 // beams (an H extended back to the back) until 1-/2-path propagation proves every patch rigid;
 // features no column's staircase reaches but that lie in the plane of a patch beside them (the
@@ -61,9 +61,9 @@ enum class Construction : uint8_t {
   /// Both below, each measured against the model (fidelity.h at the maps' pitch); the card
   /// kept is the one with the smaller sum of its volume, surface and 45-degree contour
   /// differences, twice its front contour difference (percent), and half a point per cut; a
-  /// tie keeps the staircases. Boxes win on rounded blobs (the sphere, the duck, the torus, the
-  /// bunny at 0.5 mm and finer), where staircases need supports that cut steps out of the
-  /// silhouette; staircases win on slopes and steps (the stairs, the house's roof, the teapots).
+  /// tie keeps the staircases. Boxes win on rounded blobs (the sphere, the duck, the torus),
+  /// where staircases need supports that cut steps out of the silhouette; staircases win on
+  /// slopes and steps (the stairs, the house's roof, the bunny).
   Auto,
   /// Each strip the least-cost staircase, with legs and beams until rigid (thesis Ch. 3).
   Staircase,
@@ -96,10 +96,10 @@ struct DesignOptions {
   /// of a sweep; narrower strips follow the model closer but draw more cuts and false contours.
   double stripGapMm = 3;
   /// lambda_n: what one more patch band must save in a strip's profile error (sum over rows of
-  /// the mean |depth error| over the strip's columns x row length), mm^2; 0..1e4. Larger gives
-  /// coarser staircases. Default 15. The defaults of this and the fit's other costs below are
-  /// the best of a search over the shared and assimp models at 1 and 0.5 mm, scored by the
-  /// fidelity metrics against designBaseline (scripts/bench prints the comparison).
+  /// |depth error| x row length), mm^2; 0..1e4. Larger gives coarser staircases. Default 15.
+  /// The defaults of this and the fit's other costs below are the best of a search over the
+  /// shared and assimp models at 1 and 0.5 mm, scored by the fidelity metrics against
+  /// designBaseline (scripts/bench prints the comparison).
   double bandCostMm2 = 15;
   /// Per mm of row, the cost of giving a cell a different plane than the same row of the strip
   /// to its left, mm; 0..100. It lines neighbouring strips' steps up, so they fuse into wide
