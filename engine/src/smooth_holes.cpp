@@ -156,11 +156,15 @@ struct StripFit {
   PlanPoint origin, direction;
 };
 
-std::vector<PlanPoint> convexHull(std::vector<PlanPoint> points) {
+// The convex hull of `points` (sorted in place) into `hull`, counter-clockwise: Andrew's
+// monotone chain. Both are the caller's, reused from run to run of the search.
+void convexHull(std::vector<PlanPoint>& points, std::vector<PlanPoint>& hull) {
   std::sort(points.begin(), points.end(), [](PlanPoint a, PlanPoint b) { return a.x < b.x || (a.x == b.x && a.u < b.u); });
-  if (points.size() < 3) return points;
-  // Andrew's monotone chain, counter-clockwise.
-  std::vector<PlanPoint> hull(2 * points.size());
+  if (points.size() < 3) {
+    hull = points;
+    return;
+  }
+  hull.resize(2 * points.size());
   size_t k = 0;
   const auto turnsLeft = [&](PlanPoint p) { return cross(sub(hull[k - 1], hull[k - 2]), sub(p, hull[k - 2])) > 0; };
   for (const PlanPoint& p : points) {
@@ -172,11 +176,11 @@ std::vector<PlanPoint> convexHull(std::vector<PlanPoint> points) {
     hull[k++] = points[i];
   }
   hull.resize(k - 1);
-  return hull;
 }
 
-StripFit narrowestStrip(const std::vector<PlanPoint>& points) {
-  const std::vector<PlanPoint> hull = convexHull(points);
+// `points` is sorted in place; `hull` is scratch.
+StripFit narrowestStrip(std::vector<PlanPoint>& points, std::vector<PlanPoint>& hull) {
+  convexHull(points, hull);
   const size_t h = hull.size();
   StripFit best;
   if (h < 3) {  // collinear: a strip of no width along them
@@ -206,11 +210,11 @@ StripFit narrowestStrip(const std::vector<PlanPoint>& points) {
 std::vector<size_t> stripReach(const PlanRing& ring, double halfWidth) {
   const size_t n = ring.size();
   std::vector<size_t> reach(n, 1);
-  std::vector<PlanPoint> run;
+  std::vector<PlanPoint> run, hull;
   const auto fits = [&](size_t i, size_t j) {
     run.clear();
     for (size_t k = i; k <= j; ++k) run.push_back(ring[k % n]);
-    return narrowestStrip(run).width <= 2 * halfWidth;
+    return narrowestStrip(run, hull).width <= 2 * halfWidth;
   };
   size_t j = 1;
   for (size_t i = 0; i < n; ++i) {
@@ -253,7 +257,7 @@ Outline straddlingOutline(const PlanRing& ring, double halfWidth, double limit, 
     if (k < start + n) runs[start] = n + 1;
   }
   Outline best;
-  std::vector<PlanPoint> run;
+  std::vector<PlanPoint> run, hull;
   for (size_t edges = 3; edges < maxEdges && best.ring.empty(); ++edges)
     for (size_t start = 0; start < starts; ++start) {
       if (runs[start] != edges) continue;
@@ -262,7 +266,7 @@ Outline straddlingOutline(const PlanRing& ring, double halfWidth, double limit, 
       for (size_t k = start; k < start + n; k = next(start, k)) {
         run.clear();
         for (size_t m = k; m <= next(start, k); ++m) run.push_back(ring[m % n]);
-        lines.push_back(narrowestStrip(run));
+        lines.push_back(narrowestStrip(run, hull));
         firsts.push_back(k);
       }
       const size_t count = lines.size();
