@@ -310,6 +310,44 @@ std::optional<Point3> shownAt(const Plan& plan, PlanPoint p) {
 
 }  // namespace
 
+// The bunny's ears are what a viewer looks for first, and no metric of fidelity.h weighs them
+// apart from the rest of the model: a fit that lowered every metric's sum once made Auto pick
+// the box card at the default pitch, which shows the ears as blocks far in front of them. Here,
+// at the default 0.5 mm, most of the model's 45-degree cells within 12 mm of its top (the ears
+// and the crown of the head) are shown by a patch within G (gapMm) of them: 68 % on the
+// staircase card Auto keeps, against 37 % on the box card. (At 0.25 mm Auto keeps the box card,
+// 36 %: a known weakness.)
+TEST_CASE("the bunny's card at the default pitch shows its ears", "[design]") {
+  MapOptions mapOptions;
+  mapOptions.pitchMm = 0.5;
+  const Card card;
+  auto maps = render45(test::placeSharedModel("bunny.glb", card), card, mapOptions);
+  REQUIRE(maps.isOk());
+  auto segments = segment(maps.value());
+  REQUIRE(segments.isOk());
+  auto design = designParallel(maps.value(), segments.value(), card);
+  REQUIRE(design.isOk());
+  const Maps45& m = maps.value();
+  double top = -HUGE_VAL;
+  for (int j = 0; j < m.rows; ++j)
+    for (int i = 0; i < m.columns; ++i)
+      if (m.triangle[size_t(j) * size_t(m.columns) + size_t(i)] >= 0)
+        top = std::max(top, m.cellU(j) + m.depthMm[size_t(j) * size_t(m.columns) + size_t(i)]);
+  size_t band = 0, shown = 0;
+  for (int j = 0; j < m.rows; ++j)
+    for (int i = 0; i < m.columns; ++i) {
+      const size_t c = size_t(j) * size_t(m.columns) + size_t(i);
+      const double s = m.depthMm[c];
+      if (m.triangle[c] < 0 || m.cellU(j) + s < top - 12) continue;
+      ++band;
+      const std::optional<Point3> point = shownAt(design.value().plan, {(i + 0.5) * m.pitchMm, m.cellU(j)});
+      shown += point && std::fabs(point->z - s) <= DesignOptions{}.gapMm;
+    }
+  INFO(shown << " of " << band << " cells near the top shown");
+  REQUIRE(band > 1000);
+  CHECK(shown * 2 > band);
+}
+
 // Issue 4: thin features survive when at least the minimum patch width, and are reported when
 // not. A descending staircase cannot reach a cross's arms (the roof is behind and below them),
 // so they join the stem's V patch, cut free around them. At the default 0.5 mm pitch.
