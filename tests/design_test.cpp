@@ -134,13 +134,16 @@ TEST_CASE("the house keeps its roof and front wall", "[design]") {
 }
 
 // Under Auto the designer keeps whichever construction the report's metrics score lower (the
-// sum of the percent differences with the front contour twice, plus half a point per cut):
-// the duck becomes boxes and the stairs stay steps. A box card needs no supports.
+// sum of the percent differences with the front contour twice, twice the share of features not
+// shown, plus half a point per cut): the duck becomes boxes and the stairs stay steps. A box
+// card needs no supports.
 TEST_CASE("Auto keeps the construction that gets less wrong", "[design]") {
   const auto score = [](const Design& d) {
     const FidelityReport& f = d.report.fidelity;
+    CHECK(d.report.featuresShownPercent >= 0);
+    CHECK(d.report.featuresShownPercent <= 100);
     return f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent +
-           f.contourDifference45Percent + 0.5 * double(f.cutCount);
+           f.contourDifference45Percent + 2 * (100 - d.report.featuresShownPercent) + 0.5 * double(f.cutCount);
   };
   DesignOptions stairs, boxes;
   stairs.construction = Construction::Staircase;
@@ -311,41 +314,44 @@ std::optional<Point3> shownAt(const Plan& plan, PlanPoint p) {
 }  // namespace
 
 // The bunny's ears are what a viewer looks for first, and no metric of fidelity.h weighs them
-// apart from the rest of the model: a fit that lowered every metric's sum once made Auto pick
-// the box card at the default pitch, which shows the ears as blocks far in front of them. Here,
-// at the default 0.5 mm, most of the model's 45-degree cells within 12 mm of its top (the ears
-// and the crown of the head) are shown by a patch within G (gapMm) of them: 68 % on the
-// staircase card Auto keeps, against 37 % on the box card. (At 0.25 mm Auto keeps the box card,
-// 36 %: a known weakness.)
-TEST_CASE("the bunny's card at the default pitch shows its ears", "[design]") {
-  MapOptions mapOptions;
-  mapOptions.pitchMm = 0.5;
-  const Card card;
-  auto maps = render45(test::placeSharedModel("bunny.glb", card), card, mapOptions);
-  REQUIRE(maps.isOk());
-  auto segments = segment(maps.value());
-  REQUIRE(segments.isOk());
-  auto design = designParallel(maps.value(), segments.value(), card);
-  REQUIRE(design.isOk());
-  const Maps45& m = maps.value();
-  double top = -HUGE_VAL;
-  for (int j = 0; j < m.rows; ++j)
-    for (int i = 0; i < m.columns; ++i)
-      if (m.triangle[size_t(j) * size_t(m.columns) + size_t(i)] >= 0)
-        top = std::max(top, m.cellU(j) + m.depthMm[size_t(j) * size_t(m.columns) + size_t(i)]);
-  size_t band = 0, shown = 0;
-  for (int j = 0; j < m.rows; ++j)
-    for (int i = 0; i < m.columns; ++i) {
-      const size_t c = size_t(j) * size_t(m.columns) + size_t(i);
-      const double s = m.depthMm[c];
-      if (m.triangle[c] < 0 || m.cellU(j) + s < top - 12) continue;
-      ++band;
-      const std::optional<Point3> point = shownAt(design.value().plan, {(i + 0.5) * m.pitchMm, m.cellU(j)});
-      shown += point && std::fabs(point->z - s) <= DesignOptions{}.gapMm;
-    }
-  INFO(shown << " of " << band << " cells near the top shown");
-  REQUIRE(band > 1000);
-  CHECK(shown * 2 > band);
+// apart from the rest of the model: a box card, which shows the ears as blocks far in front of
+// them, scores better on all of them at 0.25 mm. Auto's score counts the share of each
+// feature shown (DesignReport::featuresShownPercent), so at the default 0.5 mm and at 0.25 mm
+// most of the model's 45-degree cells within 12 mm of its top (the ears and the crown of the
+// head) are shown by a patch within G (gapMm) of them: 68 % and 74 % on the staircase cards
+// Auto keeps, against 37 % and 36 % on the box cards.
+TEST_CASE("the bunny's card at 0.5 and 0.25 mm shows its ears", "[design]") {
+  for (const double pitch : {0.5, 0.25}) {
+    INFO("pitch " << pitch << " mm");
+    MapOptions mapOptions;
+    mapOptions.pitchMm = pitch;
+    const Card card;
+    auto maps = render45(test::placeSharedModel("bunny.glb", card), card, mapOptions);
+    REQUIRE(maps.isOk());
+    auto segments = segment(maps.value());
+    REQUIRE(segments.isOk());
+    auto design = designParallel(maps.value(), segments.value(), card);
+    REQUIRE(design.isOk());
+    const Maps45& m = maps.value();
+    double top = -HUGE_VAL;
+    for (int j = 0; j < m.rows; ++j)
+      for (int i = 0; i < m.columns; ++i)
+        if (m.triangle[size_t(j) * size_t(m.columns) + size_t(i)] >= 0)
+          top = std::max(top, m.cellU(j) + m.depthMm[size_t(j) * size_t(m.columns) + size_t(i)]);
+    size_t band = 0, shown = 0;
+    for (int j = 0; j < m.rows; ++j)
+      for (int i = 0; i < m.columns; ++i) {
+        const size_t c = size_t(j) * size_t(m.columns) + size_t(i);
+        const double s = m.depthMm[c];
+        if (m.triangle[c] < 0 || m.cellU(j) + s < top - 12) continue;
+        ++band;
+        const std::optional<Point3> point = shownAt(design.value().plan, {(i + 0.5) * m.pitchMm, m.cellU(j)});
+        shown += point && std::fabs(point->z - s) <= DesignOptions{}.gapMm;
+      }
+    INFO(shown << " of " << band << " cells near the top shown");
+    REQUIRE(band > 1000);
+    CHECK(shown * 2 > band);
+  }
 }
 
 // Issue 4: thin features survive when at least the minimum patch width, and are reported when

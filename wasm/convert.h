@@ -260,6 +260,7 @@ inline val reportValue(const DesignReport& report) {
   out.set("weakCount", double(report.weakCount));
   out.set("weakBeforeCorrection", double(report.weakBeforeCorrection));
   out.set("strengthenedCount", double(report.strengthenedCount));
+  out.set("featuresShownPercent", report.featuresShownPercent);
   out.set("construction", std::string(constructionName(report.construction)));
   out.set("fidelity", fidelityValue(report.fidelity));
   out.set("changes", changesValue(report.changes));

@@ -86,6 +86,9 @@ export interface DesignReport {
   weakCount: number;
   weakBeforeCorrection: number;
   strengthenedCount: number;
+  /** mean over the model's segments of at least minPatchWidthMm squared of the share of their
+   *  cells a patch shows within gapMm, percent; each segment counts once (Auto's score uses it) */
+  featuresShownPercent: number;
   /** the construction kept */
   construction: 'stairs' | 'boxes';
   /** the card against the model (engine fidelity.h): percent differences, 0 = exact */

@@ -161,9 +161,10 @@ void describe(const Plan& plan, const PlaneGrid& grid, const detail::Patches& pa
 }
 
 // Model segments the design shows badly: no cell (Dropped) or under half its cells (Flattened)
-// within the gap of the model's depth.
-void segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid& grid, double gapMm,
-                   std::vector<DesignChange>& changes) {
+// within the gap of the model's depth. Returns DesignReport::featuresShownPercent over the
+// segments of at least featureCells cells.
+double segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid& grid, double gapMm,
+                     size_t featureCells, std::vector<DesignChange>& changes) {
   const GridShape& g = grid.shape;
   std::vector<size_t> kept(seg.segments.size(), 0);
   for (int j = 0; j < g.rows; ++j)
@@ -175,9 +176,12 @@ void segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid&
       if (std::fabs(shown - double(maps.depthMm[c])) <= gapMm)
         ++kept[size_t(seg.segmentOfCell[c])];
     }
+  double shownShares = 0;
+  size_t features = 0;
   for (const Segment& s : seg.segments) {
     if (s.isBase || s.cellCount == 0) continue;
     const size_t k = kept[size_t(s.id)];
+    if (s.cellCount >= featureCells) shownShares += double(k) / double(s.cellCount), ++features;
     if (2 * k >= s.cellCount) continue;
     DesignChange ch = changeOverColumns(
         k == 0 ? DesignChange::Kind::Dropped : DesignChange::Kind::Flattened, s.minColumn, s.maxColumn, g.pitchMm,
@@ -187,6 +191,7 @@ void segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid&
     ch.segmentId = s.id;
     changes.push_back(ch);
   }
+  return features > 0 ? 100 * shownShares / double(features) : 100;
 }
 
 }  // namespace
@@ -327,7 +332,8 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
     r.stable = true;
     r.stripCount = strips.size();
     describe(plan, grid, patches, r);
-    segmentLosses(maps, segmentation, grid, options.gapMm, r.changes);
+    r.featuresShownPercent = segmentLosses(maps, segmentation, grid, options.gapMm,
+                                           size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r.changes);
     for (const detail::CellRegion& t : thin)
       r.changes.push_back(changeOverColumns(
           DesignChange::Kind::Dropped, t.first, t.last, p,
@@ -382,11 +388,13 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
 
 // What a card gets wrong by the metrics its report carries: the four percent differences, the
 // front contour twice (the only measure of the view a standing card is mostly seen from; the
-// 45-degree view has three), plus half a point per cut (work for the maker, and a line the eye
-// reads on the card).
-double mismatchScore(const FidelityReport& f) {
+// 45-degree view has three), the share of its features it does not show twice (the metrics
+// weigh a feature by its area, so an ear lost costs them next to nothing), plus half a point per
+// cut (work for the maker, and a line the eye reads on the card).
+double mismatchScore(const DesignReport& r) {
+  const FidelityReport& f = r.fidelity;
   return f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent +
-         f.contourDifference45Percent + detail::kScorePerCut * double(f.cutCount);
+         f.contourDifference45Percent + 2 * (100 - r.featuresShownPercent) + detail::kScorePerCut * double(f.cutCount);
 }
 
 // The columns of the model segments the report says were dropped whole, of at least
@@ -479,7 +487,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     auto again = designConstruction(maps, guides, openingGuides, segmentation, card, options, construction, silent, carried);
     if (!again.isOk()) return again.status();
     if (Status s = measure(again.value(), maps, model, card, metrics); !s.isOk()) return s;
-    if (mismatchScore(again.value().report.fidelity) < mismatchScore(design.value().report.fidelity)) return again;
+    if (mismatchScore(again.value().report) < mismatchScore(design.value().report)) return again;
     return design;
   };
   if (options.construction != Construction::Auto) {
@@ -496,7 +504,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   if (!boxes.isOk()) return boxes.status();
   reached("done", 1);
   // Ties keep the staircases, the thesis' construction.
-  if (mismatchScore(boxes.value().report.fidelity) < mismatchScore(stairs.value().report.fidelity)) return boxes;
+  if (mismatchScore(boxes.value().report) < mismatchScore(stairs.value().report)) return boxes;
   return stairs;
 }
 

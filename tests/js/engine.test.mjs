@@ -123,8 +123,9 @@ test('the report names the construction kept and measures the card against the m
     const f = report.fidelity;
     for (const value of Object.values(f)) assert.ok(Number.isFinite(value) && value >= 0, JSON.stringify(f));
     assert.ok(f.surfaceDifferencePercent <= 100 && f.contourDifferenceFrontPercent <= 100, JSON.stringify(f));
+    assert.ok(report.featuresShownPercent >= 0 && report.featuresShownPercent <= 100, JSON.stringify(report));
     scores[construction] = f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent
-      + f.contourDifference45Percent + 0.5 * report.cutCount;
+      + f.contourDifference45Percent + 2 * (100 - report.featuresShownPercent) + 0.5 * report.cutCount;
   }
   const { report } = engine.design(bytes, { maps: { pitchMm: 1 } });
   assert.equal(report.construction, scores.boxes < scores.stairs ? 'boxes' : 'stairs', JSON.stringify(scores));

@@ -60,8 +60,9 @@ enum class CorrectionStrategy : uint8_t {
 enum class Construction : uint8_t {
   /// Both below, each measured against the model (fidelity.h at the maps' pitch); the card
   /// kept is the one with the smaller sum of its volume, surface and 45-degree contour
-  /// differences, twice its front contour difference (percent), and half a point per cut; a
-  /// tie keeps the staircases. Boxes win on rounded blobs (the sphere, the duck, the torus),
+  /// differences, twice its front contour difference and twice the share of its features it
+  /// does not show (100 - DesignReport::featuresShownPercent; percent), and half a point per
+  /// cut; a tie keeps the staircases. Boxes win on rounded blobs (the sphere, the duck, the torus),
   /// where staircases need supports that cut steps out of the silhouette; staircases win on
   /// slopes and steps (the stairs, the house's roof, the bunny).
   Auto,
@@ -207,6 +208,11 @@ struct DesignReport {
   size_t weakBeforeCorrection = 0;  ///< weak patches of the design before any correction
   size_t strengthenedCount = 0;     ///< supports added for strength (Strengthened changes)
   size_t strengthenedCells = 0;     ///< plan cells whose plane those supports changed
+  /// Mean over the model's segments of at least minPatchWidthMm squared (45-degree view) of
+  /// the share of their cells that a patch shows within gapMm, percent; 100 when there is no
+  /// such segment. Each segment counts once, so a small feature (a bunny's ear) weighs as much
+  /// as a large surface, which no metric of fidelity.h does.
+  double featuresShownPercent = 100;
   Construction construction = Construction::Staircase;  ///< the one kept (never Auto)
   /// The spec-5 metrics of the returned plan against the model as the maps show it
   /// (measureFidelity on the maps, at their pitch and the default tolerances).
