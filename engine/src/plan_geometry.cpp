@@ -22,11 +22,18 @@ std::vector<Edge> ringEdges(const std::vector<PlanRing>& rings) {
   return edges;
 }
 
-double pointSegmentDistance(PlanPoint p, PlanPoint a, PlanPoint b) {
+PlanPoint closestOnSegment(PlanPoint p, PlanPoint a, PlanPoint b) {
   const PlanPoint d = sub(b, a);
   const double l2 = dot(d, d);
   const double t = l2 > 0 ? std::clamp(dot(sub(p, a), d) / l2, 0.0, 1.0) : 0.0;
-  return length(sub(p, addScaled(a, d, t)));
+  return addScaled(a, d, t);
+}
+
+double pointSegmentDistance(PlanPoint p, PlanPoint a, PlanPoint b) { return length(sub(p, closestOnSegment(p, a, b))); }
+
+double squaredSegmentDistance(PlanPoint p, PlanPoint a, PlanPoint b) {
+  const PlanPoint off = sub(p, closestOnSegment(p, a, b));
+  return dot(off, off);
 }
 
 Containment contain(const std::vector<PlanRing>& rings, PlanPoint p) {

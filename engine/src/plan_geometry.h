@@ -55,8 +55,12 @@ std::vector<PlanRing> orientedRings(const PlanPolygon& polygon);
 /// Every edge of the rings.
 std::vector<Edge> ringEdges(const std::vector<PlanRing>& rings);
 
+/// The point of segment ab nearest to p.
+PlanPoint closestOnSegment(PlanPoint p, PlanPoint a, PlanPoint b);
 /// Distance from p to segment ab.
 double pointSegmentDistance(PlanPoint p, PlanPoint a, PlanPoint b);
+/// Its square, without the square root (for inner loops that compare against a limit).
+double squaredSegmentDistance(PlanPoint p, PlanPoint a, PlanPoint b);
 
 /// Even-odd containment over the rings, and distance to their nearest edge.
 struct Containment {

@@ -12,6 +12,7 @@
 #include "design_stages.h"
 #include "numbers.h"
 #include "plan_geometry.h"
+#include "popcard/fidelity.h"
 
 namespace popcard::detail {
 
@@ -25,9 +26,10 @@ constexpr double kSnapPitches = 0.75;
 // slanted cuts. Against 1.5 pitches it saved the torus' hole 1-2 cuts at 0.25, 0.5 and 1 mm,
 // its contour metrics moving by at most 0.6 point.
 constexpr double kSimplifyPitches = 1.75;
-// The contour metrics' match radius (fidelity.h): an outline whose corners may leave the
-// points stays within it of them, and they within it of the outline.
-constexpr double kMatchPitches = 2;
+// The contour metrics' match radius (fidelity.h; their pixels are the design's cells): an
+// outline whose corners may leave the points stays within it of them, and they within it of
+// the outline.
+constexpr double kMatchPitches = FidelityOptions{}.contourTolerancePixels;
 // Half-widths of the strips tried for such an outline, as shares of the radius: the widest
 // that keeps every corner inside it depends on the curve. On the torus' hole these give
 // 6 / 7 / 9 edges at 1 / 0.5 / 0.25 mm against 8 / 10 / 15 chords between its own points.
@@ -62,11 +64,7 @@ struct ContourIndex {
     PlanPoint best = p;
     double bestDistance = radius;
     for (size_t k : grid.query(Box::of(p, p, radius))) {
-      const Edge& e = edges[k];
-      const PlanPoint d = sub(e.b, e.a);
-      const double len2 = dot(d, d);
-      const double t = len2 > 0 ? std::clamp(dot(sub(p, e.a), d) / len2, 0.0, 1.0) : 0.0;
-      const PlanPoint q = addScaled(e.a, d, t);
+      const PlanPoint q = closestOnSegment(p, edges[k].a, edges[k].b);
       const double distance = length(sub(q, p));
       if (distance < bestDistance) bestDistance = distance, best = q;
     }
@@ -223,14 +221,6 @@ std::vector<size_t> stripReach(const PlanRing& ring, double halfWidth) {
     reach[i] = j - i;
   }
   return reach;
-}
-
-// pointSegmentDistance squared, without its square root: the outline search's inner loop.
-double squaredSegmentDistance(PlanPoint p, PlanPoint a, PlanPoint b) {
-  const PlanPoint d = sub(b, a);
-  const double l2 = dot(d, d);
-  const PlanPoint off = sub(p, addScaled(a, d, l2 > 0 ? std::clamp(dot(sub(p, a), d) / l2, 0.0, 1.0) : 0.0));
-  return dot(off, off);
 }
 
 struct Outline {
