@@ -76,6 +76,13 @@ test('the card is built from the construction chosen, and the report says which'
   });
   assert.equal(await builtFrom(), 'steps', 'the stairs are steps by default');
   assert.match(await page.locator('#report').textContent(), /Differs from the model.*outlines \d+ % from in front/s);
+  // The stairs' steps are each a part of the model, and the stepped card shows them nearly whole.
+  const partsShown = await page.evaluate(() => {
+    for (const dt of document.querySelectorAll('#report dt')) if (dt.textContent === 'Parts shown') return dt.nextElementSibling.textContent;
+    return null;
+  });
+  assert.match(partsShown, /^\d+ % of each part, on average$/);
+  assert.ok(parseInt(partsShown, 10) >= 80, partsShown);
   await page.selectOption('#construction', 'boxes');
   await page.waitForFunction(() => document.body.dataset.status === 'ready');
   await page.waitForFunction(() => [...document.querySelectorAll('#report dt')].some((dt) => dt.textContent === 'Built from' &&

@@ -109,6 +109,7 @@ function showReport(report) {
     ['Supports added', String(supports)],
     ['Built from', report.construction === 'boxes' ? 'boxes' : 'steps'],
     ['Differs from the model', differences(report.fidelity)],
+    ['Parts shown', `${report.featuresShownPercent.toFixed(0)} % of each part, on average`],
     ['By hand', `about ${craftMinutes(report)} min to cut and fold`],
   ]);
 }
