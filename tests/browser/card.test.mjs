@@ -70,17 +70,14 @@ test('every download is the file the CLI writes, and real tools accept them', as
 
 test('the card is built from the construction chosen, and the report says which', async () => {
   const { page, errors } = await openWithModel(path.join(repoRoot, 'tests', 'data', 'models', 'stairs.glb'));
-  const builtFrom = () => page.evaluate(() => {
-    for (const dt of document.querySelectorAll('#report dt')) if (dt.textContent === 'Built from') return dt.nextElementSibling.textContent;
+  const reportValue = (term) => page.evaluate((wanted) => {
+    for (const dt of document.querySelectorAll('#report dt')) if (dt.textContent === wanted) return dt.nextElementSibling.textContent;
     return null;
-  });
-  assert.equal(await builtFrom(), 'steps', 'the stairs are steps by default');
+  }, term);
+  assert.equal(await reportValue('Built from'), 'steps', 'the stairs are steps by default');
   assert.match(await page.locator('#report').textContent(), /Differs from the model.*outlines \d+ % from in front/s);
   // The stairs' steps are each a part of the model, and the stepped card shows them nearly whole.
-  const partsShown = await page.evaluate(() => {
-    for (const dt of document.querySelectorAll('#report dt')) if (dt.textContent === 'Parts shown') return dt.nextElementSibling.textContent;
-    return null;
-  });
+  const partsShown = await reportValue('Parts shown');
   assert.match(partsShown, /^\d+ % of each part, on average$/);
   assert.ok(parseInt(partsShown, 10) >= 80, partsShown);
   await page.selectOption('#construction', 'boxes');
