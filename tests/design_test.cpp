@@ -178,6 +178,37 @@ TEST_CASE("the stairs keep several steps", "[design]") {
   CHECK(hs >= 3);
 }
 
+// A sphere's silhouette cells graze the view, and the segmentation leaves specks of a cell or
+// two there. No patch can be smaller than w_min squared, so the report counts such specks
+// instead of listing each as a part left out, and lists every larger segment it shows badly.
+TEST_CASE("segments smaller than any patch are counted as specks, larger ones listed", "[design]") {
+  Card card;
+  MapOptions mapOptions;
+  mapOptions.pitchMm = kPitchMm;
+  auto maps = render45(test::placeSharedModel("sphere.glb", card), card, mapOptions);
+  REQUIRE(maps.isOk());
+  auto segments = segment(maps.value());
+  REQUIRE(segments.isOk());
+  const DesignOptions options;
+  auto design = designParallel(maps.value(), segments.value(), card, options);
+  REQUIRE(design.isOk());
+  const DesignReport& r = design.value().report;
+  const double minWidthMm = std::max(options.minPatchWidthMm, options.minFoldLengthMm);
+  const double minAreaMm2 = minWidthMm * minWidthMm;
+  const double cellMm2 = kPitchMm * kPitchMm;
+  CHECK(r.specksNotShown > 10);
+  CHECK(r.specksNotShownMm2 >= cellMm2 * double(r.specksNotShown));
+  CHECK(r.specksNotShownMm2 < minAreaMm2 * double(r.specksNotShown));
+  size_t listed = 0;
+  for (const DesignChange& c : r.changes) {
+    if (c.segmentId < 0) continue;
+    ++listed;
+    INFO("segment " << c.segmentId << ": " << c.reason);
+    CHECK(double(segments.value().segments[size_t(c.segmentId)].cellCount) * cellMm2 >= minAreaMm2);
+  }
+  CHECK(listed > 0);  // the body, flattened, at least
+}
+
 TEST_CASE("the torus keeps its hole and supports are reported", "[design]") {
   const Design d = designOk("torus.glb");
   requireValid(d);

@@ -261,6 +261,8 @@ inline val reportValue(const DesignReport& report) {
   out.set("weakBeforeCorrection", double(report.weakBeforeCorrection));
   out.set("strengthenedCount", double(report.strengthenedCount));
   out.set("featuresShownPercent", report.featuresShownPercent);
+  out.set("specksNotShown", double(report.specksNotShown));
+  out.set("specksNotShownMm2", report.specksNotShownMm2);
   out.set("construction", std::string(constructionName(report.construction)));
   out.set("fidelity", fidelityValue(report.fidelity));
   out.set("changes", changesValue(report.changes));

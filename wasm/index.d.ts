@@ -86,9 +86,14 @@ export interface DesignReport {
   weakCount: number;
   weakBeforeCorrection: number;
   strengthenedCount: number;
-  /** mean over the model's segments of at least minPatchWidthMm squared of the share of their
+  /** mean over the model's segments of at least w_min squared (as below) of the share of their
    *  cells a patch shows within gapMm, percent; each segment counts once (Auto's score uses it) */
   featuresShownPercent: number;
+  /** model segments smaller than w_min squared (w_min: the larger of minPatchWidthMm and
+   *  minFoldLengthMm) that no patch shows over half their cells (segmentation specks no patch
+   *  could be), and their plan area in mm²; they are counted here, not listed in `changes` */
+  specksNotShown: number;
+  specksNotShownMm2: number;
   /** the construction kept */
   construction: 'stairs' | 'boxes';
   /** the card against the model (engine fidelity.h): percent differences, 0 = exact */

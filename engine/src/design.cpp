@@ -161,10 +161,11 @@ void describe(const Plan& plan, const PlaneGrid& grid, const detail::Patches& pa
 }
 
 // Model segments the design shows badly: no cell (Dropped) or under half its cells (Flattened)
-// within the gap of the model's depth. Returns DesignReport::featuresShownPercent over the
-// segments of at least featureCells cells.
-double segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid& grid, double gapMm,
-                     size_t featureCells, std::vector<DesignChange>& changes) {
+// within the gap of the model's depth, each as a change when it has at least featureCells
+// cells, else counted in r's specks. Sets r.featuresShownPercent over the segments of at least
+// featureCells cells.
+void segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid& grid, double gapMm,
+                   size_t featureCells, DesignReport& r) {
   const GridShape& g = grid.shape;
   std::vector<size_t> kept(seg.segments.size(), 0);
   for (int j = 0; j < g.rows; ++j)
@@ -183,15 +184,20 @@ double segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGri
     const size_t k = kept[size_t(s.id)];
     if (s.cellCount >= featureCells) shownShares += double(k) / double(s.cellCount), ++features;
     if (2 * k >= s.cellCount) continue;
+    if (s.cellCount < featureCells) {
+      ++r.specksNotShown;
+      r.specksNotShownMm2 += double(s.cellCount) * g.pitchMm * g.pitchMm;
+      continue;
+    }
     DesignChange ch = changeOverColumns(
         k == 0 ? DesignChange::Kind::Dropped : DesignChange::Kind::Flattened, s.minColumn, s.maxColumn, g.pitchMm,
         std::to_string(k) + " of its " + std::to_string(s.cellCount) + " cells are within " + detail::mm(gapMm) +
             " mm of a patch: a descending staircase cannot show it (overhang, hidden behind a "
             "nearer surface, or finer than the minimum patch width)");
     ch.segmentId = s.id;
-    changes.push_back(ch);
+    r.changes.push_back(ch);
   }
-  return features > 0 ? 100 * shownShares / double(features) : 100;
+  r.featuresShownPercent = features > 0 ? 100 * shownShares / double(features) : 100;
 }
 
 }  // namespace
@@ -332,8 +338,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
     r.stable = true;
     r.stripCount = strips.size();
     describe(plan, grid, patches, r);
-    r.featuresShownPercent = segmentLosses(maps, segmentation, grid, options.gapMm,
-                                           size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r.changes);
+    segmentLosses(maps, segmentation, grid, options.gapMm, size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r);
     for (const detail::CellRegion& t : thin)
       r.changes.push_back(changeOverColumns(
           DesignChange::Kind::Dropped, t.first, t.last, p,

@@ -156,10 +156,12 @@ struct DesignOptions {
 /// What the designer changed or gave up, with where (plan x-range, mm) and why.
 struct DesignChange {
   enum class Kind : uint8_t {
-    /// A model segment that no patch shows within the gap (hidden, overhang, too small), or a
-    /// piece in the plane of a patch beside it that is thinner than minPatchWidthMm (segmentId -1)
+    /// A model segment of at least w_min squared (w_min: the larger of minPatchWidthMm and
+    /// minFoldLengthMm, the narrowest strip) that no patch shows within the gap
+    /// (hidden, overhang, too thin; smaller ones are DesignReport::specksNotShown), or a piece
+    /// in the plane of a patch beside it that is thinner than minPatchWidthMm (segmentId -1)
     Dropped,
-    Flattened,  ///< a model segment only partly shown within the gap (approximated by a neighbour)
+    Flattened,  ///< as Dropped, a model segment only partly shown within the gap (approximated by a neighbour)
     Leg,        ///< a V patch extended down to the floor to make it rigid
     Beam,       ///< an H patch extended back to the back to make it rigid
     Fallback,   ///< a staircase strip rebuilt as a box B - H - V - F because it could not be stabilised
@@ -208,11 +210,17 @@ struct DesignReport {
   size_t weakBeforeCorrection = 0;  ///< weak patches of the design before any correction
   size_t strengthenedCount = 0;     ///< supports added for strength (Strengthened changes)
   size_t strengthenedCells = 0;     ///< plan cells whose plane those supports changed
-  /// Mean over the model's segments of at least minPatchWidthMm squared (45-degree view) of
+  /// Mean over the model's segments of at least w_min squared (45-degree view; see Dropped) of
   /// the share of their cells that a patch shows within gapMm, percent; 100 when there is no
   /// such segment. Each segment counts once, so a small feature (a bunny's ear) weighs as much
   /// as a large surface, which no metric of fidelity.h does.
   double featuresShownPercent = 100;
+  /// Model segments smaller than w_min squared (45-degree view; see Dropped) that no patch shows
+  /// within gapMm over half their cells: specks of the segmentation (cells grazing a
+  /// silhouette, a noisy mesh) that no patch could be, counted here instead of one change each.
+  /// specksNotShownMm2 is their area in the plan, mm^2.
+  size_t specksNotShown = 0;
+  double specksNotShownMm2 = 0;
   Construction construction = Construction::Staircase;  ///< the one kept (never Auto)
   /// The spec-5 metrics of the returned plan against the model as the maps show it
   /// (measureFidelity on the maps, at their pitch and the default tolerances).
