@@ -60,6 +60,14 @@ export async function openPage(browser, url, viewport = { width: 1280, height: 8
   return { page, errors };
 }
 
+/** The value of the design report's row `term` (the page's #report list), or null. */
+export function reportRow(page, term) {
+  return page.evaluate((wanted) => {
+    for (const dt of document.querySelectorAll('#report dt')) if (dt.textContent === wanted) return dt.nextElementSibling.textContent;
+    return null;
+  }, term);
+}
+
 /** Share of canvas pixels that differ from the given background colour (RGB, 0..255). */
 export async function nonBackgroundShare(page, selector, background) {
   const png = await page.locator(selector).screenshot();

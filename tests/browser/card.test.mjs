@@ -7,7 +7,7 @@ import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
 import { cli } from '../js/cli.mjs';
-import { openPage, outputDir, repoRoot, withServedApp } from './browser.mjs';
+import { openPage, outputDir, reportRow, repoRoot, withServedApp } from './browser.mjs';
 
 const validator = createRequire(path.join(repoRoot, 'web', 'package.json'))('gltf-validator');
 const house = path.join(repoRoot, 'tests', 'data', 'models', 'house.glb');
@@ -70,14 +70,10 @@ test('every download is the file the CLI writes, and real tools accept them', as
 
 test('the card is built from the construction chosen, and the report says which', async () => {
   const { page, errors } = await openWithModel(path.join(repoRoot, 'tests', 'data', 'models', 'stairs.glb'));
-  const reportValue = (term) => page.evaluate((wanted) => {
-    for (const dt of document.querySelectorAll('#report dt')) if (dt.textContent === wanted) return dt.nextElementSibling.textContent;
-    return null;
-  }, term);
-  assert.equal(await reportValue('Built from'), 'steps', 'the stairs are steps by default');
+  assert.equal(await reportRow(page, 'Built from'), 'steps', 'the stairs are steps by default');
   assert.match(await page.locator('#report').textContent(), /Differs from the model.*outlines \d+ % from in front/s);
   // The stairs' steps are each a part of the model, and the stepped card shows them nearly whole.
-  const partsShown = await reportValue('Parts shown');
+  const partsShown = await reportRow(page, 'Parts shown');
   assert.match(partsShown, /^\d+ % of each part, on average$/);
   assert.ok(parseInt(partsShown, 10) >= 80, partsShown);
   await page.selectOption('#construction', 'boxes');

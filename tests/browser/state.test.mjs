@@ -12,7 +12,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { openPage, outputDir, repoRoot, withServedApp } from './browser.mjs';
+import { openPage, outputDir, reportRow, repoRoot, withServedApp } from './browser.mjs';
 
 const models = path.join(repoRoot, 'tests', 'data', 'models');
 const referenceDir = path.join(repoRoot, 'tests', 'browser', 'reference');
@@ -261,6 +261,9 @@ test('the bunny\'s left-out parts show as bands, and a note highlights its regio
   const dropped = page.locator('#findings li[data-kind="dropped"]');
   assert.ok(await dropped.count() >= 1);
   assert.match(await dropped.first().textContent(), /is left out: a pop-up card cannot show it/);
+  // Segments smaller than any piece of card are counted in the report, not listed as parts.
+  const partsShown = await reportRow(page, 'Parts shown');
+  assert.match(partsShown, /^\d+ % of each part, on average; [1-9]\d* specks too small for any piece \(\d+ mm² in all\) are left out$/);
   const before = await page.locator('#card-view').screenshot();
   await page.check('#overlay-changes');
   await page.waitForTimeout(300);

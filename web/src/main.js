@@ -92,6 +92,14 @@ function differences(fidelity) {
     + `${percent(fidelity.contourDifference45Percent)} at 45°; surface ${percent(fidelity.surfaceDifferencePercent)}`;
 }
 
+// Specks are segments smaller than the narrowest piece of card: the report counts them apart
+// from the parts it lists as left out.
+function partsShown(report) {
+  const shown = `${report.featuresShownPercent.toFixed(0)} % of each part, on average`;
+  if (report.specksNotShown === 0) return shown;
+  return `${shown}; ${report.specksNotShown} specks too small for any piece (${report.specksNotShownMm2.toFixed(0)} mm² in all) are left out`;
+}
+
 function showReport(report) {
   const good = report.foldable && report.stable;
   const verdict = $('verdict');
@@ -109,7 +117,7 @@ function showReport(report) {
     ['Supports added', String(supports)],
     ['Built from', report.construction === 'boxes' ? 'boxes' : 'steps'],
     ['Differs from the model', differences(report.fidelity)],
-    ['Parts shown', `${report.featuresShownPercent.toFixed(0)} % of each part, on average`],
+    ['Parts shown', partsShown(report)],
     ['By hand', `about ${craftMinutes(report)} min to cut and fold`],
   ]);
 }
