@@ -74,7 +74,7 @@ test('the card is built from the construction chosen, and the report says which'
   assert.match(await page.locator('#report').textContent(), /Differs from the model.*outlines \d+ % from in front/s);
   // The stairs' steps are each a part of the model, and the stepped card shows them nearly whole.
   const partsShown = await reportRow(page, 'Parts shown');
-  assert.match(partsShown, /^\d+ % of each part, on average$/);
+  assert.match(partsShown, /^\d+ % of each, on average$/);
   assert.ok(parseInt(partsShown, 10) >= 80, partsShown);
   await page.selectOption('#construction', 'boxes');
   await page.waitForFunction(() => document.body.dataset.status === 'ready');

@@ -263,7 +263,7 @@ test('the bunny\'s left-out parts show as bands, and a note highlights its regio
   assert.match(await dropped.first().textContent(), /is left out: a pop-up card cannot show it/);
   // Segments smaller than any piece of card are counted in the report, not listed as parts.
   const partsShown = await reportRow(page, 'Parts shown');
-  assert.match(partsShown, /^\d+ % of each part, on average; [1-9]\d* specks too small for any piece \(\d+ mm² in all\) are left out$/);
+  assert.match(partsShown, /^\d+ % of each, on average; [1-9]\d* specks \(\d+ mm²\) too small to show$/);
   const before = await page.locator('#card-view').screenshot();
   await page.check('#overlay-changes');
   await page.waitForTimeout(300);

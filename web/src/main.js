@@ -95,9 +95,9 @@ function differences(fidelity) {
 // Specks are segments smaller than the narrowest piece of card: the report counts them apart
 // from the parts it lists as left out.
 function partsShown(report) {
-  const shown = `${report.featuresShownPercent.toFixed(0)} % of each part, on average`;
+  const shown = `${report.featuresShownPercent.toFixed(0)} % of each, on average`;
   if (report.specksNotShown === 0) return shown;
-  return `${shown}; ${report.specksNotShown} specks too small for any piece (${report.specksNotShownMm2.toFixed(0)} mm² in all) are left out`;
+  return `${shown}; ${report.specksNotShown} specks (${report.specksNotShownMm2.toFixed(0)} mm²) too small to show`;
 }
 
 function showReport(report) {
