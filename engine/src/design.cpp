@@ -182,13 +182,13 @@ void segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid&
   for (const Segment& s : seg.segments) {
     if (s.isBase || s.cellCount == 0) continue;
     const size_t k = kept[size_t(s.id)];
-    if (s.cellCount >= featureCells) shownShares += double(k) / double(s.cellCount), ++features;
-    if (2 * k >= s.cellCount) continue;
+    const bool shownBadly = 2 * k < s.cellCount;
     if (s.cellCount < featureCells) {
-      ++r.specksNotShown;
-      r.specksNotShownMm2 += double(s.cellCount) * g.pitchMm * g.pitchMm;
+      if (shownBadly) ++r.specksNotShown, r.specksNotShownMm2 += double(s.cellCount) * g.pitchMm * g.pitchMm;
       continue;
     }
+    shownShares += double(k) / double(s.cellCount), ++features;
+    if (!shownBadly) continue;
     DesignChange ch = changeOverColumns(
         k == 0 ? DesignChange::Kind::Dropped : DesignChange::Kind::Flattened, s.minColumn, s.maxColumn, g.pitchMm,
         std::to_string(k) + " of its " + std::to_string(s.cellCount) + " cells are within " + detail::mm(gapMm) +
