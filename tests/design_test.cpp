@@ -22,15 +22,26 @@ namespace {
 // A coarse pitch keeps the suite fast under sanitizers; the method is pitch-independent.
 constexpr double kPitchMm = 1;
 
-Design designOk(const std::string& file, const PlacementOptions& placement = {}, const DesignOptions& options = {},
-                const Card& card = {}) {
+// A shared model's 45-degree maps on the card at pitchMm, and their segmentation.
+struct Rendered {
+  Maps45 maps;
+  Segmentation segments;
+};
+Rendered renderedOk(const std::string& file, double pitchMm = kPitchMm, const Card& card = {},
+                    const PlacementOptions& placement = {}) {
   MapOptions mapOptions;
-  mapOptions.pitchMm = kPitchMm;
+  mapOptions.pitchMm = pitchMm;
   auto maps = render45(test::placeSharedModel(file, card, placement), card, mapOptions);
   REQUIRE(maps.isOk());
   auto segments = segment(maps.value());
   REQUIRE(segments.isOk());
-  auto design = designParallel(maps.value(), segments.value(), card, options);
+  return {std::move(maps).value(), std::move(segments).value()};
+}
+
+Design designOk(const std::string& file, const PlacementOptions& placement = {}, const DesignOptions& options = {},
+                const Card& card = {}) {
+  const Rendered rendered = renderedOk(file, kPitchMm, card, placement);
+  auto design = designParallel(rendered.maps, rendered.segments, card, options);
   INFO(file << ": " << design.status().message());
   REQUIRE(design.isOk());
   return std::move(design).value();
@@ -182,15 +193,10 @@ TEST_CASE("the stairs keep several steps", "[design]") {
 // two there. No patch can be smaller than w_min squared, so the report counts such specks
 // instead of listing each as a part left out, and lists every larger segment it shows badly.
 TEST_CASE("segments smaller than any patch are counted as specks, larger ones listed", "[design]") {
-  Card card;
-  MapOptions mapOptions;
-  mapOptions.pitchMm = kPitchMm;
-  auto maps = render45(test::placeSharedModel("sphere.glb", card), card, mapOptions);
-  REQUIRE(maps.isOk());
-  auto segments = segment(maps.value());
-  REQUIRE(segments.isOk());
+  const Card card;
+  const Rendered sphere = renderedOk("sphere.glb");
   const DesignOptions options;
-  auto design = designParallel(maps.value(), segments.value(), card, options);
+  auto design = designParallel(sphere.maps, sphere.segments, card, options);
   REQUIRE(design.isOk());
   const DesignReport& r = design.value().report;
   const double minWidthMm = std::max(options.minPatchWidthMm, options.minFoldLengthMm);
@@ -204,7 +210,7 @@ TEST_CASE("segments smaller than any patch are counted as specks, larger ones li
     if (c.segmentId < 0) continue;
     ++listed;
     INFO("segment " << c.segmentId << ": " << c.reason);
-    CHECK(double(segments.value().segments[size_t(c.segmentId)].cellCount) * cellMm2 >= minAreaMm2);
+    CHECK(double(sphere.segments.segments[size_t(c.segmentId)].cellCount) * cellMm2 >= minAreaMm2);
   }
   CHECK(listed > 0);  // the body, flattened, at least
 }
@@ -354,16 +360,11 @@ std::optional<Point3> shownAt(const Plan& plan, PlanPoint p) {
 TEST_CASE("the bunny's card at 0.5 and 0.25 mm shows its ears", "[design]") {
   for (const double pitch : {0.5, 0.25}) {
     INFO("pitch " << pitch << " mm");
-    MapOptions mapOptions;
-    mapOptions.pitchMm = pitch;
     const Card card;
-    auto maps = render45(test::placeSharedModel("bunny.glb", card), card, mapOptions);
-    REQUIRE(maps.isOk());
-    auto segments = segment(maps.value());
-    REQUIRE(segments.isOk());
-    auto design = designParallel(maps.value(), segments.value(), card);
+    const Rendered bunny = renderedOk("bunny.glb", pitch);
+    auto design = designParallel(bunny.maps, bunny.segments, card);
     REQUIRE(design.isOk());
-    const Maps45& m = maps.value();
+    const Maps45& m = bunny.maps;
     double top = -HUGE_VAL;
     for (int j = 0; j < m.rows; ++j)
       for (int i = 0; i < m.columns; ++i)
@@ -668,14 +669,9 @@ TEST_CASE("a flat model against the back or edge-on is refused, saying so; tilte
 
 TEST_CASE("bad options and mismatched inputs are InvalidArgument", "[design]") {
   const Card card;
-  MapOptions mapOptions;
-  mapOptions.pitchMm = kPitchMm;
-  auto maps = render45(test::placeSharedModel("house.glb"), card, mapOptions);
-  REQUIRE(maps.isOk());
-  auto segments = segment(maps.value());
-  REQUIRE(segments.isOk());
+  const Rendered house = renderedOk("house.glb");
   const auto expectInvalid = [&](const DesignOptions& o, const Card& c, const char* name) {
-    auto r = designParallel(maps.value(), segments.value(), c, o);
+    auto r = designParallel(house.maps, house.segments, c, o);
     INFO(r.status().message());
     CHECK(r.status().code() == ErrorCode::InvalidArgument);
     CHECK(r.status().message().find(name) != std::string::npos);
@@ -701,8 +697,8 @@ TEST_CASE("bad options and mismatched inputs are InvalidArgument", "[design]") {
   Card other = card;
   other.widthMm = 200;
   expectInvalid({}, other, "Maps45");
-  Segmentation broken = segments.value();
+  Segmentation broken = house.segments;
   broken.segmentOfCell.pop_back();
-  auto r = designParallel(maps.value(), broken, card);
+  auto r = designParallel(house.maps, broken, card);
   CHECK(r.status().code() == ErrorCode::InvalidArgument);
 }
