@@ -24,6 +24,10 @@ foreach(suite IN LISTS POPCARD_TEST_SUITES)
   list(APPEND test_sources ${suite}_test.cpp)
 endforeach()
 add_executable(popcard_tests ${test_sources})
+# Catch2's own runner (its main and reporters): neither its speed nor instrumenting it says
+# anything about Popcard, and optimised and sanitized it took a minute of the build.
+set_source_files_properties(test_main.cpp PROPERTIES
+  COMPILE_OPTIONS "-O0;$<$<BOOL:${POPCARD_SANITIZE}>:-fno-sanitize=all>")
 # The layering rules (scripts/check-layering) gate the test build.
 add_custom_target(check_layering
   COMMAND "${CMAKE_SOURCE_DIR}/scripts/check-layering"
