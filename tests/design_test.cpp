@@ -144,11 +144,12 @@ TEST_CASE("the house keeps its roof and front wall", "[design]") {
   check(atDefaultPitch.value());
 }
 
-// Under Auto the designer keeps whichever construction the report's metrics score lower (the
+// Under Auto the designer keeps whichever of four cards the report's metrics score lowest (the
 // sum of the percent differences with the front contour twice, twice the share of features not
-// shown, plus half a point per cut): the duck becomes boxes and the stairs stay steps. A box
-// card needs no supports.
-TEST_CASE("Auto keeps the construction that gets less wrong", "[design]") {
+// shown, plus half a point per cut): each construction fitted with the default surface-miss
+// cost and again surface first. The duck becomes boxes and the stairs stay steps. A box card
+// needs no supports.
+TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
   const auto score = [](const Design& d) {
     const FidelityReport& f = d.report.fidelity;
     CHECK(d.report.featuresShownPercent >= 0);
@@ -156,24 +157,47 @@ TEST_CASE("Auto keeps the construction that gets less wrong", "[design]") {
     return f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent +
            f.contourDifference45Percent + 2 * (100 - d.report.featuresShownPercent) + 0.5 * double(f.cutCount);
   };
-  DesignOptions stairs, boxes;
-  stairs.construction = Construction::Staircase;
-  boxes.construction = Construction::Box;
+  const DesignOptions defaults;
+  REQUIRE(defaults.surfaceFirstMissCostMm != defaults.surfaceMissCostMm);
+  std::vector<DesignOptions> fits;  // in the order ties are kept
+  for (const Construction construction : {Construction::Staircase, Construction::Box})
+    for (const double missCostMm : {defaults.surfaceMissCostMm, defaults.surfaceFirstMissCostMm}) {
+      DesignOptions fit;
+      fit.construction = construction;
+      fit.surfaceMissCostMm = missCostMm;
+      fits.push_back(fit);
+    }
   for (const auto& [file, expected] : {std::pair{"assimp/duck.glb", Construction::Box},
                                        std::pair{"stairs.glb", Construction::Staircase}}) {
     INFO(file);
-    const Design s = designOk(file, {}, stairs), b = designOk(file, {}, boxes), chosen = designOk(file);
-    requireValid(s);
-    requireValid(b);
-    CHECK(s.report.construction == Construction::Staircase);
-    CHECK(b.report.construction == Construction::Box);
-    CHECK(b.report.legCount + b.report.beamCount + b.report.fallbackStripCount == 0);
-    CHECK(chosen.report.construction == (score(b) < score(s) ? Construction::Box : Construction::Staircase));
+    std::vector<Design> cards;
+    size_t best = 0;
+    for (const DesignOptions& fit : fits) {
+      cards.push_back(designOk(file, {}, fit));
+      const Design& card = cards.back();
+      requireValid(card);
+      CHECK(card.report.construction == fit.construction);
+      CHECK(card.report.surfaceMissCostMm == fit.surfaceMissCostMm);
+      if (fit.construction == Construction::Box)
+        CHECK(card.report.legCount + card.report.beamCount + card.report.fallbackStripCount == 0);
+      if (score(card) < score(cards[best])) best = cards.size() - 1;
+    }
+    const Design chosen = designOk(file);
+    const Design& same = cards[best];
     CHECK(chosen.report.construction == expected);
-    const Design& same = chosen.report.construction == Construction::Box ? b : s;
+    CHECK(chosen.report.construction == same.report.construction);
+    CHECK(chosen.report.surfaceMissCostMm == same.report.surfaceMissCostMm);
     CHECK(chosen.report.fidelity.surfaceDifferencePercent == same.report.fidelity.surfaceDifferencePercent);
     CHECK(chosen.plan.patches.size() == same.plan.patches.size());
     CHECK(chosen.report.totalCutLengthMm == same.report.totalCutLengthMm);
+    // Without the second fit, Auto chooses between the two default ones.
+    DesignOptions once;
+    once.surfaceFirstMissCostMm = 0;
+    const Design two = designOk(file, {}, once);
+    const Design& better = score(cards[2]) < score(cards[0]) ? cards[2] : cards[0];
+    CHECK(two.report.construction == better.report.construction);
+    CHECK(two.report.surfaceMissCostMm == defaults.surfaceMissCostMm);
+    CHECK(score(chosen) <= score(two));
   }
 }
 

@@ -25,7 +25,7 @@ export interface Options {
   card?: { widthMm?: number; backHeightMm?: number; floorDepthMm?: number; paper?: string };
   placement?: { yawDeg?: number; tiltDeg?: number; scale?: number; fitMargin?: number };
   maps?: { pitchMm?: number };
-  /** construction: 'stairs', 'boxes', or 'auto' (default: both, the card closer to the model kept) */
+  /** construction: 'stairs', 'boxes', or 'auto' (default: both, each also fitted surface first, the card closest to the model kept) */
   design?: {
     minPatchWidthMm?: number;
     gapMm?: number;
@@ -96,6 +96,8 @@ export interface DesignReport {
   specksNotShownMm2: number;
   /** the construction kept */
   construction: 'stairs' | 'boxes';
+  /** the surface-miss cost its fit used, mm: 3 by default, 12 when Auto kept the surface-first fit */
+  surfaceMissCostMm: number;
   /** the card against the model (engine fidelity.h): percent differences, 0 = exact */
   fidelity: {
     volumeDifferencePercent: number;

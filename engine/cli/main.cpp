@@ -376,9 +376,10 @@ const char* kDesignUsage =
     "(95), of card stock --paper (default cardstock-250). --pitch is the plan grid in mm\n"
     "(default 0.5); --min-patch-mm the narrowest patch band (default 2). Patches that bend more\n"
     "than the weak threshold under their own weight get supports (--weak correct, default) or are\n"
-    "only reported (--weak warn). Strips are staircases or boxes, or both are designed and the\n"
-    "card closer to the model is kept (--construction auto, default). Prints a summary, with the\n"
-    "card's fidelity metrics against the model (percent, 0 = exact).\n"
+    "only reported (--weak warn). Strips are staircases or boxes, or both are designed, each also\n"
+    "fitted surface first, and the card closest to the model is kept (--construction auto,\n"
+    "default). Prints a summary, with the card's fidelity metrics against the model (percent,\n"
+    "0 = exact).\n"
     "Exit status 2 for bad input or a failed design or export.\n";
 
 std::string jsonString(const std::string& text) {
@@ -411,13 +412,13 @@ std::string reportJson(const popcard::DesignReport& r) {
                 " \"totalCutLengthMm\": %.4f, \"totalFoldLengthMm\": %.4f, \"narrowestPatchMm\": %.4f,\n"
                 " \"shortestFoldMm\": %.4f, \"stripCount\": %zu, \"legCount\": %zu, \"beamCount\": %zu,\n"
                 " \"fallbackStripCount\": %zu, \"featuresShownPercent\": %.4f, \"specksNotShown\": %zu,"
-                " \"specksNotShownMm2\": %.4f, \"construction\": \"%s\",\n"
+                " \"specksNotShownMm2\": %.4f, \"construction\": \"%s\", \"surfaceMissCostMm\": %.4f,\n"
                 " \"fidelity\": {\"volumeDifferencePercent\": %.4f, \"surfaceDifferencePercent\": %.4f,"
                 " \"meanDepthErrorMm\": %.4f, \"contourDifferenceFrontPercent\": %.4f, \"contourDifference45Percent\": %.4f}",
                 r.foldable ? "true" : "false", r.stable ? "true" : "false", r.patchCount, r.foldCount, r.cutCount,
                 r.totalCutLengthMm, r.totalFoldLengthMm, r.narrowestPatchMm, r.shortestFoldMm, r.stripCount,
                 r.legCount, r.beamCount, r.fallbackStripCount, r.featuresShownPercent, r.specksNotShown, r.specksNotShownMm2,
-                popcard::constructionName(r.construction),
+                popcard::constructionName(r.construction), r.surfaceMissCostMm,
                 r.fidelity.volumeDifferencePercent, r.fidelity.surfaceDifferencePercent, r.fidelity.meanDepthErrorMm,
                 r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent);
   std::string out = std::string("{") + numbers + ",\n \"changes\": [";

@@ -77,6 +77,8 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
   if (!inRange(o.coherenceCostMm, 0, 100)) return invalid("DesignOptions.coherenceCostMm must be in [0, 100] mm");
   if (!inRange(o.frontWeight, 0, 100)) return invalid("DesignOptions.frontWeight must be in [0, 100]");
   if (!inRange(o.surfaceMissCostMm, 0, 100)) return invalid("DesignOptions.surfaceMissCostMm must be in [0, 100] mm");
+  if (!inRange(o.surfaceFirstMissCostMm, 0, 100))
+    return invalid("DesignOptions.surfaceFirstMissCostMm must be in [0, 100] mm");
   if (!inRange(o.contourCostMm2, 0, 1e4)) return invalid("DesignOptions.contourCostMm2 must be in [0, 1e4] mm^2");
   if (!inRange(o.cutCostMm2, 0, 1e4)) return invalid("DesignOptions.cutCostMm2 must be in [0, 1e4] mm^2");
   if (!inRange(o.minFoldLengthMm, 0, 50)) return invalid("DesignOptions.minFoldLengthMm must be in [0, 50] mm");
@@ -438,7 +440,8 @@ Status measure(Design& design, const Maps45& maps, const detail::ModelContours& 
 }
 
 // Share of an Auto run spent on the staircase construction when the box one follows it (wasm:
-// boxes need no supports and take about 0.75 of a staircase run on the shared models).
+// boxes need no supports and take about 0.75 of a staircase run on the shared models); with
+// the surface-first fits, each of the two staircase fits takes half of it.
 constexpr double kStaircaseShare = 0.55;
 
 // The box construction does not depend on the staircase one: natively it runs on a second
@@ -480,37 +483,53 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   const detail::SliceGuides guides = detail::sliceGuides(maps, model);
   const detail::OpeningGuides openingGuides = detail::openingGuides(maps);
   const DesignProgress silent = [](std::string_view, double) {};
-  const auto measured = [&](Construction construction, const DesignProgress& progress) -> Result<Design> {
-    auto design = designConstruction(maps, guides, openingGuides, segmentation, card, options, construction, progress);
+  const auto measured = [&](const DesignOptions& fit, Construction construction,
+                            const DesignProgress& progress) -> Result<Design> {
+    auto design = designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, progress);
     if (!design.isOk()) return design;
+    design.value().report.surfaceMissCostMm = fit.surfaceMissCostMm;
     if (Status s = measure(design.value(), maps, model, card, metrics); !s.isOk()) return s;
     // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
     // down to the floor, which the fit priced too high to build. Its strips are tried again
     // carrying it, and the card that gets less wrong is kept.
     const std::vector<bool> carried = droppedColumns(design.value().report, segmentation, maps);
     if (carried.empty()) return design;
-    auto again = designConstruction(maps, guides, openingGuides, segmentation, card, options, construction, silent, carried);
+    auto again = designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, silent, carried);
     if (!again.isOk()) return again.status();
+    again.value().report.surfaceMissCostMm = fit.surfaceMissCostMm;
     if (Status s = measure(again.value(), maps, model, card, metrics); !s.isOk()) return s;
     if (mismatchScore(again.value().report) < mismatchScore(design.value().report)) return again;
     return design;
   };
   if (options.construction != Construction::Auto) {
-    auto one = measured(options.construction, share(0, 1));
+    auto one = measured(options, options.construction, share(0, 1));
     if (one.isOk()) reached("done", 1);
     return one;
   }
-  // Only the staircases report their stages: progress is told on the calling thread.
-  auto second = std::async(kSecondConstruction, measured, Construction::Box, silent);
-  auto stairs = measured(Construction::Staircase, share(0, kStaircaseShare));
-  reached("compare", kStaircaseShare);
-  auto boxes = second.get();
-  if (!stairs.isOk()) return stairs.status();
-  if (!boxes.isOk()) return boxes.status();
+  DesignOptions surfaceFirst = options;
+  surfaceFirst.surfaceMissCostMm = options.surfaceFirstMissCostMm;
+  const bool refit = options.surfaceFirstMissCostMm > 0 && options.surfaceFirstMissCostMm != options.surfaceMissCostMm;
+  // A construction's cards, default fit first; only the staircases' default fit reports its
+  // stages, on the calling thread.
+  const auto fits = [&](Construction construction, const DesignProgress& progress) {
+    std::vector<Result<Design>> cards;
+    cards.push_back(measured(options, construction, progress));
+    if (refit && cards.back().isOk()) cards.push_back(measured(surfaceFirst, construction, silent));
+    return cards;
+  };
+  const double staircaseShare = refit ? kStaircaseShare / 2 : kStaircaseShare;
+  auto boxFits = std::async(kSecondConstruction, fits, Construction::Box, silent);
+  std::vector<Result<Design>> cards = fits(Construction::Staircase, share(0, staircaseShare));
+  reached("compare", staircaseShare);
+  for (Result<Design>& box : boxFits.get()) cards.push_back(std::move(box));
+  for (const Result<Design>& candidate : cards)
+    if (!candidate.isOk()) return candidate.status();
   reached("done", 1);
-  // Ties keep the staircases, the thesis' construction.
-  if (mismatchScore(boxes.value().report) < mismatchScore(stairs.value().report)) return boxes;
-  return stairs;
+  // Ties keep the staircases, the thesis' construction, and the default fit.
+  size_t best = 0;
+  for (size_t k = 1; k < cards.size(); ++k)
+    if (mismatchScore(cards[k].value().report) < mismatchScore(cards[best].value().report)) best = k;
+  return std::move(cards[best]);
 }
 
 Result<Design> designFromMesh(const Mesh& mesh, const Card& card, const DesignFromMeshOptions& options) {

@@ -127,8 +127,16 @@ test('the report names the construction kept and measures the card against the m
     scores[construction] = f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent
       + f.contourDifference45Percent + 2 * (100 - report.featuresShownPercent) + 0.5 * report.cutCount;
   }
+  // Auto also fits each construction surface first, and keeps the best of the four cards.
   const { report } = engine.design(bytes, { maps: { pitchMm: 1 } });
-  assert.equal(report.construction, scores.boxes < scores.stairs ? 'boxes' : 'stairs', JSON.stringify(scores));
+  const f = report.fidelity;
+  const chosen = f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent
+    + f.contourDifference45Percent + 2 * (100 - report.featuresShownPercent) + 0.5 * report.cutCount;
+  assert.ok(chosen <= Math.min(scores.stairs, scores.boxes), JSON.stringify({ chosen, ...scores }));
+  assert.ok([3, 12].includes(report.surfaceMissCostMm), JSON.stringify(report));
+  if (report.surfaceMissCostMm === 3) {
+    assert.equal(report.construction, scores.boxes < scores.stairs ? 'boxes' : 'stairs', JSON.stringify(scores));
+  }
   assert.throws(() => engine.design(bytes, { design: { construction: 'domes' } }),
     { code: 'InvalidArgument', message: /design\.construction must be 'auto', 'stairs' or 'boxes'/ });
 });

@@ -14,8 +14,9 @@
 // which the model shows the back or floor are cut out where that leaves every fold in place
 // (under an overhang, in such a wall, only where the volume they give back pays for their
 // cuts). Strips that still fail fall back to boxes B - H - V - F (always stable).
-// By default the designer also builds the card from boxes alone, measures both cards against
-// the model (fidelity.h) and keeps the one that gets less wrong (DesignOptions::construction).
+// By default the designer also builds the card from boxes alone, fits both constructions a
+// second time with the surface metric first, measures the four cards against the model
+// (fidelity.h) and keeps the one that gets least wrong (DesignOptions::construction).
 // Whatever happens, a returned Design has passed checkFoldability and checkStability.
 #pragma once
 
@@ -58,11 +59,11 @@ enum class CorrectionStrategy : uint8_t {
 
 /// How the strips are built.
 enum class Construction : uint8_t {
-  /// Both below, each measured against the model (fidelity.h at the maps' pitch); the card
-  /// kept is the one with the smaller sum of its volume, surface and 45-degree contour
+  /// Both below, each also fitted surface first (DesignOptions::surfaceFirstMissCostMm), and
+  /// each card measured against the model (fidelity.h at the maps' pitch); the card kept is the one with the smaller sum of its volume, surface and 45-degree contour
   /// differences, twice its front contour difference and twice the share of its features it
   /// does not show (100 - DesignReport::featuresShownPercent; percent), and half a point per
-  /// cut; a tie keeps the staircases. Boxes win on rounded blobs (the sphere, the duck, the torus),
+  /// cut; a tie keeps the staircases, then the default fit. Boxes win on rounded blobs (the sphere, the duck, the torus),
   /// where staircases need supports that cut steps out of the silhouette; staircases win on
   /// slopes and steps (the stairs, the house's roof, the bunny).
   Auto,
@@ -116,6 +117,13 @@ struct DesignOptions {
   /// It makes near-vertical surfaces V and near-horizontal ones H (fidelity.h's surface
   /// metric uses the same 1 mm and 20 degrees). Default 3.
   double surfaceMissCostMm = 3;
+  /// Under Auto, each construction is also fitted with this surfaceMissCostMm, a fit that puts
+  /// the surface metric first: one plane then sits on the strip's most-shown depth where the
+  /// other costs would pull it a millimetre off and hide a band of surface; mm, 0..100. 0, or
+  /// the value of surfaceMissCostMm, fits each construction once. Default 12: with it, the best
+  /// of the four cards beats designBaseline in more bench comparisons for any value from 8 to
+  /// 15, and twice the default time. Other constructions ignore it.
+  double surfaceFirstMissCostMm = 12;
   /// What a fold costs the staircase fit where the model has no contour near it (a fold is a
   /// crease seen at 45 degrees, and a V's top a step seen from in front), in the units of
   /// bandCostMm2; 0..1e4. Higher puts folds on the model's own edges. The same cost, per strip
@@ -147,8 +155,8 @@ struct DesignOptions {
   /// Staircases, boxes, or both and keep the better (Auto, default).
   Construction construction = Construction::Auto;
   /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength" (of the
-  /// staircase construction, under Auto), "compare" (Auto only: the box construction is
-  /// finished and the two are compared), with fractions of designParallel's own run, on the
+  /// staircase construction's default fit, under Auto), "compare" (Auto only: the other cards
+  /// are being finished, then all are compared), with fractions of designParallel's own run, on the
   /// calling thread. Empty (default): no reports.
   DesignProgress progress;
 };
@@ -222,6 +230,9 @@ struct DesignReport {
   size_t specksNotShown = 0;
   double specksNotShownMm2 = 0;
   Construction construction = Construction::Staircase;  ///< the one kept (never Auto)
+  /// The DesignOptions::surfaceMissCostMm its fit used: under Auto, surfaceFirstMissCostMm
+  /// when the surface-first card was kept.
+  double surfaceMissCostMm = 0;
   /// The spec-5 metrics of the returned plan against the model as the maps show it
   /// (measureFidelity on the maps, at their pitch and the default tolerances).
   FidelityReport fidelity;
@@ -242,7 +253,7 @@ struct Design {
 /// not a whole number of pitches (fold rows lie on cell boundaries, the central fold too).
 /// TooLarge when rows x (2 x closed-limit / pitch x w_min / pitch) exceeds 100 million (the
 /// staircase DP's steps per strip; its memory is 4 bytes per row and state, twice under Auto
-/// natively, where the two constructions run at once: the default card is fine down to a pitch
+/// natively, where the staircase and box fits run on two threads: the default card is fine down to a pitch
 /// of ~0.1 mm).
 /// Internal if even the box fallback fails the checks (a bug: no invalid plan is returned).
 /// The strength analysis' errors (bad StrengthOptions: InvalidArgument; a patch over
