@@ -386,6 +386,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
       return a.kind != b.kind ? a.kind < b.kind : a.xMinMm < b.xMinMm;
     });
     r.construction = construction;
+    r.surfaceMissCostMm = options.surfaceMissCostMm;
     design.plan = std::move(plan);
     design.strength = std::move(strength);
     return design;
@@ -487,7 +488,6 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
                             const DesignProgress& progress) -> Result<Design> {
     auto design = designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, progress);
     if (!design.isOk()) return design;
-    design.value().report.surfaceMissCostMm = fit.surfaceMissCostMm;
     if (Status s = measure(design.value(), maps, model, card, metrics); !s.isOk()) return s;
     // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
     // down to the floor, which the fit priced too high to build. Its strips are tried again
@@ -496,7 +496,6 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     if (carried.empty()) return design;
     auto again = designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, silent, carried);
     if (!again.isOk()) return again.status();
-    again.value().report.surfaceMissCostMm = fit.surfaceMissCostMm;
     if (Status s = measure(again.value(), maps, model, card, metrics); !s.isOk()) return s;
     if (mismatchScore(again.value().report) < mismatchScore(design.value().report)) return again;
     return design;

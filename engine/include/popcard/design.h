@@ -120,9 +120,9 @@ struct DesignOptions {
   /// Under Auto, each construction is also fitted with this surfaceMissCostMm, a fit that puts
   /// the surface metric first: one plane then sits on the strip's most-shown depth where the
   /// other costs would pull it a millimetre off and hide a band of surface; mm, 0..100. 0, or
-  /// the value of surfaceMissCostMm, fits each construction once. Default 12: with it, the best
-  /// of the four cards beats designBaseline in more bench comparisons for any value from 8 to
-  /// 15, and twice the default time. Other constructions ignore it.
+  /// the value of surfaceMissCostMm, fits each construction once, in half the time. Default 12:
+  /// the best of the four cards beats designBaseline in 91 of the bench's 96 comparisons for any
+  /// value from 8 to 15, against 89 without. Staircase and Box alone ignore it.
   double surfaceFirstMissCostMm = 12;
   /// What a fold costs the staircase fit where the model has no contour near it (a fold is a
   /// crease seen at 45 degrees, and a V's top a step seen from in front), in the units of
@@ -261,9 +261,10 @@ struct Design {
 /// Weak patches (WeakPatchMode::Correct) get supports until none is weak, no candidate
 /// relieves any, or maxCorrectionRounds; a support whose plan fails either check is not kept.
 /// Time: about rows x that state count per strip, plus the checks and a fidelity measure, per
-/// construction; for the bunny at the default 0.5 mm pitch natively ~85 ms (staircases) and
-/// ~60 ms (boxes). Under Auto the native build runs the two on two threads (~95 ms in all);
-/// the wasm build, which has no threads, one after the other (~215 ms).
+/// construction and fit; for the bunny at the default 0.5 mm pitch natively ~70 ms (staircases)
+/// and ~50 ms (boxes). Auto fits each construction twice (surfaceFirstMissCostMm): the native
+/// build runs the staircase fits and the box fits on two threads (~130 ms in all), the wasm
+/// build, which has no threads, all four one after the other (~280 ms).
 Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
                               const DesignOptions& options = {});
 
