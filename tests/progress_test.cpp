@@ -41,7 +41,7 @@ void requireGrowingFractions(const Reports& reports) {
 
 TEST_CASE("designFromMesh reports every stage in order with growing fractions", "[progress]") {
   const std::vector<std::string> expected{"place",  "maps",     "segment", "slice", "stabilise",
-                                          "checks", "strength", "compare", "done"};
+                                          "checks", "strength", "refit",   "compare", "done"};
   for (const auto& model : test::sharedModels()) {
     INFO(model.file);
     Reports reports;
@@ -66,8 +66,14 @@ TEST_CASE("designParallel reports its own stages from 0 to 1", "[progress]") {
   DesignOptions options;
   options.progress = recordInto(reports);
   REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
-  CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "compare", "done"});
+  CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "refit", "compare", "done"});
   CHECK(reports.front().second == 0);
+  requireGrowingFractions(reports);
+  // Without the surface-first fit there is nothing to refit.
+  reports.clear();
+  options.surfaceFirstMissCostMm = 0;
+  REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
+  CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "compare", "done"});
   requireGrowingFractions(reports);
   // One construction alone has nothing to compare.
   for (const Construction construction : {Construction::Staircase, Construction::Box}) {

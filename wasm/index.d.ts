@@ -145,7 +145,7 @@ export interface StrengthReport {
 
 /** A design stage that starts now and the share of the run before it (0..1, growing; 'done' is 1). */
 export interface DesignProgress {
-  stage: 'load' | 'place' | 'maps' | 'segment' | 'slice' | 'stabilise' | 'checks' | 'strength' | 'compare' | 'done';
+  stage: 'load' | 'place' | 'maps' | 'segment' | 'slice' | 'stabilise' | 'checks' | 'strength' | 'refit' | 'compare' | 'done';
   fraction: number;
 }
 

@@ -102,8 +102,8 @@ class Popcard {
    * design: {minPatchWidthMm, gapMm, minFoldLengthMm, supportWidthMm, construction: 'auto' |
    * 'stairs' | 'boxes'}. The design is kept for exportFile(). onProgress({stage, fraction}), if
    * given, is called as each stage starts (load, place, maps, segment, slice, stabilise, checks,
-   * strength, compare (construction 'auto' only), done) with the share of the run before it,
-   * growing from 0 to 1.
+   * strength, refit and compare (construction 'auto' only), done) with the share of the run
+   * before it, growing from 0 to 1.
    */
   design(bytes, options = {}, onProgress = undefined) {
     const data = asBytes(bytes, 'bytes');

@@ -508,18 +508,21 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   DesignOptions surfaceFirst = options;
   surfaceFirst.surfaceMissCostMm = options.surfaceFirstMissCostMm;
   const bool refit = options.surfaceFirstMissCostMm > 0 && options.surfaceFirstMissCostMm != options.surfaceMissCostMm;
-  // A construction's cards, default fit first; only the staircases' default fit reports its
-  // stages, on the calling thread.
-  const auto fits = [&](Construction construction, const DesignProgress& progress) {
+  // A construction's cards, default fit first. Progress is told on the calling thread: the
+  // staircases' default fit reports its stages, their surface-first fit only that it starts.
+  const auto fits = [&](Construction construction, const DesignProgress& progress, const DesignProgress& refitProgress) {
     std::vector<Result<Design>> cards;
     cards.push_back(measured(options, construction, progress));
-    if (refit && cards.back().isOk()) cards.push_back(measured(surfaceFirst, construction, silent));
+    if (refit && cards.back().isOk()) cards.push_back(measured(surfaceFirst, construction, refitProgress));
     return cards;
   };
-  const double staircaseShare = refit ? kStaircaseShare / 2 : kStaircaseShare;
-  auto boxFits = std::async(kSecondConstruction, fits, Construction::Box, silent);
-  std::vector<Result<Design>> cards = fits(Construction::Staircase, share(0, staircaseShare));
-  reached("compare", staircaseShare);
+  const double defaultFitShare = refit ? kStaircaseShare / 2 : kStaircaseShare;
+  const DesignProgress refitStarts = [&reached, defaultFitShare](std::string_view, double) {
+    reached("refit", defaultFitShare);
+  };
+  auto boxFits = std::async(kSecondConstruction, fits, Construction::Box, silent, silent);
+  std::vector<Result<Design>> cards = fits(Construction::Staircase, share(0, defaultFitShare), refitStarts);
+  reached("compare", kStaircaseShare);
   for (Result<Design>& box : boxFits.get()) cards.push_back(std::move(box));
   for (const Result<Design>& candidate : cards)
     if (!candidate.isOk()) return candidate.status();

@@ -12,7 +12,7 @@ const wasmDir = process.env.POPCARD_WASM_DIR ?? path.join(repoRoot, 'build', 'wa
 const { createPopcard } = await import(pathToFileURL(path.join(wasmDir, 'index.mjs')).href);
 const engine = await createPopcard();
 const model = (file) => fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', file));
-const STAGES = ['load', 'place', 'maps', 'segment', 'slice', 'stabilise', 'checks', 'strength', 'compare', 'done'];
+const STAGES = ['load', 'place', 'maps', 'segment', 'slice', 'stabilise', 'checks', 'strength', 'refit', 'compare', 'done'];
 const coarse = { maps: { pitchMm: 1 } };
 
 function assertInOrder(reports) {

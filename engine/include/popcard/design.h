@@ -155,8 +155,9 @@ struct DesignOptions {
   /// Staircases, boxes, or both and keep the better (Auto, default).
   Construction construction = Construction::Auto;
   /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength" (of the
-  /// staircase construction's default fit, under Auto), "compare" (Auto only: the other cards
-  /// are being finished, then all are compared), with fractions of designParallel's own run, on the
+  /// staircase construction's default fit, under Auto), "refit" (Auto with a surface-first
+  /// fit: the staircases are fitted again), "compare" (Auto only: the box cards are being
+  /// finished, then all are compared), with fractions of designParallel's own run, on the
   /// calling thread. Empty (default): no reports.
   DesignProgress progress;
 };
