@@ -510,7 +510,8 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   const bool refit = options.surfaceFirstMissCostMm > 0 && options.surfaceFirstMissCostMm != options.surfaceMissCostMm;
   // A construction's cards, default fit first. Progress is told on the calling thread: the
   // staircases' default fit reports its stages, their surface-first fit only that it starts.
-  const auto fits = [&](Construction construction, const DesignProgress& progress, const DesignProgress& refitProgress) {
+  const auto fits = [&](Construction construction, const DesignProgress& progress,
+                        const DesignProgress& refitProgress) {
     std::vector<Result<Design>> cards;
     cards.push_back(measured(options, construction, progress));
     if (refit && cards.back().isOk()) cards.push_back(measured(surfaceFirst, construction, refitProgress));

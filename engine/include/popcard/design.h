@@ -60,12 +60,13 @@ enum class CorrectionStrategy : uint8_t {
 /// How the strips are built.
 enum class Construction : uint8_t {
   /// Both below, each also fitted surface first (DesignOptions::surfaceFirstMissCostMm), and
-  /// each card measured against the model (fidelity.h at the maps' pitch); the card kept is the one with the smaller sum of its volume, surface and 45-degree contour
-  /// differences, twice its front contour difference and twice the share of its features it
-  /// does not show (100 - DesignReport::featuresShownPercent; percent), and half a point per
-  /// cut; a tie keeps the staircases, then the default fit. Boxes win on rounded blobs (the sphere, the duck, the torus),
-  /// where staircases need supports that cut steps out of the silhouette; staircases win on
-  /// slopes and steps (the stairs, the house's roof, the bunny).
+  /// each card measured against the model (fidelity.h at the maps' pitch); the card kept is
+  /// the one with the smallest sum of its volume, surface and 45-degree contour differences,
+  /// twice its front contour difference and twice the share of its features it does not show
+  /// (100 - DesignReport::featuresShownPercent; percent), and half a point per cut; a tie keeps
+  /// the staircases, then the default fit. Boxes win on rounded blobs (the sphere, the duck,
+  /// the torus), where staircases need supports that cut steps out of the silhouette;
+  /// staircases win on slopes and steps (the stairs, the house's roof, the bunny).
   Auto,
   /// Each strip the least-cost staircase, with legs and beams until rigid (thesis Ch. 3).
   Staircase,
@@ -152,7 +153,7 @@ struct DesignOptions {
   /// Cap on correction rounds (one support each, then the checks and the analysis again);
   /// 0..1000, default 20. 0 behaves like WarnOnly.
   int maxCorrectionRounds = 20;
-  /// Staircases, boxes, or both and keep the better (Auto, default).
+  /// Staircases, boxes, or both, each fitted twice, and keep the best card (Auto, default).
   Construction construction = Construction::Auto;
   /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength" (of the
   /// staircase construction's default fit, under Auto), "refit" (Auto with a surface-first
@@ -254,8 +255,8 @@ struct Design {
 /// not a whole number of pitches (fold rows lie on cell boundaries, the central fold too).
 /// TooLarge when rows x (2 x closed-limit / pitch x w_min / pitch) exceeds 100 million (the
 /// staircase DP's steps per strip; its memory is 4 bytes per row and state, twice under Auto
-/// natively, where the staircase and box fits run on two threads: the default card is fine down to a pitch
-/// of ~0.1 mm).
+/// natively, where the staircase and box fits run on two threads: the default card is fine
+/// down to a pitch of ~0.1 mm).
 /// Internal if even the box fallback fails the checks (a bug: no invalid plan is returned).
 /// The strength analysis' errors (bad StrengthOptions: InvalidArgument; a patch over
 /// strength.maxNodesPerPatch plate nodes: TooLarge) are returned as they are.
