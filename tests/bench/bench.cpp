@@ -132,7 +132,7 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
       continue;
     }
     row(name, triangles, pitch, "design", cells, designMs);
-    // The two constructions design keeps the better of, each alone.
+    // The two constructions Auto fits twice each and keeps the best of, each alone, fitted once.
     for (const auto& [stage, construction] : {std::pair{"stairs", popcard::Construction::Staircase},
                                               std::pair{"boxes", popcard::Construction::Box}}) {
       popcard::DesignOptions one;
@@ -153,8 +153,11 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
     popcard::Result<popcard::Plan> naive = popcard::Status(popcard::ErrorCode::Internal, "not run");
     const double baselineMs = medianMs(runs, [&] { naive = popcard::designBaseline(maps, card); });
     row(name, triangles, pitch, "baseline", cells, baselineMs);
-    compareRow(compare, name, pitch,
-               design.value().report.construction == popcard::Construction::Box ? "pc-boxes" : "pc-stairs", ours);
+    // "+sf": Auto kept the surface-first fit (DesignOptions::surfaceFirstMissCostMm).
+    const popcard::DesignReport& kept = design.value().report;
+    const std::string label = std::string("pc-") + popcard::constructionName(kept.construction) +
+                              (kept.surfaceMissCostMm == popcard::DesignOptions{}.surfaceMissCostMm ? "" : "+sf");
+    compareRow(compare, name, pitch, label.c_str(), ours);
     compareRow(compare, name, pitch, "baseline",
                naive.isOk() ? popcard::measureFidelity(naive.value(), placed, card, fidelity)
                             : popcard::Result<popcard::FidelityReport>(naive.status()));
