@@ -116,6 +116,11 @@ test('design returns a checked plan and the session exports it', () => {
 
 test('the report names the construction kept and measures the card against the model', () => {
   const bytes = fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', 'assimp', 'duck.glb'));
+  const score = (report) => {
+    const f = report.fidelity;
+    return f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent
+      + f.contourDifference45Percent + 2 * (100 - report.featuresShownPercent) + 0.5 * report.cutCount;
+  };
   const scores = {};
   for (const construction of ['stairs', 'boxes']) {
     const { report } = engine.design(bytes, { maps: { pitchMm: 1 }, design: { construction } });
@@ -124,14 +129,11 @@ test('the report names the construction kept and measures the card against the m
     for (const value of Object.values(f)) assert.ok(Number.isFinite(value) && value >= 0, JSON.stringify(f));
     assert.ok(f.surfaceDifferencePercent <= 100 && f.contourDifferenceFrontPercent <= 100, JSON.stringify(f));
     assert.ok(report.featuresShownPercent >= 0 && report.featuresShownPercent <= 100, JSON.stringify(report));
-    scores[construction] = f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent
-      + f.contourDifference45Percent + 2 * (100 - report.featuresShownPercent) + 0.5 * report.cutCount;
+    scores[construction] = score(report);
   }
   // Auto also fits each construction surface first, and keeps the best of the four cards.
   const { report } = engine.design(bytes, { maps: { pitchMm: 1 } });
-  const f = report.fidelity;
-  const chosen = f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent
-    + f.contourDifference45Percent + 2 * (100 - report.featuresShownPercent) + 0.5 * report.cutCount;
+  const chosen = score(report);
   assert.ok(chosen <= Math.min(scores.stairs, scores.boxes), JSON.stringify({ chosen, ...scores }));
   assert.ok([3, 12].includes(report.surfaceMissCostMm), JSON.stringify(report));
   if (report.surfaceMissCostMm === 3) {
