@@ -38,13 +38,18 @@ Rendered renderedOk(const std::string& file, double pitchMm = kPitchMm, const Ca
   return {std::move(maps).value(), std::move(segments).value()};
 }
 
-Design designOk(const std::string& file, const PlacementOptions& placement = {}, const DesignOptions& options = {},
-                const Card& card = {}) {
-  const Rendered rendered = renderedOk(file, kPitchMm, card, placement);
+// The design of maps already rendered (by renderedOk on `card`), which must succeed.
+Design designOk(const Rendered& rendered, const DesignOptions& options = {}, const Card& card = {}) {
   auto design = designParallel(rendered.maps, rendered.segments, card, options);
-  INFO(file << ": " << design.status().message());
+  INFO(design.status().message());
   REQUIRE(design.isOk());
   return std::move(design).value();
+}
+
+Design designOk(const std::string& file, const PlacementOptions& placement = {}, const DesignOptions& options = {},
+                const Card& card = {}) {
+  INFO(file);
+  return designOk(renderedOk(file, kPitchMm, card, placement), options, card);
 }
 
 double distance(Point3 a, Point3 b) { return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z)); }
@@ -170,10 +175,11 @@ TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
   for (const auto& [file, expected] : {std::pair{"assimp/duck.glb", Construction::Box},
                                        std::pair{"stairs.glb", Construction::Staircase}}) {
     INFO(file);
+    const Rendered model = renderedOk(file);  // one render for all six designs
     std::vector<Design> cards;
     size_t best = 0;
     for (const DesignOptions& fit : fits) {
-      cards.push_back(designOk(file, {}, fit));
+      cards.push_back(designOk(model, fit));
       const Design& card = cards.back();
       requireValid(card);
       CHECK(card.report.construction == fit.construction);
@@ -182,7 +188,7 @@ TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
         CHECK(card.report.legCount + card.report.beamCount + card.report.fallbackStripCount == 0);
       if (score(card) < score(cards[best])) best = cards.size() - 1;
     }
-    const Design chosen = designOk(file);
+    const Design chosen = designOk(model);
     const Design& same = cards[best];
     CHECK(chosen.report.construction == expected);
     CHECK(chosen.report.construction == same.report.construction);
@@ -193,7 +199,7 @@ TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
     // Without the second fit, Auto chooses between the two default ones.
     DesignOptions once;
     once.surfaceFirstMissCostMm = 0;
-    const Design two = designOk(file, {}, once);
+    const Design two = designOk(model, once);
     const Design& better = score(cards[2]) < score(cards[0]) ? cards[2] : cards[0];
     CHECK(two.report.construction == better.report.construction);
     CHECK(two.report.surfaceMissCostMm == defaults.surfaceMissCostMm);
@@ -220,9 +226,8 @@ TEST_CASE("segments smaller than any patch are counted as specks, larger ones li
   const Card card;
   const Rendered sphere = renderedOk("sphere.glb");
   const DesignOptions options;
-  auto design = designParallel(sphere.maps, sphere.segments, card, options);
-  REQUIRE(design.isOk());
-  const DesignReport& r = design.value().report;
+  const Design design = designOk(sphere, options, card);
+  const DesignReport& r = design.report;
   const double minWidthMm = std::max(options.minPatchWidthMm, options.minFoldLengthMm);
   const double minAreaMm2 = minWidthMm * minWidthMm;
   const double cellMm2 = kPitchMm * kPitchMm;
@@ -386,8 +391,7 @@ TEST_CASE("the bunny's card at 0.5 and 0.25 mm shows its ears", "[design]") {
     INFO("pitch " << pitch << " mm");
     const Card card;
     const Rendered bunny = renderedOk("bunny.glb", pitch);
-    auto design = designParallel(bunny.maps, bunny.segments, card);
-    REQUIRE(design.isOk());
+    const Design design = designOk(bunny, {}, card);
     const Maps45& m = bunny.maps;
     double top = -HUGE_VAL;
     for (int j = 0; j < m.rows; ++j)
@@ -401,7 +405,7 @@ TEST_CASE("the bunny's card at 0.5 and 0.25 mm shows its ears", "[design]") {
         const double s = m.depthMm[c];
         if (m.triangle[c] < 0 || m.cellU(j) + s < top - 12) continue;
         ++band;
-        const std::optional<Point3> point = shownAt(design.value().plan, {(i + 0.5) * m.pitchMm, m.cellU(j)});
+        const std::optional<Point3> point = shownAt(design.plan, {(i + 0.5) * m.pitchMm, m.cellU(j)});
         shown += point && std::fabs(point->z - s) <= DesignOptions{}.gapMm;
       }
     INFO(shown << " of " << band << " cells near the top shown");
