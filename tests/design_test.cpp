@@ -720,6 +720,9 @@ TEST_CASE("bad options and mismatched inputs are InvalidArgument", "[design]") {
   o.cutCostMm2 = -1;
   expectInvalid(o, card, "cutCostMm2");
   o = {};
+  o.surfaceFirstMissCostMm = 101;
+  expectInvalid(o, card, "surfaceFirstMissCostMm");
+  o = {};
   o.construction = static_cast<Construction>(7);
   expectInvalid(o, card, "construction");
   Card other = card;
