@@ -151,9 +151,9 @@ TEST_CASE("the house keeps its roof and front wall", "[design]") {
 
 // Under Auto the designer keeps whichever of four cards the report's metrics score lowest (the
 // sum of the percent differences with the front contour twice, twice the share of features not
-// shown, plus half a point per cut): each construction fitted with the default surface-miss
-// cost and again surface first. The duck becomes boxes and the stairs stay steps. A box card
-// needs no supports.
+// shown, plus half a point per cut): each construction fitted with the default costs and again
+// surface first (its own surface-miss cost and front weight). The duck becomes boxes and the
+// stairs stay steps. A box card needs no supports.
 TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
   const auto score = [](const Design& d) {
     const FidelityReport& f = d.report.fidelity;
@@ -166,10 +166,13 @@ TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
   REQUIRE(defaults.surfaceFirstMissCostMm != defaults.surfaceMissCostMm);
   std::vector<DesignOptions> fits;  // in the order ties are kept
   for (const Construction construction : {Construction::Staircase, Construction::Box})
-    for (const double missCostMm : {defaults.surfaceMissCostMm, defaults.surfaceFirstMissCostMm}) {
+    for (const bool surfaceFirst : {false, true}) {
       DesignOptions fit;
       fit.construction = construction;
-      fit.surfaceMissCostMm = missCostMm;
+      if (surfaceFirst) {
+        fit.surfaceMissCostMm = defaults.surfaceFirstMissCostMm;
+        fit.frontWeight = defaults.surfaceFirstFrontWeight;
+      }
       fits.push_back(fit);
     }
   for (const auto& [file, expected] : {std::pair{"assimp/duck.glb", Construction::Box},
@@ -722,6 +725,9 @@ TEST_CASE("bad options and mismatched inputs are InvalidArgument", "[design]") {
   o = {};
   o.surfaceFirstMissCostMm = 101;
   expectInvalid(o, card, "surfaceFirstMissCostMm");
+  o = {};
+  o.surfaceFirstFrontWeight = -1;
+  expectInvalid(o, card, "surfaceFirstFrontWeight");
   o = {};
   o.construction = static_cast<Construction>(7);
   expectInvalid(o, card, "construction");

@@ -179,12 +179,11 @@ Comparison compareOnSharedModel(const std::string& file) {
 }  // namespace
 
 // Issue 4 asks Popcard to beat the baseline on the contour and surface metrics with fewer cuts
-// on every shared and assimp model. Where it does today by a clear margin is pinned here, so
-// none of it regresses unnoticed; where it does not (the torus' surface, the spider's front),
-// the table of scripts/bench shows by how much. No card of per-column
-// staircases beats the torus' surface: the baseline's is the bound (next case). Volume, which
-// the issue does not ask for, is beaten everywhere. The design's report carries the same
-// metrics as measureFidelity gives.
+// on every shared and assimp model. Where it does today is pinned here (at the default pitch),
+// so none of it regresses unnoticed; where it does not (the torus' surface), the table of
+// scripts/bench shows by how much. No card of per-column staircases beats the torus' surface:
+// the baseline's is the bound (next case). Volume, which the issue does not ask for, is beaten
+// everywhere. The design's report carries the same metrics as measureFidelity gives.
 TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fidelity]") {
   struct Expected {
     const char* file;
@@ -194,7 +193,7 @@ TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fid
       {"bunny.glb", true, true, true, true},          {"house.glb", true, true, true, true},
       {"stairs.glb", true, true, true, true},         {"assimp/teapots.glb", true, true, true, true},
       {"assimp/duck.glb", true, true, true, true},    {"sphere.glb", true, true, true, true},
-      {"torus.glb", true, false, true, true},        {"assimp/spider.glb", true, true, false, true}};
+      {"torus.glb", true, false, true, true},        {"assimp/spider.glb", true, true, true, true}};
   for (const Expected& e : expected) {
     INFO(e.file);
     const Comparison c = compareOnSharedModel(e.file);
@@ -213,11 +212,9 @@ TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fid
 }
 
 // The torus' hole is most of its card's cuts at fine pitches, where the outline's chords get
-// short. Its edges straddle the curve (smooth_holes.cpp), so at 1 and 0.5 mm the card cuts
-// fewer lines than the baseline's 38-39, and at 0.25 mm, where Auto keeps the surface-first
-// boxes (3 points closer to the model's front contour and 0.6 to its surface than the default
-// fit's 38-cut card), as many. Its contours beat the baseline's at every pitch.
-TEST_CASE("the torus cuts no more lines than the baseline at 1, 0.5 and 0.25 mm", "[fidelity]") {
+// short. Its edges straddle the curve (smooth_holes.cpp), so at every pitch the card cuts fewer
+// lines than the baseline's 38-39, and its contours beat the baseline's.
+TEST_CASE("the torus cuts fewer lines than the baseline at 1, 0.5 and 0.25 mm", "[fidelity]") {
   const Card card;
   const Mesh mesh = test::loadSharedModel("torus.glb");
   auto placed = placeOnCard(mesh, card);
@@ -241,8 +238,7 @@ TEST_CASE("the torus cuts no more lines than the baseline at 1, 0.5 and 0.25 mm"
     auto naive = measureFidelity(baseline.value(), maps.value(), card, options);
     REQUIRE(ours.isOk());
     REQUIRE(naive.isOk());
-    if (pitch < 0.5) CHECK(ours.value().cutCount <= naive.value().cutCount);
-    else CHECK(ours.value().cutCount < naive.value().cutCount);
+    CHECK(ours.value().cutCount < naive.value().cutCount);
     CHECK(ours.value().contourDifferenceFrontPercent < naive.value().contourDifferenceFrontPercent);
     CHECK(ours.value().contourDifference45Percent < naive.value().contourDifference45Percent);
   }

@@ -79,6 +79,8 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
   if (!inRange(o.surfaceMissCostMm, 0, 100)) return invalid("DesignOptions.surfaceMissCostMm must be in [0, 100] mm");
   if (!inRange(o.surfaceFirstMissCostMm, 0, 100))
     return invalid("DesignOptions.surfaceFirstMissCostMm must be in [0, 100] mm");
+  if (!inRange(o.surfaceFirstFrontWeight, 0, 100))
+    return invalid("DesignOptions.surfaceFirstFrontWeight must be in [0, 100]");
   if (!inRange(o.contourCostMm2, 0, 1e4)) return invalid("DesignOptions.contourCostMm2 must be in [0, 1e4] mm^2");
   if (!inRange(o.cutCostMm2, 0, 1e4)) return invalid("DesignOptions.cutCostMm2 must be in [0, 1e4] mm^2");
   if (!inRange(o.minFoldLengthMm, 0, 50)) return invalid("DesignOptions.minFoldLengthMm must be in [0, 50] mm");
@@ -507,7 +509,9 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   }
   DesignOptions surfaceFirst = options;
   surfaceFirst.surfaceMissCostMm = options.surfaceFirstMissCostMm;
-  const bool refit = options.surfaceFirstMissCostMm > 0 && options.surfaceFirstMissCostMm != options.surfaceMissCostMm;
+  surfaceFirst.frontWeight = options.surfaceFirstFrontWeight;
+  const bool refit = options.surfaceFirstMissCostMm > 0 && (options.surfaceFirstMissCostMm != options.surfaceMissCostMm ||
+                                                            options.surfaceFirstFrontWeight != options.frontWeight);
   // A construction's cards, default fit first. Progress is told on the calling thread: the
   // staircases' default fit reports its stages, their surface-first fit only that it starts.
   const auto fits = [&](Construction construction, const DesignProgress& progress,

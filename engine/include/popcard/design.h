@@ -118,13 +118,19 @@ struct DesignOptions {
   /// It makes near-vertical surfaces V and near-horizontal ones H (fidelity.h's surface
   /// metric uses the same 1 mm and 20 degrees). Default 3.
   double surfaceMissCostMm = 3;
-  /// Under Auto, each construction is also fitted with this surfaceMissCostMm, a fit that puts
-  /// the surface metric first: one plane then sits on the strip's most-shown depth where the
-  /// other costs would pull it a millimetre off and hide a band of surface; mm, 0..100. 0, or
-  /// the value of surfaceMissCostMm, fits each construction once, in half the time. Default 12:
-  /// the best of the four cards beats designBaseline in 91 of the bench's 96 comparisons for any
-  /// value from 8 to 15, against 89 without. Staircase and Box alone ignore it.
+  /// Under Auto, each construction is also fitted a second time, with this surfaceMissCostMm
+  /// and surfaceFirstFrontWeight: a fit that puts the 45-degree surface before the front view.
+  /// One plane then sits on the strip's most-shown depth where the other costs would pull it a
+  /// millimetre off and hide a band of surface; mm, 0..100. 0 fits each construction once, in
+  /// half the time, as does a second fit equal to the first. Default 12: the best of the four
+  /// cards beats designBaseline in 93 of the bench's 96 comparisons for any value from 11 to 13,
+  /// and in 92 from 6 to 20 (89 without the second fit). Staircase and Box alone ignore it.
   double surfaceFirstMissCostMm = 12;
+  /// The frontWeight of that second fit; 0..100. Default 1, half the first fit's: the second
+  /// card then trades some of the front view for the surface, where the first keeps both. At 2
+  /// the bench's wins are 91, with a summed mismatch score 67 points higher; at 0.9, 1.1 and
+  /// 1.25 they are 91, 90 and 92.
+  double surfaceFirstFrontWeight = 1;
   /// What a fold costs the staircase fit where the model has no contour near it (a fold is a
   /// crease seen at 45 degrees, and a V's top a step seen from in front), in the units of
   /// bandCostMm2; 0..1e4. Higher puts folds on the model's own edges. The same cost, per strip
@@ -233,7 +239,7 @@ struct DesignReport {
   double specksNotShownMm2 = 0;
   Construction construction = Construction::Staircase;  ///< the one kept (never Auto)
   /// The DesignOptions::surfaceMissCostMm its fit used: under Auto, surfaceFirstMissCostMm
-  /// when the surface-first card was kept.
+  /// when the surface-first card (front weight surfaceFirstFrontWeight) was kept.
   double surfaceMissCostMm = 0;
   /// The spec-5 metrics of the returned plan against the model as the maps show it
   /// (measureFidelity on the maps, at their pitch and the default tolerances).
