@@ -234,6 +234,8 @@ test('a large card on light paper lists the props added for strength', async () 
   const report = await cardFacts(page);
   await page.selectOption('#paper', 'cardstock-160');
   await page.selectOption('#pitch', '1');
+  // Steps alone: the surface-first fit that Auto also tries stands on this card without a prop.
+  await page.selectOption('#construction', 'stairs');
   await nextReport(page, report);
   await page.selectOption('#card-size', 'custom');
   await page.locator('#card-width').fill('600');

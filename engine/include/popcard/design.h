@@ -270,9 +270,10 @@ struct Design {
 /// relieves any, or maxCorrectionRounds; a support whose plan fails either check is not kept.
 /// Time: about rows x that state count per strip, plus the checks and a fidelity measure, per
 /// construction and fit; for the bunny at the default 0.5 mm pitch natively ~70 ms (staircases)
-/// and ~50 ms (boxes). Auto fits each construction twice (surfaceFirstMissCostMm): the native
-/// build runs the staircase fits and the box fits on two threads (~130 ms in all), the wasm
-/// build, which has no threads, all four one after the other (~280 ms).
+/// and ~50 ms (boxes). Auto fits each construction twice (the surface-first fit: see
+/// surfaceFirstMissCostMm): the native build runs the staircase fits and the box fits on two
+/// threads (~130 ms in all), the wasm build, which has no threads, all four one after the
+/// other (~280 ms).
 Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
                               const DesignOptions& options = {});
 
