@@ -187,6 +187,7 @@ TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
       requireValid(card);
       CHECK(card.report.construction == fit.construction);
       CHECK(card.report.surfaceMissCostMm == fit.surfaceMissCostMm);
+      CHECK(card.report.frontWeight == fit.frontWeight);
       if (fit.construction == Construction::Box)
         CHECK(card.report.legCount + card.report.beamCount + card.report.fallbackStripCount == 0);
       if (score(card) < score(cards[best])) best = cards.size() - 1;
@@ -196,6 +197,7 @@ TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
     CHECK(chosen.report.construction == expected);
     CHECK(chosen.report.construction == same.report.construction);
     CHECK(chosen.report.surfaceMissCostMm == same.report.surfaceMissCostMm);
+    CHECK(chosen.report.frontWeight == same.report.frontWeight);
     CHECK(chosen.report.fidelity.surfaceDifferencePercent == same.report.fidelity.surfaceDifferencePercent);
     CHECK(chosen.plan.patches.size() == same.plan.patches.size());
     CHECK(chosen.report.totalCutLengthMm == same.report.totalCutLengthMm);
@@ -206,6 +208,7 @@ TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
     const Design& better = score(cards[2]) < score(cards[0]) ? cards[2] : cards[0];
     CHECK(two.report.construction == better.report.construction);
     CHECK(two.report.surfaceMissCostMm == defaults.surfaceMissCostMm);
+    CHECK(two.report.frontWeight == defaults.frontWeight);
     CHECK(score(chosen) <= score(two));
   }
 }

@@ -265,6 +265,7 @@ inline val reportValue(const DesignReport& report) {
   out.set("specksNotShownMm2", report.specksNotShownMm2);
   out.set("construction", std::string(constructionName(report.construction)));
   out.set("surfaceMissCostMm", report.surfaceMissCostMm);
+  out.set("frontWeight", report.frontWeight);
   out.set("fidelity", fidelityValue(report.fidelity));
   out.set("changes", changesValue(report.changes));
   return out;

@@ -98,6 +98,8 @@ export interface DesignReport {
   construction: 'stairs' | 'boxes';
   /** the surface-miss cost its fit used, mm: 3 by default, 12 when Auto kept the surface-first fit */
   surfaceMissCostMm: number;
+  /** the front weight its fit used: 2 by default, 1 when Auto kept the surface-first fit */
+  frontWeight: number;
   /** the card against the model (engine fidelity.h): percent differences, 0 = exact */
   fidelity: {
     volumeDifferencePercent: number;

@@ -412,13 +412,14 @@ std::string reportJson(const popcard::DesignReport& r) {
                 " \"totalCutLengthMm\": %.4f, \"totalFoldLengthMm\": %.4f, \"narrowestPatchMm\": %.4f,\n"
                 " \"shortestFoldMm\": %.4f, \"stripCount\": %zu, \"legCount\": %zu, \"beamCount\": %zu,\n"
                 " \"fallbackStripCount\": %zu, \"featuresShownPercent\": %.4f, \"specksNotShown\": %zu,"
-                " \"specksNotShownMm2\": %.4f, \"construction\": \"%s\", \"surfaceMissCostMm\": %.4f,\n"
+                " \"specksNotShownMm2\": %.4f, \"construction\": \"%s\", \"surfaceMissCostMm\": %.4f,"
+                " \"frontWeight\": %.4f,\n"
                 " \"fidelity\": {\"volumeDifferencePercent\": %.4f, \"surfaceDifferencePercent\": %.4f,"
                 " \"meanDepthErrorMm\": %.4f, \"contourDifferenceFrontPercent\": %.4f, \"contourDifference45Percent\": %.4f}",
                 r.foldable ? "true" : "false", r.stable ? "true" : "false", r.patchCount, r.foldCount, r.cutCount,
                 r.totalCutLengthMm, r.totalFoldLengthMm, r.narrowestPatchMm, r.shortestFoldMm, r.stripCount,
                 r.legCount, r.beamCount, r.fallbackStripCount, r.featuresShownPercent, r.specksNotShown, r.specksNotShownMm2,
-                popcard::constructionName(r.construction), r.surfaceMissCostMm,
+                popcard::constructionName(r.construction), r.surfaceMissCostMm, r.frontWeight,
                 r.fidelity.volumeDifferencePercent, r.fidelity.surfaceDifferencePercent, r.fidelity.meanDepthErrorMm,
                 r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent);
   std::string out = std::string("{") + numbers + ",\n \"changes\": [";

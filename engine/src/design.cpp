@@ -389,6 +389,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
     });
     r.construction = construction;
     r.surfaceMissCostMm = options.surfaceMissCostMm;
+    r.frontWeight = options.frontWeight;
     design.plan = std::move(plan);
     design.strength = std::move(strength);
     return design;

@@ -155,8 +155,10 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
     row(name, triangles, pitch, "baseline", cells, baselineMs);
     // "+sf": Auto kept the surface-first fit (DesignOptions::surfaceFirstMissCostMm).
     const popcard::DesignReport& kept = design.value().report;
-    const std::string label = std::string("pc-") + popcard::constructionName(kept.construction) +
-                              (kept.surfaceMissCostMm == popcard::DesignOptions{}.surfaceMissCostMm ? "" : "+sf");
+    const popcard::DesignOptions defaults;
+    const bool firstFit = kept.surfaceMissCostMm == defaults.surfaceMissCostMm && kept.frontWeight == defaults.frontWeight;
+    const std::string label =
+        std::string("pc-") + popcard::constructionName(kept.construction) + (firstFit ? "" : "+sf");
     compareRow(compare, name, pitch, label.c_str(), ours);
     compareRow(compare, name, pitch, "baseline",
                naive.isOk() ? popcard::measureFidelity(naive.value(), placed, card, fidelity)

@@ -135,8 +135,9 @@ test('the report names the construction kept and measures the card against the m
   const { report } = engine.design(bytes, { maps: { pitchMm: 1 } });
   const chosen = score(report);
   assert.ok(chosen <= Math.min(scores.stairs, scores.boxes), JSON.stringify({ chosen, ...scores }));
-  assert.ok([3, 12].includes(report.surfaceMissCostMm), JSON.stringify(report));
-  if (report.surfaceMissCostMm === 3) {
+  const fit = [report.surfaceMissCostMm, report.frontWeight].join();
+  assert.ok(['3,2', '12,1'].includes(fit), JSON.stringify(report));
+  if (fit === '3,2') {
     assert.equal(report.construction, scores.boxes < scores.stairs ? 'boxes' : 'stairs', JSON.stringify(scores));
   }
   assert.throws(() => engine.design(bytes, { design: { construction: 'domes' } }),

@@ -238,9 +238,10 @@ struct DesignReport {
   size_t specksNotShown = 0;
   double specksNotShownMm2 = 0;
   Construction construction = Construction::Staircase;  ///< the one kept (never Auto)
-  /// The DesignOptions::surfaceMissCostMm its fit used: under Auto, surfaceFirstMissCostMm
-  /// when the surface-first card (front weight surfaceFirstFrontWeight) was kept.
+  /// The DesignOptions::surfaceMissCostMm and frontWeight its fit used: under Auto,
+  /// surfaceFirstMissCostMm and surfaceFirstFrontWeight when the surface-first card was kept.
   double surfaceMissCostMm = 0;
+  double frontWeight = 0;
   /// The spec-5 metrics of the returned plan against the model as the maps show it
   /// (measureFidelity on the maps, at their pitch and the default tolerances).
   FidelityReport fidelity;
