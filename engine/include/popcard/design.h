@@ -129,7 +129,8 @@ struct DesignOptions {
   /// The frontWeight of that second fit; 0..100. Default 1, half the first fit's: the second
   /// card then trades some of the front view for the surface, where the first keeps both. At 2
   /// the bench's wins are 91, with a summed mismatch score 67 points higher; at 0.9, 1.1 and
-  /// 1.25 they are 91, 90 and 92.
+  /// 1.25 they are 91, 90 and 92. With the models turned by 20, -35 or 60 degrees, 1 against 2
+  /// also lowers the summed score (by 37 to 126 points) but wins 2 or 3 fewer comparisons.
   double surfaceFirstFrontWeight = 1;
   /// What a fold costs the staircase fit where the model has no contour near it (a fold is a
   /// crease seen at 45 degrees, and a V's top a step seen from in front), in the units of
