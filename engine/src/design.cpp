@@ -444,12 +444,13 @@ Status measure(Design& design, const Maps45& maps, const detail::ModelContours& 
 }
 
 // Share of an Auto run spent on the staircase construction when the box one follows it (wasm:
-// boxes need no supports and take about 0.75 of a staircase run on the shared models); with
-// the surface-first fits, each of the two staircase fits takes half of it.
+// boxes need no supports and take about 0.75 of a staircase run on the shared models). With
+// the surface-first fits, the calling thread's staircase card takes half of it, and its two
+// cards (see designParallel) half the run.
 constexpr double kStaircaseShare = 0.55;
 
-// The box construction does not depend on the staircase one: natively it runs on a second
-// thread meanwhile; without threads (wasm) it runs when its result is asked for.
+// No card depends on another: natively half of them are made on a second thread meanwhile;
+// without threads (wasm) those are made when their results are asked for.
 #ifndef POPCARD_THREADS
 #define POPCARD_THREADS 0
 #endif
@@ -513,27 +514,37 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   surfaceFirst.frontWeight = options.surfaceFirstFrontWeight;
   const bool refit = options.surfaceFirstMissCostMm > 0 && (options.surfaceFirstMissCostMm != options.surfaceMissCostMm ||
                                                             options.surfaceFirstFrontWeight != options.frontWeight);
-  // A construction's cards, default fit first. Progress is told on the calling thread: the
-  // staircases' default fit reports its stages, their surface-first fit only that it starts.
-  const auto fits = [&](Construction construction, const DesignProgress& progress,
-                        const DesignProgress& refitProgress) {
-    std::vector<Result<Design>> cards;
-    cards.push_back(measured(options, construction, progress));
-    if (refit && cards.back().isOk()) cards.push_back(measured(surfaceFirst, construction, refitProgress));
-    return cards;
+  // Natively two threads make the cards, each one staircase card and one box card, so that
+  // they finish together (a staircase fit takes longer): the calling thread the default
+  // staircases, then the surface-first boxes; the other the surface-first staircases, then the
+  // default boxes (wasm, without threads: after the first two). Without the surface-first fit
+  // each makes one default card. Progress is told on the calling thread: its staircases report
+  // their stages, its boxes only that they start.
+  const double stairsShare = refit ? kStaircaseShare / 2 : kStaircaseShare;
+  const DesignProgress refitStarts = [&reached, stairsShare](std::string_view, double) {
+    reached("refit", stairsShare);
   };
-  const double defaultFitShare = refit ? kStaircaseShare / 2 : kStaircaseShare;
-  const DesignProgress refitStarts = [&reached, defaultFitShare](std::string_view, double) {
-    reached("refit", defaultFitShare);
-  };
-  auto boxFits = std::async(kSecondConstruction, fits, Construction::Box, silent, silent);
-  std::vector<Result<Design>> cards = fits(Construction::Staircase, share(0, defaultFitShare), refitStarts);
-  reached("compare", kStaircaseShare);
-  for (Result<Design>& box : boxFits.get()) cards.push_back(std::move(box));
+  auto others = std::async(kSecondConstruction, [&] {
+    std::vector<Result<Design>> made;
+    if (refit) made.push_back(measured(surfaceFirst, Construction::Staircase, silent));
+    made.push_back(measured(options, Construction::Box, silent));
+    return made;
+  });
+  std::vector<Result<Design>> mine;
+  mine.push_back(measured(options, Construction::Staircase, share(0, stairsShare)));
+  if (refit) mine.push_back(measured(surfaceFirst, Construction::Box, refitStarts));
+  reached("compare", refit ? 0.5 : kStaircaseShare);
+  std::vector<Result<Design>> theirs = others.get();
+  // In the order ties keep them: staircases, the thesis' construction, before boxes, and the
+  // default fit before the surface-first one.
+  std::vector<Result<Design>> cards;
+  cards.push_back(std::move(mine.front()));
+  if (refit) cards.push_back(std::move(theirs.front()));
+  cards.push_back(std::move(theirs.back()));
+  if (refit) cards.push_back(std::move(mine.back()));
   for (const Result<Design>& candidate : cards)
     if (!candidate.isOk()) return candidate.status();
   reached("done", 1);
-  // Ties keep the staircases, the thesis' construction, and the default fit.
   size_t best = 0;
   for (size_t k = 1; k < cards.size(); ++k)
     if (mismatchScore(cards[k].value().report) < mismatchScore(cards[best].value().report)) best = k;

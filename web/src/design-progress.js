@@ -9,7 +9,7 @@ const STAGE_WORDS = {
   stabilise: 'Adding supports so the card stands up',
   checks: 'Checking that the card folds flat and stands',
   strength: 'Checking that the paper is strong enough',
-  refit: 'Fitting the steps again, closer to the surface',
+  refit: 'Fitting again, closer to the surface',
   compare: 'Trying the card built from boxes instead of steps',
   done: 'Drawing the card',
 };

@@ -164,9 +164,9 @@ struct DesignOptions {
   Construction construction = Construction::Auto;
   /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength" (of the
   /// staircase construction's default fit, under Auto), "refit" (Auto with a surface-first
-  /// fit: the staircases are fitted again), "compare" (Auto only: the box cards are being
-  /// finished, then all are compared), with fractions of designParallel's own run, on the
-  /// calling thread. Empty (default): no reports.
+  /// fit: the cards are fitted again, surface first), "compare" (Auto only: the last cards are
+  /// being finished, then all are compared), with fractions of designParallel's own run, on
+  /// the calling thread. Empty (default): no reports.
   DesignProgress progress;
 };
 
@@ -273,9 +273,9 @@ struct Design {
 /// Time: about rows x that state count per strip, plus the checks and a fidelity measure, per
 /// construction and fit; for the bunny at the default 0.5 mm pitch natively ~70 ms (staircases)
 /// and ~50 ms (boxes). Auto fits each construction twice (the surface-first fit: see
-/// surfaceFirstMissCostMm): the native build runs the staircase fits and the box fits on two
-/// threads (~130 ms in all), the wasm build, which has no threads, all four one after the
-/// other (~280 ms).
+/// surfaceFirstMissCostMm): the native build makes two of the four cards on a second thread,
+/// one staircase and one box card on each (~130 ms in all), the wasm build, which has no
+/// threads, all four one after the other (~280 ms).
 Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
                               const DesignOptions& options = {});
 
