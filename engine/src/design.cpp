@@ -454,7 +454,7 @@ constexpr double kStaircaseShare = 0.55;
 #ifndef POPCARD_THREADS
 #define POPCARD_THREADS 0
 #endif
-constexpr std::launch kSecondConstruction = POPCARD_THREADS ? std::launch::async : std::launch::deferred;
+constexpr std::launch kOtherThread = POPCARD_THREADS ? std::launch::async : std::launch::deferred;
 
 }  // namespace
 
@@ -524,7 +524,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   const DesignProgress refitStarts = [&reached, stairsShare](std::string_view, double) {
     reached("refit", stairsShare);
   };
-  auto others = std::async(kSecondConstruction, [&] {
+  auto others = std::async(kOtherThread, [&] {
     std::vector<Result<Design>> made;
     if (refit) made.push_back(measured(surfaceFirst, Construction::Staircase, silent));
     made.push_back(measured(options, Construction::Box, silent));
