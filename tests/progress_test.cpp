@@ -69,11 +69,22 @@ TEST_CASE("designParallel reports its own stages from 0 to 1", "[progress]") {
   CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "refit", "compare", "done"});
   CHECK(reports.front().second == 0);
   requireGrowingFractions(reports);
-  // Without the surface-first fit there is nothing to refit.
+  // A second fit that differs in its front weight alone is still made.
+  reports.clear();
+  options.surfaceFirstMissCostMm = options.surfaceMissCostMm;
+  REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
+  CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "refit", "compare", "done"});
+  // With a second fit equal to the first, or none, there is nothing to refit.
+  const std::vector<std::string> oneFit{"slice", "stabilise", "checks", "strength", "compare", "done"};
+  reports.clear();
+  options.surfaceFirstFrontWeight = options.frontWeight;
+  REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
+  CHECK(stagesOf(reports) == oneFit);
   reports.clear();
   options.surfaceFirstMissCostMm = 0;
+  options.surfaceFirstFrontWeight = DesignOptions{}.surfaceFirstFrontWeight;
   REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
-  CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "compare", "done"});
+  CHECK(stagesOf(reports) == oneFit);
   requireGrowingFractions(reports);
   // One construction alone has nothing to compare.
   for (const Construction construction : {Construction::Staircase, Construction::Box}) {
