@@ -66,14 +66,15 @@ TEST_CASE("designParallel reports its own stages from 0 to 1", "[progress]") {
   DesignOptions options;
   options.progress = recordInto(reports);
   REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
-  CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "refit", "compare", "done"});
+  const std::vector<std::string> twoFits{"slice", "stabilise", "checks", "strength", "refit", "compare", "done"};
+  CHECK(stagesOf(reports) == twoFits);
   CHECK(reports.front().second == 0);
   requireGrowingFractions(reports);
   // A second fit that differs in its front weight alone is still made.
   reports.clear();
   options.surfaceFirstMissCostMm = options.surfaceMissCostMm;
   REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
-  CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "refit", "compare", "done"});
+  CHECK(stagesOf(reports) == twoFits);
   // With a second fit equal to the first, or none, there is nothing to refit.
   const std::vector<std::string> oneFit{"slice", "stabilise", "checks", "strength", "compare", "done"};
   reports.clear();

@@ -10,7 +10,7 @@ const STAGE_WORDS = {
   checks: 'Checking that the card folds flat and stands',
   strength: 'Checking that the paper is strong enough',
   refit: 'Fitting again, closer to the surface',
-  compare: 'Trying the card built from boxes instead of steps',
+  compare: 'Finishing the other cards and keeping the closest',
   done: 'Drawing the card',
 };
 
