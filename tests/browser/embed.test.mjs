@@ -68,7 +68,8 @@ async function waitForMessage(page, match, nth = 0, timeout = 60000) {
   const handle = await page.waitForFunction(({ match, nth }) => {
     const fits = (data) => Object.entries(match).every(([key, value]) =>
       (Array.isArray(value) ? value.includes(data?.[key]) : data?.[key] === value));
-    return window.popcardMessages.filter((message) => fits(message.data))[nth];
+    // A page just opened may not have run /host.js yet: nothing has arrived then.
+    return (window.popcardMessages ?? []).filter((message) => fits(message.data))[nth];
   }, { match, nth }, { timeout });
   return handle.jsonValue();
 }
