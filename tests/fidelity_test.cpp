@@ -114,6 +114,32 @@ TEST_CASE("a box designed exactly reproduces the box", "[fidelity]") {
   CHECK(r.totalFoldLengthMm == Approx(3 * 60 + 277 - 60));
 }
 
+// A straight cut is one stroke, however the plan draws it: split into collinear pieces that
+// meet or overlap it counts once; a piece off its line, or a gap in it, is one more cut.
+TEST_CASE("collinear cut pieces count as one straight cut", "[fidelity]") {
+  const Card card;
+  const PlacedMesh placed = placeAsIs(boxMesh(100, 160, 30, 20), card);
+  const Plan whole = boxPlan(100, 160, 30, 20);
+  REQUIRE(whole.cuts.size() == 2);
+  const Cut side = whole.cuts.front();
+  REQUIRE(side.points.size() == 2);
+  const PlanPoint a = side.points[0], b = side.points[1];
+  const PlanPoint third{a.x + (b.x - a.x) / 3, a.u + (b.u - a.u) / 3}, half{(a.x + b.x) / 2, (a.u + b.u) / 2};
+  Plan split = whole;
+  split.cuts.front() = {{a, third, half}};  // one polyline of two collinear pieces
+  split.cuts.push_back({{b, half}});        // and one more, drawn the other way
+  split.cuts.push_back({{third, b}});       // overlapping both
+  CHECK(measureOk(split, placed).cutCount == 2);
+  CHECK(measureOk(split, placed).totalCutLengthMm > measureOk(whole, placed).totalCutLengthMm);
+  Plan gap = whole;
+  gap.cuts.front() = {{a, third}};
+  gap.cuts.push_back({{half, b}});
+  CHECK(measureOk(gap, placed).cutCount == 3);
+  Plan bent = whole;
+  bent.cuts.front() = {{a, {half.x + 0.5, half.u}, b}};
+  CHECK(measureOk(bent, placed).cutCount == 3);
+}
+
 TEST_CASE("a wrong plan shows large differences, growing with the error", "[fidelity]") {
   const Card card;
   const PlacedMesh placed = placeAsIs(boxMesh(100, 160, 30, 20), card);

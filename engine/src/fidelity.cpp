@@ -17,6 +17,7 @@
 
 #include "contour_image.h"
 #include "numbers.h"
+#include "plan_geometry.h"
 #include "popcard/maps.h"
 
 namespace popcard {
@@ -245,10 +246,9 @@ Result<FidelityReport> measureChecked(const Plan& plan, const Maps45& maps, cons
   report.foldCount = plan.folds.size();
   for (const Fold& f : plan.folds) report.totalFoldLengthMm += std::hypot(f.b.x - f.a.x, f.b.u - f.a.u);
   for (const Cut& cut : plan.cuts)
-    for (size_t k = 1; k < cut.points.size(); ++k) {
-      ++report.cutCount;
+    for (size_t k = 1; k < cut.points.size(); ++k)
       report.totalCutLengthMm += std::hypot(cut.points[k].x - cut.points[k - 1].x, cut.points[k].u - cut.points[k - 1].u);
-    }
+  report.cutCount = detail::straightCuts(plan.cuts).size();
   return report;
 }
 

@@ -107,6 +107,46 @@ void BoxGrid::insert(size_t item, const Box& box) {
     for (size_t i = i0; i <= i1; ++i) cells_[j * nx_ + i].push_back(item);
 }
 
+std::vector<Cut> straightCuts(const std::vector<Cut>& cuts) {
+  constexpr double kSameMm = 1e-6, kSameAngle = 1e-9;
+  struct Piece {
+    double angle, offset, from, to;  // direction in [-pi/2, pi/2], distance of its line, extent along it
+    PlanPoint start, end;            // the points at from and to
+    size_t order;
+  };
+  std::vector<Piece> pieces;
+  for (const Cut& cut : cuts)
+    for (size_t k = 1; k < cut.points.size(); ++k) {
+      PlanPoint a = cut.points[k - 1], b = cut.points[k], d = sub(b, a);
+      const double len = length(d);
+      if (len < kSameMm) continue;
+      d = {d.x / len, d.u / len};
+      if (d.x < -kSameAngle || (std::fabs(d.x) <= kSameAngle && d.u < 0)) std::swap(a, b), d = {-d.x, -d.u};
+      const double along = dot(a, d);
+      pieces.push_back({std::atan2(d.u, d.x), cross(d, a), along, along + len, a, b, pieces.size()});
+    }
+  std::sort(pieces.begin(), pieces.end(), [&](const Piece& p, const Piece& q) {
+    if (std::fabs(p.angle - q.angle) > kSameAngle) return p.angle < q.angle;
+    if (std::fabs(p.offset - q.offset) > kSameMm) return p.offset < q.offset;
+    return p.from < q.from;
+  });
+  std::vector<Piece> joined;
+  for (const Piece& p : pieces) {
+    Piece* last = joined.empty() ? nullptr : &joined.back();
+    if (last && std::fabs(p.angle - last->angle) <= kSameAngle && std::fabs(p.offset - last->offset) <= kSameMm &&
+        p.from <= last->to + kSameMm) {
+      if (p.to > last->to) last->to = p.to, last->end = p.end;
+      last->order = std::min(last->order, p.order);
+    } else {
+      joined.push_back(p);
+    }
+  }
+  std::sort(joined.begin(), joined.end(), [](const Piece& p, const Piece& q) { return p.order < q.order; });
+  std::vector<Cut> out;
+  for (const Piece& p : joined) out.push_back({{p.start, p.end}});
+  return out;
+}
+
 std::vector<size_t> BoxGrid::query(const Box& box) const {
   std::vector<size_t> found;
   const auto [i0, i1] = cellRange(box.x0, box.x1, bounds_.x0, cellX_, nx_);

@@ -79,6 +79,11 @@ std::vector<std::pair<double, double>> uncoveredStretches(double lengthMm,
                                                           std::vector<std::pair<double, double>> covers,
                                                           double tol);
 
+/// The cuts as a maker makes them: every piece of their polylines, with collinear pieces that
+/// meet or overlap joined into one straight cut (one stroke along a ruler), each a two-point
+/// cut, in the order of their first piece. Pieces shorter than 1e-6 mm are left out.
+std::vector<Cut> straightCuts(const std::vector<Cut>& cuts);
+
 /// A uniform grid over items with boxes: query returns each item whose box overlaps once.
 class BoxGrid {
  public:

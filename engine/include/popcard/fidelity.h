@@ -60,7 +60,9 @@ struct FidelityReport {
   size_t visibleModelCells = 0;  ///< cells of the 45-degree grid that show the model
   size_t patchCount = 0;         ///< including B and F
   size_t foldCount = 0;          ///< fold segments of the plan
-  size_t cutCount = 0;           ///< straight cut segments (a cut polyline of n points counts n - 1)
+  /// Straight cuts: the segments of the cut polylines, where collinear ones that meet or overlap
+  /// count once (one stroke of the knife along a ruler)
+  size_t cutCount = 0;
   double totalFoldLengthMm = 0;
   double totalCutLengthMm = 0;
 };
