@@ -472,7 +472,7 @@ TEST_CASE("a fence's bar joins its posts and the floor it walls off is cut out",
 // thick floating 20 mm above the floor stands on a wall down to the floor; the wall under the
 // slab covers what the model leaves open, so its middle is cut out too, leaving legs. Under
 // the torus' flanks the walls cover too little to pay for the cuts: its one opening is the
-// ring's.
+// ring's, which its sill's post splits in two.
 TEST_CASE("openings: a frame's and a floating slab's are cut, the torus' flanks' are not", "[design]") {
   const auto holesIn = [](const Design& d) {
     return std::count_if(d.report.changes.begin(), d.report.changes.end(),
@@ -498,14 +498,15 @@ TEST_CASE("openings: a frame's and a floating slab's are cut, the torus' flanks'
   const Design torus = designOk("torus.glb");
   requireValid(torus);
   const PlacedMesh placed = test::placeSharedModel("torus.glb");
-  REQUIRE(torus.plan.holes.size() == 1);
+  REQUIRE(torus.plan.holes.size() == 2);
   CHECK(holesIn(torus) == 1);
   // The ring's opening spans the middle of the ring's width; the flanks are within 15 mm of
   // its sides.
-  for (const PlanPoint& p : torus.plan.holes.front().outer) {
-    CHECK(p.x > placed.boundsMinMm[0] + 15);
-    CHECK(p.x < placed.boundsMaxMm[0] - 15);
-  }
+  for (const PlanPolygon& hole : torus.plan.holes)
+    for (const PlanPoint& p : hole.outer) {
+      CHECK(p.x > placed.boundsMinMm[0] + 15);
+      CHECK(p.x < placed.boundsMaxMm[0] - 15);
+    }
 }
 
 // A slab 5 mm thick floating 50 mm up, beside a box on the floor: the fit alone dropped it (the
@@ -547,18 +548,22 @@ TEST_CASE("the design carries the strength analysis of the plan it returns", "[d
   }
 }
 
+// The default fits' cards: there each opening is a hole in one V patch (a sill's opening also
+// borders its flap and post, next case).
 TEST_CASE("holes in a V patch open only where the front view sees the back too", "[design]") {
   const Card card;
   MapOptions mapOptions;
   mapOptions.pitchMm = kPitchMm;
-  const double gapMm = DesignOptions{}.gapMm;
+  DesignOptions defaultFits;
+  defaultFits.beatBaselineStripGapMm = 0;
+  const double gapMm = defaultFits.gapMm;
   size_t sampled = 0;
   for (const char* file : {"torus.glb", "assimp/teapots.glb", "assimp/spider.glb"}) {
     INFO(file);
     auto maps = render45(test::placeSharedModel(file, card), card, mapOptions);
     REQUIRE(maps.isOk());
     const Maps45& m = maps.value();
-    const Design d = designOk(file);
+    const Design d = designOk(file, {}, defaultFits);
     requireValid(d);
     for (const Patch& patch : d.plan.patches) {
       const std::optional<ParallelPlane> plane = parallelPlaneOf(patch.frame);
@@ -579,6 +584,44 @@ TEST_CASE("holes in a V patch open only where the front view sees the back too",
     }
   }
   CHECK(sampled > 100);
+}
+
+// Through the torus' hole the 45-degree view sees the ring's inner bottom, facing up, behind the
+// front V under the hole: no staircase column can come back up to it. The card Auto keeps
+// folds a flap of that V back into the opening at the inner bottom's height, held by a post
+// near the back, and shows more of the surface than the card without it.
+TEST_CASE("a sill shows the torus' inner bottom through its opening", "[design]") {
+  const Rendered torus = renderedOk("torus.glb", kPitchMm);
+  const Design withSill = designOk(torus);
+  requireValid(withSill);
+  requireFoldsJoined(withSill.plan);
+  const auto sill = std::find_if(withSill.report.changes.begin(), withSill.report.changes.end(),
+                                 [](const DesignChange& c) { return c.kind == DesignChange::Kind::Sill; });
+  REQUIRE(sill != withSill.report.changes.end());
+  INFO(sill->reason);
+  CHECK(withSill.report.beatsBaseline);
+  DesignOptions noSill;
+  noSill.beatBaselineStripGapMm = 0;
+  const Design without = designOk(torus, noSill);
+  CHECK(std::none_of(without.report.changes.begin(), without.report.changes.end(),
+                     [](const DesignChange& c) { return c.kind == DesignChange::Kind::Sill; }));
+  CHECK(!without.report.beatsBaseline);
+  // Over the sill's columns, the model cells facing up that the card shows within 1 mm.
+  const Maps45& m = torus.maps;
+  const auto upFacingShown = [&](const Design& d) {
+    size_t n = 0;
+    for (int i = 0; i < m.columns; ++i)
+      for (int j = 0; j < m.rows; ++j) {
+        const size_t c = size_t(j) * size_t(m.columns) + size_t(i);
+        if (m.cellX(i) < sill->xMinMm || m.cellX(i) > sill->xMaxMm || !m.hitsModel(i, j) || m.normals[3 * c + 1] < 0.94f)
+          continue;
+        const std::optional<Point3> shown = shownAt(d.plan, {m.cellX(i), m.cellU(j)});
+        n += shown && std::fabs(shown->z - double(m.depthMm[c])) <= 1;
+      }
+    return n;
+  };
+  CHECK(upFacingShown(withSill) > upFacingShown(without) + 10);
+  CHECK(withSill.report.fidelity.surfaceDifferencePercent < without.report.fidelity.surfaceDifferencePercent - 0.5);
 }
 
 TEST_CASE("without support rounds the stairs fall back to boxes and stay valid", "[design]") {

@@ -185,6 +185,8 @@ namespace {
 struct Comparison {
   FidelityReport ours, naive;
   FidelityReport reported;  ///< what the design's own report says of it
+  bool beatsBaseline = false;  ///< what the design's report says of the comparison
+  bool sill = false;           ///< the design has a sill (DesignChange::Sill)
 };
 
 // Popcard's design (designFromMesh, default options) and the baseline of the same placement,
@@ -198,31 +200,24 @@ Comparison compareOnSharedModel(const std::string& file) {
   REQUIRE(design.isOk());
   auto placed = placeOnCard(mesh, card);
   REQUIRE(placed.isOk());
+  const DesignReport& report = design.value().report;
+  const bool sill = std::any_of(report.changes.begin(), report.changes.end(),
+                                [](const DesignChange& change) { return change.kind == DesignChange::Kind::Sill; });
   return done[file] = {measureOk(design.value().plan, placed.value()), measureOk(baselineOf(placed.value()), placed.value()),
-                       design.value().report.fidelity};
+                       report.fidelity, report.beatsBaseline, sill};
 }
 
 }  // namespace
 
 // Issue 4 asks Popcard to beat the baseline on the contour and surface metrics with fewer cuts
-// on every shared and assimp model. Where it does today is pinned here (at the default pitch),
-// so none of it regresses unnoticed; where it does not (the torus' surface), the table of
-// scripts/bench shows by how much. No card of per-column staircases beats the torus' surface:
-// the baseline's is the bound (next case). Volume, which the issue does not ask for, is beaten
-// everywhere. The design's report carries the same metrics as measureFidelity gives.
+// on every shared and assimp model; it does, at the default pitch, and the report says so.
+// Volume, which the issue does not ask for, is beaten everywhere. The design's report carries
+// the same metrics as measureFidelity gives.
 TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fidelity]") {
-  struct Expected {
-    const char* file;
-    bool cuts, surface, front, view45;
-  };
-  const Expected expected[] = {
-      {"bunny.glb", true, true, true, true},          {"house.glb", true, true, true, true},
-      {"stairs.glb", true, true, true, true},         {"assimp/teapots.glb", true, true, true, true},
-      {"assimp/duck.glb", true, true, true, true},    {"sphere.glb", true, true, true, true},
-      {"torus.glb", true, false, true, true},        {"assimp/spider.glb", true, true, true, true}};
-  for (const Expected& e : expected) {
-    INFO(e.file);
-    const Comparison c = compareOnSharedModel(e.file);
+  for (const char* file : {"bunny.glb", "house.glb", "stairs.glb", "assimp/teapots.glb", "assimp/duck.glb", "sphere.glb",
+                           "torus.glb", "assimp/spider.glb"}) {
+    INFO(file);
+    const Comparison c = compareOnSharedModel(file);
     CHECK(c.reported.volumeDifferencePercent == c.ours.volumeDifferencePercent);
     CHECK(c.reported.surfaceDifferencePercent == c.ours.surfaceDifferencePercent);
     CHECK(c.reported.meanDepthErrorMm == c.ours.meanDepthErrorMm);
@@ -230,17 +225,20 @@ TEST_CASE("Popcard against the baseline on every shared and assimp model", "[fid
     CHECK(c.reported.contourDifference45Percent == c.ours.contourDifference45Percent);
     CHECK(c.reported.cutCount == c.ours.cutCount);
     CHECK(c.ours.volumeDifferencePercent < c.naive.volumeDifferencePercent);
-    if (e.cuts) CHECK(c.ours.cutCount < c.naive.cutCount);
-    if (e.surface) CHECK(c.ours.surfaceDifferencePercent < c.naive.surfaceDifferencePercent);
-    if (e.front) CHECK(c.ours.contourDifferenceFrontPercent < c.naive.contourDifferenceFrontPercent);
-    if (e.view45) CHECK(c.ours.contourDifference45Percent < c.naive.contourDifference45Percent);
+    CHECK(c.ours.cutCount < c.naive.cutCount);
+    CHECK(c.ours.surfaceDifferencePercent < c.naive.surfaceDifferencePercent);
+    CHECK(c.ours.contourDifferenceFrontPercent < c.naive.contourDifferenceFrontPercent);
+    CHECK(c.ours.contourDifference45Percent < c.naive.contourDifference45Percent);
+    CHECK(c.beatsBaseline);
   }
 }
 
 // The torus' hole is most of its card's cuts at fine pitches, where the outline's chords get
-// short. Its edges straddle the curve (smooth_holes.cpp), so at every pitch the card cuts fewer
-// lines than the baseline's 38-39, and its contours beat the baseline's.
-TEST_CASE("the torus cuts fewer lines than the baseline at 1, 0.5 and 0.25 mm", "[fidelity]") {
+// short. Its edges straddle the curve (smooth_holes.cpp), and no default fit shows the ring's
+// inner bottom through the hole (no card of per-column staircases can: next case), so Auto
+// fits coarser strips with a sill. At every pitch the card cuts fewer lines than the
+// baseline's 38-39, and its surface and contours beat the baseline's.
+TEST_CASE("the torus beats the baseline at 1, 0.5 and 0.25 mm", "[fidelity]") {
   const Card card;
   const Mesh mesh = test::loadSharedModel("torus.glb");
   auto placed = placeOnCard(mesh, card);
@@ -265,15 +263,19 @@ TEST_CASE("the torus cuts fewer lines than the baseline at 1, 0.5 and 0.25 mm", 
     REQUIRE(ours.isOk());
     REQUIRE(naive.isOk());
     CHECK(ours.value().cutCount < naive.value().cutCount);
+    CHECK(ours.value().surfaceDifferencePercent < naive.value().surfaceDifferencePercent);
     CHECK(ours.value().contourDifferenceFrontPercent < naive.value().contourDifferenceFrontPercent);
     CHECK(ours.value().contourDifference45Percent < naive.value().contourDifference45Percent);
+    CHECK(design.value().report.beatsBaseline);
+    CHECK(design.value().report.stripGapMm == DesignOptions{}.beatBaselineStripGapMm);
   }
 }
 
-// The best surface any card of per-column staircases can reach is a bound: Popcard's designs and
-// the baseline, both such cards, never beat it, and a box model reaches 0. On the torus the
-// baseline reaches it, so there no card of this kind beats the baseline's surface (a cut would
-// have to show the ring's inner bottom through the hole from behind the front V).
+// The best surface any card of per-column staircases can reach is a bound: Popcard's designs
+// without a sill and the baseline, both such cards, never beat it, and a box model reaches 0.
+// On the torus the baseline reaches it, so no card of this kind beats the baseline's surface
+// there; Popcard's card does with a sill, which shows the ring's inner bottom through the hole
+// from behind the front V.
 TEST_CASE("no card of per-column staircases shows more surface than the bound", "[fidelity]") {
   const Card card;
   auto box = render45(placeAsIs(boxMesh(100, 160, 30, 20), card), card);
@@ -292,7 +294,8 @@ TEST_CASE("no card of per-column staircases shows more surface than the bound", 
     REQUIRE(bound.isOk());
     const Comparison c = compareOnSharedModel(file);
     CHECK(bound.value() > 0);
-    CHECK(bound.value() <= c.ours.surfaceDifferencePercent);
+    CHECK(c.sill == (std::string(file) == "torus.glb"));
+    CHECK((c.sill ? c.ours.surfaceDifferencePercent < bound.value() : bound.value() <= c.ours.surfaceDifferencePercent));
     CHECK(bound.value() <= c.naive.surfaceDifferencePercent);
     if (std::string(file) == "torus.glb") CHECK(bound.value() == c.naive.surfaceDifferencePercent);
   }

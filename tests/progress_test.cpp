@@ -50,7 +50,10 @@ TEST_CASE("designFromMesh reports every stage in order with growing fractions", 
     options.progress = recordInto(reports);
     auto design = designFromMesh(test::loadSharedModel(model.file), Card{}, options);
     REQUIRE(design.isOk());
-    CHECK(stagesOf(reports) == expected);
+    // Only on the torus does no card of the default fits beat the naive card.
+    std::vector<std::string> stages = expected;
+    if (std::string(model.file) == "torus.glb") stages.insert(stages.end() - 1, "rescue");
+    CHECK(stagesOf(reports) == stages);
     requireGrowingFractions(reports);
   }
 }

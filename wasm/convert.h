@@ -184,6 +184,7 @@ inline const char* changeKindName(DesignChange::Kind kind) {
     case DesignChange::Kind::Fallback: return "fallback";
     case DesignChange::Kind::Hole: return "hole";
     case DesignChange::Kind::Strengthened: return "strengthened";
+    case DesignChange::Kind::Sill: return "sill";
   }
   return "other";
 }
@@ -266,6 +267,8 @@ inline val reportValue(const DesignReport& report) {
   out.set("construction", std::string(constructionName(report.construction)));
   out.set("surfaceMissCostMm", report.surfaceMissCostMm);
   out.set("frontWeight", report.frontWeight);
+  out.set("stripGapMm", report.stripGapMm);
+  out.set("beatsBaseline", report.beatsBaseline);
   out.set("fidelity", fidelityValue(report.fidelity));
   out.set("changes", changesValue(report.changes));
   return out;

@@ -100,6 +100,10 @@ export interface DesignReport {
   surfaceMissCostMm: number;
   /** the front weight its fit used: 2 by default, 1 when Auto kept the surface-first fit */
   frontWeight: number;
+  /** the strip gap its fit used, mm: 3 by default, 10 when Auto kept a card fitted to beat the naive one */
+  stripGapMm: number;
+  /** Auto only: the card beats the naive height-field card on surface, both contours and cuts */
+  beatsBaseline: boolean;
   /** the card against the model (engine fidelity.h): percent differences, 0 = exact */
   fidelity: {
     volumeDifferencePercent: number;

@@ -401,6 +401,7 @@ const char* changeKindName(popcard::DesignChange::Kind kind) {
     case popcard::DesignChange::Kind::Fallback: return "Fallback";
     case popcard::DesignChange::Kind::Hole: return "Hole";
     case popcard::DesignChange::Kind::Strengthened: return "Strengthened";
+    case popcard::DesignChange::Kind::Sill: return "Sill";
   }
   return "Unknown";
 }
@@ -413,13 +414,14 @@ std::string reportJson(const popcard::DesignReport& r) {
                 " \"shortestFoldMm\": %.4f, \"stripCount\": %zu, \"legCount\": %zu, \"beamCount\": %zu,\n"
                 " \"fallbackStripCount\": %zu, \"featuresShownPercent\": %.4f, \"specksNotShown\": %zu,"
                 " \"specksNotShownMm2\": %.4f, \"construction\": \"%s\", \"surfaceMissCostMm\": %.4f,"
-                " \"frontWeight\": %.4f,\n"
+                " \"frontWeight\": %.4f, \"stripGapMm\": %.4f, \"beatsBaseline\": %s,\n"
                 " \"fidelity\": {\"volumeDifferencePercent\": %.4f, \"surfaceDifferencePercent\": %.4f,"
                 " \"meanDepthErrorMm\": %.4f, \"contourDifferenceFrontPercent\": %.4f, \"contourDifference45Percent\": %.4f}",
                 r.foldable ? "true" : "false", r.stable ? "true" : "false", r.patchCount, r.foldCount, r.cutCount,
                 r.totalCutLengthMm, r.totalFoldLengthMm, r.narrowestPatchMm, r.shortestFoldMm, r.stripCount,
                 r.legCount, r.beamCount, r.fallbackStripCount, r.featuresShownPercent, r.specksNotShown, r.specksNotShownMm2,
                 popcard::constructionName(r.construction), r.surfaceMissCostMm, r.frontWeight,
+                r.stripGapMm, r.beatsBaseline ? "true" : "false",
                 r.fidelity.volumeDifferencePercent, r.fidelity.surfaceDifferencePercent, r.fidelity.meanDepthErrorMm,
                 r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent);
   std::string out = std::string("{") + numbers + ",\n \"changes\": [";

@@ -19,6 +19,7 @@
 
 #include "design_stages.h"
 #include "plan_geometry.h"
+#include "popcard/baseline.h"
 #include "popcard/checks.h"
 #include "popcard/fidelity.h"
 #include "popcard/plan_from_grid.h"
@@ -83,6 +84,8 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
     return invalid("DesignOptions.surfaceFirstFrontWeight must be in [0, 100]");
   if (!inRange(o.contourCostMm2, 0, 1e4)) return invalid("DesignOptions.contourCostMm2 must be in [0, 1e4] mm^2");
   if (!inRange(o.cutCostMm2, 0, 1e4)) return invalid("DesignOptions.cutCostMm2 must be in [0, 1e4] mm^2");
+  if (o.beatBaselineStripGapMm != 0 && !inRange(o.beatBaselineStripGapMm, 0.01, 50))
+    return invalid("DesignOptions.beatBaselineStripGapMm must be 0 or in [0.01, 50] mm");
   if (!inRange(o.minFoldLengthMm, 0, 50)) return invalid("DesignOptions.minFoldLengthMm must be in [0, 50] mm");
   if (!inRange(o.supportWidthMm, o.minPatchWidthMm, 50))
     return invalid("DesignOptions.supportWidthMm must be in [minPatchWidthMm, 50] mm");
@@ -232,11 +235,12 @@ namespace {
 
 // One construction, start to finish (validated options): its stages go to `reached` with
 // fractions of its own run. The strips over any of carryColumns (empty: none) carry floating
-// parts (sliceStrips).
+// parts (sliceStrips). withSills adds sills (detail::addSills) to the openings.
 Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides& guides,
                                   const detail::OpeningGuides& openingGuides, const Segmentation& segmentation,
                                   const Card& card, const DesignOptions& options, Construction construction,
-                                  const DesignProgress& reached, const std::vector<bool>& carryColumns = {}) {
+                                  bool withSills, const DesignProgress& reached,
+                                  const std::vector<bool>& carryColumns = {}) {
   reached("slice", 0);
   const double p = maps.pitchMm;
   GridShape shape;
@@ -313,6 +317,21 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
       }
       return Status(ErrorCode::Internal, "the box fallback failed the checks: " + built.value().why);
     }
+    // Sills only change cells in and under an opening; a card they leave unproven keeps none.
+    std::vector<detail::Sill> sills;
+    if (withSills && !holes.empty()) {
+      PlaneGrid withFlaps = grid;
+      std::vector<detail::Sill> added = detail::addSills(withFlaps, maps);
+      if (!added.empty()) {
+        auto rebuilt = detail::buildChecked(withFlaps, checks);
+        if (!rebuilt.isOk()) return rebuilt.status();
+        if (rebuilt.value().valid) {
+          grid = std::move(withFlaps);
+          built = std::move(rebuilt);
+          sills = std::move(added);
+        }
+      }
+    }
     // Thesis 5.2.2: weak patches get supports; the result is analysed again either way.
     reached("strength", kCheckedShare);
     auto analysis = analyseStrength(built.value().plan, card.paper, options.strength);
@@ -330,6 +349,9 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
     const detail::Patches& patches = built.value().patches;
     size_t smoothedHoles = 0;
     Plan plan = detail::smoothHoleOutlines(built.value().plan, maps, checks, smoothedHoles);
+    // A sill's post and flap sides run on along an opening's sides: one cut each, as the FOLD
+    // reader also draws them.
+    plan.cuts = detail::straightCuts(plan.cuts);
     if (smoothedHoles > 0) {  // the strength of the plan returned, to the letter
       auto again = analyseStrength(plan, card.paper, options.strength);
       if (!again.isOk()) return again.status();
@@ -367,6 +389,13 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
           "cut out: the model shows the back or floor through it (" + std::to_string(h.cells) + " cells)"));
       ++r.holeCount;
     }
+    for (const detail::Sill& sill : sills)
+      r.changes.push_back(changeOverColumns(
+          DesignChange::Kind::Sill, sill.first, sill.last, p,
+          "a flap folded back from under an opening, " + detail::mm(sill.heightMm) +
+              " mm high, shows the surface seen through it; a post " + detail::mm(sill.backDepthMm) +
+              " mm in front of the back, at x " + detail::mm(sill.postFirst * p) + "-" +
+              detail::mm((sill.postLast + 1) * p) + " mm, holds it (" + std::to_string(sill.cells) + " cells changed)"));
     for (const detail::Strengthening& st : strengthened) {
       r.changes.push_back(changeOverColumns(DesignChange::Kind::Strengthened, st.first, st.last, p, st.reason));
       ++r.strengthenedCount;
@@ -390,6 +419,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
     r.construction = construction;
     r.surfaceMissCostMm = options.surfaceMissCostMm;
     r.frontWeight = options.frontWeight;
+    r.stripGapMm = options.stripGapMm;
     design.plan = std::move(plan);
     design.strength = std::move(strength);
     return design;
@@ -448,6 +478,9 @@ Status measure(Design& design, const Maps45& maps, const detail::ModelContours& 
 // the surface-first fits, the calling thread's staircase card takes half of it, and its two
 // cards (see designParallel) half the run.
 constexpr double kStaircaseShare = 0.55;
+// Where Auto's two extra cards start when none of the others beats the naive card: they take
+// about a third of a run that makes them.
+constexpr double kRescueShare = 2.0 / 3;
 
 // No card depends on another: natively half of them are made on a second thread meanwhile;
 // without threads (wasm) those are made when their results are asked for.
@@ -488,9 +521,10 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   const detail::SliceGuides guides = detail::sliceGuides(maps, model);
   const detail::OpeningGuides openingGuides = detail::openingGuides(maps);
   const DesignProgress silent = [](std::string_view, double) {};
-  const auto measured = [&](const DesignOptions& fit, Construction construction,
-                            const DesignProgress& progress) -> Result<Design> {
-    auto design = designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, progress);
+  const auto measured = [&](const DesignOptions& fit, Construction construction, const DesignProgress& progress,
+                            bool withSills = false) -> Result<Design> {
+    auto design =
+        designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, withSills, progress);
     if (!design.isOk()) return design;
     if (Status s = measure(design.value(), maps, model, card, metrics); !s.isOk()) return s;
     // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
@@ -498,7 +532,8 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     // carrying it, and the card that gets less wrong is kept.
     const std::vector<bool> carried = droppedColumns(design.value().report, segmentation, maps);
     if (carried.empty()) return design;
-    auto again = designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, silent, carried);
+    auto again = designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, withSills, silent,
+                                    carried);
     if (!again.isOk()) return again.status();
     if (Status s = measure(again.value(), maps, model, card, metrics); !s.isOk()) return s;
     if (mismatchScore(again.value().report) < mismatchScore(design.value().report)) return again;
@@ -544,10 +579,57 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   if (refit) cards.push_back(std::move(mine.back()));
   for (const Result<Design>& candidate : cards)
     if (!candidate.isOk()) return candidate.status();
+  if (options.beatBaselineStripGapMm > 0) {
+    // The naive card (baseline.h) is the bar every card should clear: a lower surface
+    // difference, lower contour differences in both views and fewer cuts. When no card clears
+    // it, two more are fitted with coarser strips (fewer cuts) and sills (more surface).
+    auto naive = designBaseline(maps, card);
+    if (!naive.isOk()) return naive.status();
+    auto bar = detail::measureFidelity(naive.value(), maps, card, metrics, model);
+    if (!bar.isOk()) return bar.status();
+    const FidelityReport& b = bar.value();
+    // A difference both cards get exactly right (0) is no shortfall.
+    const auto below = [](double cardValue, double naiveValue) {
+      return cardValue < naiveValue || (cardValue == 0 && naiveValue == 0);
+    };
+    const auto othersBelow = [&](const FidelityReport& f) {
+      return below(f.contourDifferenceFrontPercent, b.contourDifferenceFrontPercent) &&
+             below(f.contourDifference45Percent, b.contourDifference45Percent) && f.cutCount < b.cutCount;
+    };
+    const auto clears = [&](const Result<Design>& candidate) {
+      const FidelityReport& f = candidate.value().report.fidelity;
+      return othersBelow(f) && below(f.surfaceDifferencePercent, b.surfaceDifferencePercent);
+    };
+    // Only a sill, in an opening, shows more surface than a staircase per column can: a card
+    // short of the bar only by tying the naive card's surface, without an opening, is as good
+    // as the extra fits could make it.
+    const auto mendable = [&](const Result<Design>& candidate) {
+      const FidelityReport& f = candidate.value().report.fidelity;
+      return !othersBelow(f) || f.surfaceDifferencePercent > b.surfaceDifferencePercent ||
+             candidate.value().report.holeCount > 0;
+    };
+    if (std::none_of(cards.begin(), cards.end(), clears) && std::any_of(cards.begin(), cards.end(), mendable)) {
+      reached("rescue", kRescueShare);
+      DesignOptions coarse = options;
+      coarse.stripGapMm = options.beatBaselineStripGapMm;
+      auto staircases = std::async(kOtherThread, [&] { return measured(coarse, Construction::Staircase, silent, true); });
+      Result<Design> boxes = measured(coarse, Construction::Box, silent, true);
+      Result<Design> stairs = staircases.get();
+      for (Result<Design>* extra : {&stairs, &boxes}) {
+        if (!extra->isOk()) return extra->status();
+        cards.push_back(std::move(*extra));
+      }
+    }
+    for (Result<Design>& candidate : cards) candidate.value().report.beatsBaseline = clears(candidate);
+  }
   reached("done", 1);
+  // The closest card, of those that clear the bar when any does.
   size_t best = 0;
-  for (size_t k = 1; k < cards.size(); ++k)
-    if (mismatchScore(cards[k].value().report) < mismatchScore(cards[best].value().report)) best = k;
+  for (size_t k = 1; k < cards.size(); ++k) {
+    const DesignReport& r = cards[k].value().report;
+    const DesignReport& b = cards[best].value().report;
+    if (r.beatsBaseline != b.beatsBaseline ? r.beatsBaseline : mismatchScore(r) < mismatchScore(b)) best = k;
+  }
   return std::move(cards[best]);
 }
 

@@ -210,6 +210,25 @@ OpeningGuides openingGuides(const Maps45& maps);
 using Hole = CellRegion;
 std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGuides& guides, double gapMm);
 
+/// Sills (sills.cpp, beyond the spec): under an opening of `grid` (after cutHoles), where the V
+/// below it has model cells facing up that one H shows within the surface metric's tolerance
+/// (the inner bottom of a ring), that V gives up a flap: an H at their height, from its fold on
+/// the V back to an edge so near the back (less than the contour metrics' depth jump) that
+/// the post holding it shows as no edge in either view; the V left between the flap and the
+/// opening is cut out with the opening. The post is a V minWidthCells wide at one end of the
+/// flap, at the depth of its back edge, rising through the opening to the H above, which it
+/// meets where that H is exactly that deep; of the two ends, the one whose post hides fewer
+/// well-shown cells. A sill is made only where it shows more cells well than it hides, at most
+/// one per opening. Only the exact checks can tell whether the card still stands.
+struct Sill {
+  int first = 0, last = 0;          ///< the flap's columns
+  int postFirst = 0, postLast = 0;  ///< the post's columns
+  double heightMm = 0;              ///< the flap's height
+  double backDepthMm = 0;           ///< depth of the flap's back edge, the post's plane
+  size_t cells = 0;                 ///< cells whose plane changed
+};
+std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps);
+
 /// Spec 3.5, the vector part (smooth_holes.cpp): each hole's cell-staircase outline moves onto
 /// the model's vector contours where they run within 0.75 pitch of it, then becomes the polygon
 /// of fewest edges within 2 pitches of it (chords between its points, or edges that straddle

@@ -85,20 +85,20 @@ PlanRing densify(const PlanRing& ring, double pitch) {
   return out;
 }
 
-// For each point i of the closed ring, how many points ahead the farthest point j lies such
-// that the chord i-j passes within tol of every point between (reach[i] >= 1). The directions
-// from i that pass within tol of a point d away form a wedge of half-angle asin(tol / d); a
-// chord is good while its direction stays inside every wedge met so far, so each start costs
-// one pass (Imai and Iri's construction).
-std::vector<size_t> chordReach(const PlanRing& ring, double tol) {
+// For each point i of the ring, how many points ahead the farthest point j lies such that the
+// chord i-j passes within tol of every point between (reach[i] >= 1); an open ring's chords
+// end at its last point. The directions from i that pass within tol of a point d away form a
+// wedge of half-angle asin(tol / d); a chord is good while its direction stays inside every
+// wedge met so far, so each start costs one pass (Imai and Iri's construction).
+std::vector<size_t> chordReach(const PlanRing& ring, double tol, bool closed = true) {
   const size_t n = ring.size();
   std::vector<size_t> reach(n, 1);
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; i + (closed ? 0 : 1) < n; ++i) {
     const PlanPoint origin = ring[i];
     const PlanPoint base = sub(ring[(i + 1) % n], origin);
     const double baseAngle = std::atan2(base.u, base.x);
     double lo = -kPi, hi = kPi;
-    for (size_t step = 1; step < n; ++step) {
+    for (size_t step = 1; step < (closed ? n : n - i); ++step) {
       const PlanPoint d = sub(ring[(i + step) % n], origin);
       const double distance = length(d);
       double angle = std::atan2(d.u, d.x) - baseAngle;
@@ -375,6 +375,208 @@ PlanRing smoothedRing(const PlanRing& hole, const std::vector<PlanRing>& others,
   return ring;
 }
 
+// Outlines that run along several patches (a sill's flap and post border its opening): the
+// stretches along one patch, between the points where the patch changes, are smoothed like a
+// whole ring, with those points held.
+
+constexpr double kOnTolerance = 1e-9;
+
+PlanPoint midpoint(const Edge& e) { return addScaled(e.a, sub(e.b, e.a), 0.5); }
+
+bool onPieces(const std::vector<Edge>& pieces, PlanPoint p) {
+  return std::any_of(pieces.begin(), pieces.end(),
+                     [&](const Edge& e) { return pointSegmentDistance(p, e.a, e.b) < kOnTolerance; });
+}
+
+// The segment a-b in pieces about a pitch long, in order (a staircase edge is whole pitches).
+std::vector<Edge> segmentPieces(PlanPoint a, PlanPoint b, double pitch) {
+  const PlanPoint d = sub(b, a);
+  const int steps = std::max(1, int(std::lround(length(d) / pitch)));
+  std::vector<Edge> pieces;
+  for (int k = 0; k < steps; ++k) pieces.push_back({addScaled(a, d, double(k) / steps), addScaled(a, d, double(k + 1) / steps)});
+  return pieces;
+}
+
+std::vector<Edge> ringPieces(const PlanRing& ring, double pitch) {
+  std::vector<Edge> pieces;
+  for (size_t k = 0; k < ring.size(); ++k) {
+    const std::vector<Edge> edge = segmentPieces(ring[k], ring[(k + 1) % ring.size()], pitch);
+    pieces.insert(pieces.end(), edge.begin(), edge.end());
+  }
+  return pieces;
+}
+
+// p as a vertex of the ring, splitting the edge it lies on: its index, or SIZE_MAX.
+size_t vertexAt(PlanRing& ring, PlanPoint p) {
+  for (size_t k = 0; k < ring.size(); ++k)
+    if (length(sub(ring[k], p)) < kOnTolerance) return k;
+  for (size_t k = 0; k < ring.size(); ++k)
+    if (pointSegmentDistance(p, ring[k], ring[(k + 1) % ring.size()]) < kOnTolerance) {
+      ring.insert(ring.begin() + std::ptrdiff_t(k + 1), p);
+      return k + 1;
+    }
+  return SIZE_MAX;
+}
+
+// The ring with its stretch from s to e along `old` (run either way) replaced by `inner`, the
+// points strictly between s and e in order from s; empty when the ring has no such stretch.
+PlanRing replaceStretch(PlanRing ring, PlanPoint s, PlanPoint e, const std::vector<Edge>& old,
+                        std::vector<PlanPoint> inner) {
+  if (vertexAt(ring, s) == SIZE_MAX || vertexAt(ring, e) == SIZE_MAX) return {};
+  size_t from = vertexAt(ring, s), to = vertexAt(ring, e);
+  const size_t n = ring.size();
+  const auto alongFrom = [&](size_t start, size_t end) {
+    for (size_t k = start; k != end; k = (k + 1) % n)
+      if (!onPieces(old, addScaled(ring[k], sub(ring[(k + 1) % n], ring[k]), 0.5))) return false;
+    return true;
+  };
+  if (!alongFrom(from, to)) {
+    std::swap(from, to);
+    std::reverse(inner.begin(), inner.end());
+    if (!alongFrom(from, to)) return {};
+  }
+  PlanRing out;
+  for (size_t k = to; k != from; k = (k + 1) % n) out.push_back(ring[k]);
+  out.push_back(ring[from]);
+  out.insert(out.end(), inner.begin(), inner.end());
+  return out;
+}
+
+// Whether the path keeps clear of every edge of the plan but the stretch it replaces: it
+// crosses none, comes within the clearance of none it does not end on, and its chords run
+// through no patch but `owner`.
+bool pathClear(const Plan& plan, const std::vector<PlanPoint>& path, const std::vector<Edge>& old, size_t owner,
+               double pitch) {
+  Box near = Box::of(path.front(), path.front(), 2 * pitch);
+  for (const PlanPoint& p : path) near.include(Box::of(p, p, 2 * pitch));
+  const auto clearOf = [&](const PlanRing& ring) {
+    for (size_t k = 0; k < ring.size(); ++k) {
+      const PlanPoint a = ring[k], b = ring[(k + 1) % ring.size()];
+      if (!near.overlaps(Box::of(a, b, 0))) continue;
+      for (const Edge& piece : segmentPieces(a, b, pitch)) {
+        if (onPieces(old, midpoint(piece))) continue;
+        for (size_t c = 0; c + 1 < path.size(); ++c) {
+          const PlanPoint p = path[c], q = path[c + 1];
+          if (segmentsCross(p, q, piece.a, piece.b)) return false;
+          const bool ends = length(sub(p, piece.a)) < kOnTolerance || length(sub(p, piece.b)) < kOnTolerance ||
+                            length(sub(q, piece.a)) < kOnTolerance || length(sub(q, piece.b)) < kOnTolerance;
+          if (!ends && segmentDistance(p, q, piece.a, piece.b) < kClearancePitches * pitch) return false;
+        }
+      }
+    }
+    return true;
+  };
+  for (size_t k = 0; k < plan.patches.size(); ++k) {
+    const PlanPolygon& polygon = plan.patches[k].polygon;
+    if (!clearOf(polygon.outer) || !std::all_of(polygon.holes.begin(), polygon.holes.end(), clearOf)) return false;
+    if (k == owner) continue;
+    for (size_t c = 0; c + 1 < path.size(); ++c)
+      if (contain(orientedRings(polygon), addScaled(path[c], sub(path[c + 1], path[c]), 0.5)).inside) return false;
+  }
+  return std::all_of(plan.holes.begin(), plan.holes.end(), [&](const PlanPolygon& h) { return clearOf(h.outer); });
+}
+
+// The cuts with every stretch of them along `old` taken out, and the path's chords added.
+std::vector<Cut> recut(const std::vector<Cut>& cuts, const std::vector<Edge>& old, const std::vector<PlanPoint>& path,
+                       double pitch) {
+  std::vector<Cut> out;
+  for (const Cut& cut : cuts) {
+    if (cut.points.size() != 2) {
+      out.push_back(cut);
+      continue;
+    }
+    const std::vector<Edge> pieces = segmentPieces(cut.points[0], cut.points[1], pitch);
+    std::vector<bool> kept(pieces.size());
+    for (size_t k = 0; k < pieces.size(); ++k) kept[k] = !onPieces(old, midpoint(pieces[k]));
+    if (std::all_of(kept.begin(), kept.end(), [](bool k) { return k; })) {
+      out.push_back(cut);
+      continue;
+    }
+    for (size_t k = 0; k < pieces.size();) {
+      if (!kept[k]) {
+        ++k;
+        continue;
+      }
+      size_t end = k;
+      while (end < pieces.size() && kept[end]) ++end;
+      out.push_back({{pieces[k].a, pieces[end - 1].b}});
+      k = end;
+    }
+  }
+  for (size_t k = 0; k + 1 < path.size(); ++k) out.push_back({{path[k], path[k + 1]}});
+  return out;
+}
+
+// Smooths the stretches of `hole` (a hole of `plan`) that run along one patch each; the count
+// of stretches changed.
+size_t smoothSharedOutline(Plan& plan, PlanPolygon& hole, const ContourIndex& contours, double pitch) {
+  const std::vector<Edge> pieces = ringPieces(hole.outer, pitch);
+  const size_t n = pieces.size();
+  std::vector<Box> bounds;
+  for (const Patch& patch : plan.patches) {
+    Box box = Box::of(patch.polygon.outer.front(), patch.polygon.outer.front(), kOnTolerance);
+    for (const PlanPoint& p : patch.polygon.outer) box.include(Box::of(p, p, kOnTolerance));
+    bounds.push_back(box);
+  }
+  std::vector<size_t> owner(n, SIZE_MAX);
+  for (size_t k = 0; k < n; ++k) {
+    const PlanPoint m = midpoint(pieces[k]);
+    for (size_t q = 0; q < plan.patches.size() && owner[k] == SIZE_MAX; ++q) {
+      if (!bounds[q].contains(m)) continue;
+      const PlanPolygon& polygon = plan.patches[q].polygon;
+      if (onRing(polygon.outer, m) ||
+          std::any_of(polygon.holes.begin(), polygon.holes.end(), [&](const PlanRing& r) { return onRing(r, m); }))
+        owner[k] = q;
+    }
+    if (owner[k] == SIZE_MAX) return 0;
+  }
+  size_t start = 0;
+  while (start < n && owner[start] == owner[(start + n - 1) % n]) ++start;
+  if (start == n) return 0;
+  size_t changed = 0;
+  for (size_t k = 0; k < n;) {
+    const size_t first = (start + k) % n;
+    std::vector<Edge> old;
+    while (k < n && owner[(start + k) % n] == owner[first]) old.push_back(pieces[(start + k++) % n]);
+    if (old.size() < 3) continue;
+    PlanRing points{old.front().a};
+    for (const Edge& e : old) points.push_back(midpoint(e)), points.push_back(e.b);
+    for (size_t i = 1; i + 1 < points.size(); ++i) points[i] = contours.snap(points[i], kSnapPitches * pitch);
+    PlanRing distinct;
+    for (const PlanPoint& p : points)
+      if (distinct.empty() || length(sub(p, distinct.back())) > 1e-6) distinct.push_back(p);
+    if (length(sub(distinct.back(), old.back().b)) > kOnTolerance) distinct.back() = old.back().b;
+    const std::vector<size_t> reach = chordReach(distinct, kSimplifyPitches * pitch, false);
+    std::vector<PlanPoint> path{distinct.front()};
+    for (size_t i = reach[0]; i < distinct.size(); i += reach[i]) {
+      path.push_back(distinct[i]);
+      if (i + 1 == distinct.size()) break;
+    }
+    if (path.size() >= 2 * old.size()) continue;  // no fewer cuts
+    if (!pathClear(plan, path, old, owner[first], pitch)) continue;
+    const std::vector<PlanPoint> inner(path.begin() + 1, path.end() - 1);
+    PlanRing newHole = replaceStretch(hole.outer, path.front(), path.back(), old, inner);
+    Patch& patch = plan.patches[owner[first]];
+    PlanRing* ring = nullptr;
+    PlanRing newRing;
+    for (PlanRing* candidate = &patch.polygon.outer; candidate; ) {
+      newRing = replaceStretch(*candidate, path.front(), path.back(), old, inner);
+      if (!newRing.empty()) {
+        ring = candidate;
+        break;
+      }
+      const size_t next = candidate == &patch.polygon.outer ? 0 : size_t(candidate - patch.polygon.holes.data()) + 1;
+      candidate = next < patch.polygon.holes.size() ? &patch.polygon.holes[next] : nullptr;
+    }
+    if (newHole.size() < 3 || !ring || !isSimple(newHole) || !isSimple(newRing)) continue;
+    hole.outer = std::move(newHole);
+    *ring = std::move(newRing);
+    plan.cuts = recut(plan.cuts, old, path, pitch);
+    ++changed;
+  }
+  return changed;
+}
+
 }  // namespace
 
 Plan smoothHoleOutlines(const Plan& plan, const Maps45& maps, const CheckOptions& checks, size_t& smoothed) {
@@ -390,7 +592,10 @@ Plan smoothHoleOutlines(const Plan& plan, const Maps45& maps, const CheckOptions
     for (Patch& patch : out.patches)
       for (size_t k = 0; k < patch.polygon.holes.size() && !owner; ++k)
         if (sameRing(patch.polygon.holes[k], hole.outer)) owner = &patch, inner = k;
-    if (!owner) continue;
+    if (!owner) {
+      smoothed += smoothSharedOutline(out, hole, contours, pitch) > 0;
+      continue;
+    }
     std::vector<PlanRing> others{owner->polygon.outer};
     for (size_t k = 0; k < owner->polygon.holes.size(); ++k)
       if (k != inner) others.push_back(owner->polygon.holes[k]);

@@ -143,3 +143,21 @@ test('the report names the construction kept and measures the card against the m
   assert.throws(() => engine.design(bytes, { design: { construction: 'domes' } }),
     { code: 'InvalidArgument', message: /design\.construction must be 'auto', 'stairs' or 'boxes'/ });
 });
+
+test('the report says whether the card beats the naive one, and the torus gets a sill to', () => {
+  const read = (file) => fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', file));
+  const bunny = engine.design(read('bunny.glb'), { maps: { pitchMm: 1 } }).report;
+  assert.equal(bunny.beatsBaseline, true);
+  assert.equal(bunny.stripGapMm, 3);
+  assert.ok(!bunny.changes.some((c) => c.kind === 'sill'), JSON.stringify(bunny.changes));
+  // No default fit shows the ring's inner bottom through its hole: the extra fits do.
+  const torus = engine.design(read('torus.glb'), { maps: { pitchMm: 1 } }).report;
+  assert.equal(torus.beatsBaseline, true);
+  assert.equal(torus.stripGapMm, 10);
+  const sill = torus.changes.find((c) => c.kind === 'sill');
+  assert.ok(sill, JSON.stringify(torus.changes));
+  assert.match(sill.reason, /flap folded back from under an opening/);
+  assert.ok(sill.xMinMm > 100 && sill.xMaxMm < 180, JSON.stringify(sill));
+  const stairsAlone = engine.design(read('torus.glb'), { maps: { pitchMm: 1 }, design: { construction: 'stairs' } }).report;
+  assert.equal(stairsAlone.beatsBaseline, false);
+});

@@ -11,6 +11,7 @@ const STAGE_WORDS = {
   strength: 'Checking that the paper is strong enough',
   refit: 'Fitting again, closer to the surface',
   compare: 'Finishing the other cards and keeping the closest',
+  rescue: 'Fitting two more cards, with fewer cuts',
   done: 'Drawing the card',
 };
 

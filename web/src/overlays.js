@@ -50,6 +50,7 @@ function changeText(change) {
     case 'beam': return `A support shelf was added ${where} so that the card stands.`;
     case 'hole': return `The paper ${where} is cut out where the model has an opening.`;
     case 'strengthened': return `A prop was added ${where} so that a floppy piece does not sag.`;
+    case 'sill': return `A flap ${where} folds back into the opening, held by a narrow post, to show the surface seen through it.`;
     default: return `A change ${where}.`;
   }
 }

@@ -64,7 +64,8 @@ enum class Construction : uint8_t {
   /// the one with the smallest sum of its volume, surface and 45-degree contour differences,
   /// twice its front contour difference and twice the share of its features it does not show
   /// (100 - DesignReport::featuresShownPercent; percent), and half a point per cut; a tie keeps
-  /// the staircases, then the default fit. Boxes win on rounded blobs (the sphere, the duck,
+  /// the staircases, then the default fit. A card that beats the naive one of baseline.h is
+  /// kept before any that does not (DesignOptions::beatBaselineStripGapMm). Boxes win on rounded blobs (the sphere, the duck,
   /// the torus), where staircases need supports that cut steps out of the silhouette;
   /// staircases win on slopes and steps (the stairs, the house's roof, the bunny).
   Auto,
@@ -143,6 +144,19 @@ struct DesignOptions {
   /// (each such run is one cut line). Higher lines neighbouring strips up over longer runs, so
   /// the card has fewer, longer cuts. Default 3.
   double cutCostMm2 = 3;
+  /// Under Auto, the bar every card should clear is designBaseline's naive card (baseline.h)
+  /// on the same maps: a lower surface difference, lower contour differences in both views
+  /// (fidelity.h; a 0 for both cards also counts) and fewer cuts. When none of the cards clears
+  /// it, two more are fitted, one per construction, with default costs, this stripGapMm
+  /// (coarser strips: fewer cuts) and sills (DesignChange::Sill: more of the surface seen
+  /// through an opening), and the card kept is the closest of those that clear the bar, or of
+  /// all when none does. They are not fitted when each card falls short only by tying the
+  /// naive card's surface and has no opening (no sill could break the tie). mm, 0 or 0.01..50; 0
+  /// never fits them, and keeps the closest card as if none cleared the bar. Default 10: on the
+  /// bench's torus the cards of the default fits show its surface no better than the baseline
+  /// does (at the bound of a staircase per column); at 8 the extra box card still cuts more
+  /// lines than the baseline at 0.25 mm. Staircase and Box alone ignore it.
+  double beatBaselineStripGapMm = 10;
   /// l_min: folds shorter than this are no hinge for stability, mm; 0..50. Default 2 (spec
   /// 3.0). The report's stability verdict uses the same rule.
   double minFoldLengthMm = 2;
@@ -165,7 +179,8 @@ struct DesignOptions {
   /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength" (of the
   /// staircase construction's default fit, under Auto), "refit" (Auto with a surface-first
   /// fit: the cards are fitted again, surface first), "compare" (Auto only: the last cards are
-  /// being finished, then all are compared), with fractions of designParallel's own run, on
+  /// being finished, then all are compared), "rescue" (Auto, when no card beats the naive one:
+  /// see beatBaselineStripGapMm), with fractions of designParallel's own run, on
   /// the calling thread. Empty (default): no reports.
   DesignProgress progress;
 };
@@ -186,6 +201,10 @@ struct DesignChange {
     /// A weak patch propped: a new V wall from under an H patch down to the floor, or a new H
     /// shelf from a V patch back to the back, across the x-range (thesis 5.2.2)
     Strengthened,
+    /// A flap of the V under an opening folded back into it as an H, to show a surface facing
+    /// up that the opening shows behind that V (a ring's inner bottom), held by a post: a V
+    /// strip w_min wide rising from the flap's back edge through the opening to the H above
+    Sill,
   };
   Kind kind = Kind::Dropped;
   double xMinMm = 0, xMaxMm = 0;
@@ -243,6 +262,14 @@ struct DesignReport {
   /// surfaceFirstMissCostMm and surfaceFirstFrontWeight when the surface-first card was kept.
   double surfaceMissCostMm = 0;
   double frontWeight = 0;
+  /// The DesignOptions::stripGapMm its fit used: beatBaselineStripGapMm when Auto kept one of
+  /// the cards fitted to clear the naive card's bar.
+  double stripGapMm = 0;
+  /// Under Auto with beatBaselineStripGapMm > 0: the card clears its bar, with a lower surface
+  /// difference, lower contour differences in both views (or 0 for both cards) and fewer cuts
+  /// than designBaseline's card on the same maps. False otherwise, and always for Staircase or
+  /// Box alone.
+  bool beatsBaseline = false;
   /// The spec-5 metrics of the returned plan against the model as the maps show it
   /// (measureFidelity on the maps, at their pitch and the default tolerances).
   FidelityReport fidelity;
@@ -275,7 +302,8 @@ struct Design {
 /// and ~50 ms (boxes). Auto fits each construction twice (the surface-first fit: see
 /// surfaceFirstMissCostMm): the native build makes two of the four cards on a second thread,
 /// one staircase and one box card on each (~130 ms in all), the wasm build, which has no
-/// threads, all four one after the other (~280 ms).
+/// threads, all four one after the other (~280 ms). Auto also designs and measures the naive
+/// card, and when no card beats it fits two more (beatBaselineStripGapMm).
 Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
                               const DesignOptions& options = {});
 

@@ -89,13 +89,14 @@ Result<FidelityReport> measureFidelity(const Plan& plan, const Maps45& maps, con
 
 /// The lowest surface difference (percent, as FidelityReport::surfaceDifferencePercent) that
 /// any card can reach whose every plan column is one descending staircase, back to floor, with
-/// its folds on the cell boundaries of `maps`. Those are the cards designParallel and
-/// designBaseline make. (In a parallel OA a column without a cut through it is always such a
-/// staircase, because the plan is the 45-degree image. Openings that show the base only where
-/// the model does not change the number.) Each column gets its best staircase, found by dynamic
+/// its folds on the cell boundaries of `maps`. Those are the cards designBaseline makes, and
+/// designParallel's but for a sill (design.h, DesignChange::Sill), the one way it has past the
+/// bound. (In a parallel OA a column without a cut through it is always such a staircase,
+/// because the plan is the 45-degree image. Openings that show the base only where the model
+/// does not change the number.) Each column gets its best staircase, found by dynamic
 /// programming over the rows. The card's closed-size limit and minimum widths are ignored, so
 /// the bound may be out of reach, but no such card does better. A design at this number shows
-/// the model's surface as well as the construction can.
+/// the model's surface as well as a staircase per column can.
 /// Time: columns x rows x (backHeightMm + floorDepthMm) / pitch steps (~0.14 s on the default
 /// card at 0.5 mm). InvalidArgument as for the maps overload of measureFidelity, and when
 /// card.backHeightMm is not a whole number of pitches; NoTriangles as checkModelStandsOut (maps.h).
