@@ -464,6 +464,29 @@ std::vector<bool> droppedColumns(const DesignReport& report, const Segmentation&
   return out;
 }
 
+// The bar Auto's cards should clear: the naive card's (baseline.h) surface difference, contour
+// differences in both views and cut count, each beaten (DesignOptions::beatBaselineStripGapMm).
+struct NaiveBar {
+  FidelityReport naive;
+
+  // A difference both cards get exactly right (0) is no shortfall.
+  static bool below(double card, double naiveValue) { return card < naiveValue || (card == 0 && naiveValue == 0); }
+  bool othersCleared(const FidelityReport& f) const {
+    return below(f.contourDifferenceFrontPercent, naive.contourDifferenceFrontPercent) &&
+           below(f.contourDifference45Percent, naive.contourDifference45Percent) && f.cutCount < naive.cutCount;
+  }
+  bool clearedBy(const DesignReport& r) const {
+    return othersCleared(r.fidelity) && below(r.fidelity.surfaceDifferencePercent, naive.surfaceDifferencePercent);
+  }
+  // Only a sill, in an opening, shows more surface than a staircase per column can: a card short
+  // of the bar only by tying the naive card's surface, without an opening, is as good as the
+  // extra fits could make it.
+  bool mendable(const DesignReport& r) const {
+    return !othersCleared(r.fidelity) || r.fidelity.surfaceDifferencePercent > naive.surfaceDifferencePercent ||
+           r.holeCount > 0;
+  }
+};
+
 // The metrics of the report; `model` is modelContours at `metrics`.
 Status measure(Design& design, const Maps45& maps, const detail::ModelContours& model, const Card& card,
                const FidelityOptions& metrics) {
@@ -580,34 +603,15 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   for (const Result<Design>& candidate : cards)
     if (!candidate.isOk()) return candidate.status();
   if (options.beatBaselineStripGapMm > 0) {
-    // The naive card (baseline.h) is the bar every card should clear: a lower surface
-    // difference, lower contour differences in both views and fewer cuts. When no card clears
-    // it, two more are fitted with coarser strips (fewer cuts) and sills (more surface).
+    // When no card clears the naive card's bar, two more are fitted with coarser strips (fewer
+    // cuts) and sills (more surface).
     auto naive = designBaseline(maps, card);
     if (!naive.isOk()) return naive.status();
-    auto bar = detail::measureFidelity(naive.value(), maps, card, metrics, model);
-    if (!bar.isOk()) return bar.status();
-    const FidelityReport& b = bar.value();
-    // A difference both cards get exactly right (0) is no shortfall.
-    const auto below = [](double cardValue, double naiveValue) {
-      return cardValue < naiveValue || (cardValue == 0 && naiveValue == 0);
-    };
-    const auto othersBelow = [&](const FidelityReport& f) {
-      return below(f.contourDifferenceFrontPercent, b.contourDifferenceFrontPercent) &&
-             below(f.contourDifference45Percent, b.contourDifference45Percent) && f.cutCount < b.cutCount;
-    };
-    const auto clears = [&](const Result<Design>& candidate) {
-      const FidelityReport& f = candidate.value().report.fidelity;
-      return othersBelow(f) && below(f.surfaceDifferencePercent, b.surfaceDifferencePercent);
-    };
-    // Only a sill, in an opening, shows more surface than a staircase per column can: a card
-    // short of the bar only by tying the naive card's surface, without an opening, is as good
-    // as the extra fits could make it.
-    const auto mendable = [&](const Result<Design>& candidate) {
-      const FidelityReport& f = candidate.value().report.fidelity;
-      return !othersBelow(f) || f.surfaceDifferencePercent > b.surfaceDifferencePercent ||
-             candidate.value().report.holeCount > 0;
-    };
+    auto naiveFidelity = detail::measureFidelity(naive.value(), maps, card, metrics, model);
+    if (!naiveFidelity.isOk()) return naiveFidelity.status();
+    const NaiveBar bar{naiveFidelity.value()};
+    const auto clears = [&bar](const Result<Design>& candidate) { return bar.clearedBy(candidate.value().report); };
+    const auto mendable = [&bar](const Result<Design>& candidate) { return bar.mendable(candidate.value().report); };
     if (std::none_of(cards.begin(), cards.end(), clears) && std::any_of(cards.begin(), cards.end(), mendable)) {
       reached("rescue", kRescueShare);
       DesignOptions coarse = options;
