@@ -23,7 +23,7 @@ namespace {
 constexpr FidelityOptions kMetrics{};
 
 struct Candidate {
-  int column = 0, row = 0;
+  int column = 0;
   int frontLevel = 0;   ///< depth of the V the cell lies on, pitches
   double heightMm = 0;  ///< height at which an H shows the cell exactly
 };
@@ -82,7 +82,7 @@ std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps) {
       for (int j = lowest + 1; j < g.rows && grid.keys[g.cell(i, j)] == front; ++j) {
         const size_t c = g.cell(i, j);
         if (maps.triangle[c] >= 0 && maps.normals[3 * c + 1] >= normalCos)
-          candidates.push_back({i, j, levelOf(front), double(maps.depthMm[c]) + maps.cellU(j)});
+          candidates.push_back({i, levelOf(front), double(maps.depthMm[c]) + maps.cellU(j)});
       }
     }
     // The flap's plane: the (front V, H height) that shows most of them within the tolerance.
@@ -98,12 +98,11 @@ std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps) {
 
     SillLayout sill;
     sill.flapKey = hKey(flapLevel);
-    sill.first = g.columns, sill.last = -1, sill.topRow = g.rows;
+    sill.first = g.columns, sill.last = -1;
     for (const Candidate& k : candidates) {
       if (k.frontLevel != frontLevel || std::fabs(flapLevel * p - k.heightMm) > tolerance) continue;
       sill.first = std::min(sill.first, k.column);
       sill.last = std::max(sill.last, k.column);
-      sill.topRow = std::min(sill.topRow, k.row);
     }
     // The flap meets its V where that V is flapLevel high: the row boundary at u = flap - front.
     sill.hingeRow = t - (flapLevel - frontLevel);
@@ -111,9 +110,7 @@ std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps) {
     // the back it stands before (a post further forward hides more of the opening's outline).
     const int backLevel = std::max(1, int(std::ceil(kMetrics.contourDepthJumpMm / p)) - 1);
     sill.topRow = t - (flapLevel - backLevel);
-    if (backLevel < 1 || backLevel >= frontLevel || sill.topRow < 0 || sill.hingeRow <= sill.topRow ||
-        sill.hingeRow >= g.rows)
-      continue;
+    if (backLevel >= frontLevel || sill.topRow < 0 || sill.hingeRow <= sill.topRow || sill.hingeRow >= g.rows) continue;
     sill.postKey = vKey(backLevel);
     while (sill.last - sill.first + 1 < w) {  // at least w_min wide, inside the opening's columns
       if (bottom.count(sill.last + 1)) ++sill.last;

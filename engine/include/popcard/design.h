@@ -65,9 +65,10 @@ enum class Construction : uint8_t {
   /// twice its front contour difference and twice the share of its features it does not show
   /// (100 - DesignReport::featuresShownPercent; percent), and half a point per cut; a tie keeps
   /// the staircases, then the default fit. A card that beats the naive one of baseline.h is
-  /// kept before any that does not (DesignOptions::beatBaselineStripGapMm). Boxes win on rounded blobs (the sphere, the duck,
-  /// the torus), where staircases need supports that cut steps out of the silhouette;
-  /// staircases win on slopes and steps (the stairs, the house's roof, the bunny).
+  /// kept before any that does not (DesignOptions::beatBaselineStripGapMm). Boxes win on
+  /// rounded blobs (the sphere, the duck, the torus), where staircases need supports that cut
+  /// steps out of the silhouette; staircases win on slopes and steps (the stairs, the house's
+  /// roof, the bunny).
   Auto,
   /// Each strip the least-cost staircase, with legs and beams until rigid (thesis Ch. 3).
   Staircase,
@@ -151,11 +152,12 @@ struct DesignOptions {
   /// (coarser strips: fewer cuts) and sills (DesignChange::Sill: more of the surface seen
   /// through an opening), and the card kept is the closest of those that clear the bar, or of
   /// all when none does. They are not fitted when each card falls short only by tying the
-  /// naive card's surface and has no opening (no sill could break the tie). mm, 0 or 0.01..50; 0
-  /// never fits them, and keeps the closest card as if none cleared the bar. Default 10: on the
-  /// bench's torus the cards of the default fits show its surface no better than the baseline
-  /// does (at the bound of a staircase per column); at 8 the extra box card still cuts more
-  /// lines than the baseline at 0.25 mm. Staircase and Box alone ignore it.
+  /// naive card's surface and has no opening (no sill could break the tie). mm, 0 or
+  /// 0.01..50; 0 never fits them, and keeps the closest card as if none cleared the bar.
+  /// Default 10: on the bench's torus the cards of the default fits show its surface no better
+  /// than the baseline does (at the bound of a staircase per column), and with 10 the extra
+  /// box card beats the baseline at 1, 0.5 and 0.25 mm; with 8 it still cuts more lines than
+  /// the baseline at 0.25 mm. Staircase and Box alone ignore it.
   double beatBaselineStripGapMm = 10;
   /// l_min: folds shorter than this are no hinge for stability, mm; 0..50. Default 2 (spec
   /// 3.0). The report's stability verdict uses the same rule.
@@ -180,8 +182,8 @@ struct DesignOptions {
   /// staircase construction's default fit, under Auto), "refit" (Auto with a surface-first
   /// fit: the cards are fitted again, surface first), "compare" (Auto only: the last cards are
   /// being finished, then all are compared), "rescue" (Auto, when no card beats the naive one:
-  /// see beatBaselineStripGapMm), with fractions of designParallel's own run, on
-  /// the calling thread. Empty (default): no reports.
+  /// see beatBaselineStripGapMm), with fractions of designParallel's own run, on the calling
+  /// thread. Empty (default): no reports.
   DesignProgress progress;
 };
 
