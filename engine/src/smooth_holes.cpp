@@ -347,15 +347,21 @@ bool onRing(const PlanRing& ring, PlanPoint p) {
   return false;
 }
 
+// The points without those within 1e-6 mm of the one before (snapping can merge neighbours).
+PlanRing withoutRepeats(const PlanRing& points) {
+  PlanRing distinct;
+  for (const PlanPoint& p : points)
+    if (distinct.empty() || length(sub(p, distinct.back())) > 1e-6) distinct.push_back(p);
+  return distinct;
+}
+
 // The smoothed ring for `hole`, or an empty ring when it would not stay clear of the rest of
 // its patch (`others`: the patch's outer ring and its other holes).
 PlanRing smoothedRing(const PlanRing& hole, const std::vector<PlanRing>& others, const ContourIndex& contours,
                       double pitch) {
   PlanRing points = densify(hole, pitch);
   for (PlanPoint& p : points) p = contours.snap(p, kSnapPitches * pitch);
-  PlanRing distinct;
-  for (const PlanPoint& p : points)
-    if (distinct.empty() || length(sub(p, distinct.back())) > 1e-6) distinct.push_back(p);
+  PlanRing distinct = withoutRepeats(points);
   while (distinct.size() > 1 && length(sub(distinct.front(), distinct.back())) <= 1e-6) distinct.pop_back();
   if (distinct.size() < 3) return {};
   PlanRing ring = fewestEdgeOutline(distinct, pitch);
@@ -423,11 +429,11 @@ size_t vertexAt(PlanRing& ring, PlanPoint p) {
 PlanRing replaceStretch(PlanRing ring, PlanPoint s, PlanPoint e, const std::vector<Edge>& old,
                         std::vector<PlanPoint> inner) {
   if (vertexAt(ring, s) == SIZE_MAX || vertexAt(ring, e) == SIZE_MAX) return {};
-  size_t from = vertexAt(ring, s), to = vertexAt(ring, e);
+  size_t from = vertexAt(ring, s), to = vertexAt(ring, e);  // found again: inserting e may move s
   const size_t n = ring.size();
   const auto alongFrom = [&](size_t start, size_t end) {
     for (size_t k = start; k != end; k = (k + 1) % n)
-      if (!onPieces(old, addScaled(ring[k], sub(ring[(k + 1) % n], ring[k]), 0.5))) return false;
+      if (!onPieces(old, midpoint({ring[k], ring[(k + 1) % n]}))) return false;
     return true;
   };
   if (!alongFrom(from, to)) {
@@ -471,7 +477,7 @@ bool pathClear(const Plan& plan, const std::vector<PlanPoint>& path, const std::
     if (!clearOf(polygon.outer) || !std::all_of(polygon.holes.begin(), polygon.holes.end(), clearOf)) return false;
     if (k == owner) continue;
     for (size_t c = 0; c + 1 < path.size(); ++c)
-      if (contain(orientedRings(polygon), addScaled(path[c], sub(path[c + 1], path[c]), 0.5)).inside) return false;
+      if (contain(orientedRings(polygon), midpoint({path[c], path[c + 1]})).inside) return false;
   }
   return std::all_of(plan.holes.begin(), plan.holes.end(), [&](const PlanPolygon& h) { return clearOf(h.outer); });
 }
@@ -542,9 +548,7 @@ size_t smoothSharedOutline(Plan& plan, PlanPolygon& hole, const ContourIndex& co
     PlanRing points{old.front().a};
     for (const Edge& e : old) points.push_back(midpoint(e)), points.push_back(e.b);
     for (size_t i = 1; i + 1 < points.size(); ++i) points[i] = contours.snap(points[i], kSnapPitches * pitch);
-    PlanRing distinct;
-    for (const PlanPoint& p : points)
-      if (distinct.empty() || length(sub(p, distinct.back())) > 1e-6) distinct.push_back(p);
+    PlanRing distinct = withoutRepeats(points);
     if (length(sub(distinct.back(), old.back().b)) > kOnTolerance) distinct.back() = old.back().b;
     const std::vector<size_t> reach = chordReach(distinct, kSimplifyPitches * pitch, false);
     std::vector<PlanPoint> path{distinct.front()};
@@ -556,17 +560,18 @@ size_t smoothSharedOutline(Plan& plan, PlanPolygon& hole, const ContourIndex& co
     if (!pathClear(plan, path, old, owner[first], pitch)) continue;
     const std::vector<PlanPoint> inner(path.begin() + 1, path.end() - 1);
     PlanRing newHole = replaceStretch(hole.outer, path.front(), path.back(), old, inner);
-    Patch& patch = plan.patches[owner[first]];
+    // The ring of the owning patch that runs along the stretch: its outer ring or a hole.
+    PlanPolygon& polygon = plan.patches[owner[first]].polygon;
+    std::vector<PlanRing*> rings{&polygon.outer};
+    for (PlanRing& h : polygon.holes) rings.push_back(&h);
     PlanRing* ring = nullptr;
     PlanRing newRing;
-    for (PlanRing* candidate = &patch.polygon.outer; candidate; ) {
+    for (PlanRing* candidate : rings) {
       newRing = replaceStretch(*candidate, path.front(), path.back(), old, inner);
       if (!newRing.empty()) {
         ring = candidate;
         break;
       }
-      const size_t next = candidate == &patch.polygon.outer ? 0 : size_t(candidate - patch.polygon.holes.data()) + 1;
-      candidate = next < patch.polygon.holes.size() ? &patch.polygon.holes[next] : nullptr;
     }
     if (newHole.size() < 3 || !ring || !isSimple(newHole) || !isSimple(newRing)) continue;
     hole.outer = std::move(newHole);
