@@ -247,6 +247,163 @@ TEST_CASE("FOLD export is a proper planar graph whose triangles tile the sheet m
   }
 }
 
+// Length over width of a triangle: its longest side over the height on that side.
+double lengthOverWidth(const json& coords, const json& face) {
+  double longest = 0;
+  for (size_t i = 0; i < 3; ++i) {
+    const json& p = coords[face[i].get<size_t>()];
+    const json& q = coords[face[(i + 1) % 3].get<size_t>()];
+    longest = std::max(longest, std::hypot(q[0].get<double>() - p[0].get<double>(), q[1].get<double>() - p[1].get<double>()));
+  }
+  return longest * longest / (2 * std::fabs(ringArea(coords, face)));
+}
+
+json foldJson(const Plan& plan, FoldCuts cuts) {
+  FoldOptions options;
+  options.cuts = cuts;
+  auto text = exportFold(plan, options);
+  REQUIRE(text.isOk());
+  return json::parse(text.value());
+}
+
+TEST_CASE("FOLD triangles are each patch's constrained Delaunay triangulation", "[exports]") {
+  for (const auto& [name, art] : testPlans()) {
+    INFO(name);
+    const json doc = foldJson(built(art));
+    const json& coords = doc["vertices_coords"];
+    // The corner facing each side, per directed side of a face.
+    std::map<std::pair<size_t, size_t>, size_t> facing;
+    for (const json& face : doc["faces_vertices"]) {
+      REQUIRE(face.size() == 3);
+      for (size_t k = 0; k < 3; ++k) facing[{face[k], face[(k + 1) % 3]}] = face[(k + 2) % 3];
+    }
+    auto angle = [&](size_t at, size_t a, size_t b) {
+      const double ax = coords[a][0].get<double>() - coords[at][0].get<double>(), au = coords[a][1].get<double>() - coords[at][1].get<double>();
+      const double bx = coords[b][0].get<double>() - coords[at][0].get<double>(), bu = coords[b][1].get<double>() - coords[at][1].get<double>();
+      return std::atan2(std::fabs(ax * bu - au * bx), ax * bx + au * bu);
+    };
+    // The Delaunay certificate: across every diagonal inside a patch, the two facing angles sum
+    // to at most pi, so no flip could raise the smallest angle.
+    size_t diagonals = 0;
+    for (size_t e = 0; e < doc["edges_vertices"].size(); ++e) {
+      if (doc["edges_assignment"][e] != "F") continue;
+      const size_t a = doc["edges_vertices"][e][0], b = doc["edges_vertices"][e][1];
+      REQUIRE(facing.count({a, b}) == 1);
+      REQUIRE(facing.count({b, a}) == 1);
+      CHECK(angle(facing[{a, b}], a, b) + angle(facing[{b, a}], a, b) <= 3.14159265358979 + 1e-9);
+      ++diagonals;
+    }
+    CHECK(diagonals > 0);
+  }
+}
+
+TEST_CASE("FOLD triangles: no sliver across a patch, at most the outline's own thinness", "[exports]") {
+  for (const auto& [name, art] : testPlans()) {
+    const Plan plan = built(art);
+    const json doc = foldJson(plan);
+    double worst = 0;
+    for (const json& face : doc["faces_vertices"]) worst = std::max(worst, lengthOverWidth(doc["vertices_coords"], face));
+    // Ear clipping left up to 52 here (the staircase); the worst now are 10 mm cuts seen from a
+    // sheet corner across a 10 mm strip 30 to 60 mm long, which the strip's outline forces.
+    INFO(name << ": worst length over width " << worst);
+    CHECK(worst <= 12);
+  }
+}
+
+TEST_CASE("FOLD vertices_vertices and vertices_edges list every neighbour counter-clockwise", "[exports]") {
+  for (const FoldCuts cuts : {FoldCuts::Assigned, FoldCuts::Split}) {
+    for (const auto& [name, art] : testPlans()) {
+      INFO(name << (cuts == FoldCuts::Split ? " (split cuts)" : ""));
+      const json doc = foldJson(built(art), cuts);
+      const json& coords = doc["vertices_coords"];
+      const json& edges = doc["edges_vertices"];
+      const json& neighbours = doc["vertices_vertices"];
+      const json& incident = doc["vertices_edges"];
+      REQUIRE(neighbours.size() == coords.size());
+      REQUIRE(incident.size() == coords.size());
+      std::vector<std::multiset<size_t>> fromEdges(coords.size());
+      for (const json& e : edges) fromEdges[e[0].get<size_t>()].insert(e[1].get<size_t>()), fromEdges[e[1].get<size_t>()].insert(e[0].get<size_t>());
+      for (size_t v = 0; v < coords.size(); ++v) {
+        REQUIRE(neighbours[v].size() == incident[v].size());
+        CHECK(std::multiset<size_t>(neighbours[v].begin(), neighbours[v].end()) == fromEdges[v]);
+        double previous = -1;
+        for (size_t i = 0; i < neighbours[v].size(); ++i) {
+          const size_t n = neighbours[v][i], e = incident[v][i];
+          CHECK(std::set<size_t>{edges[e][0], edges[e][1]} == std::set<size_t>{v, n});
+          const double dx = coords[n][0].get<double>() - coords[v][0].get<double>();
+          const double du = coords[n][1].get<double>() - coords[v][1].get<double>();
+          double a = std::atan2(du, dx);
+          if (a < 0) a += 2 * 3.14159265358979;
+          CHECK(a >= previous);  // counter-clockwise from +x
+          previous = a;
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("FOLD with split cuts: no C edge, the folded form's vertices, the same plan read back", "[exports]") {
+  for (const auto& [name, art] : testPlans()) {
+    INFO(name);
+    const Plan plan = built(art);
+    const json withC = foldJson(plan, FoldCuts::Assigned), split = foldJson(plan, FoldCuts::Split);
+    const auto count = [](const json& doc, const char* kind) {
+      return size_t(std::count(doc["edges_assignment"].begin(), doc["edges_assignment"].end(), kind));
+    };
+    CHECK(count(split, "C") == 0);
+    // Each C stretch becomes two B edges, one per side of the cut.
+    CHECK(count(split, "B") == count(withC, "B") + 2 * count(withC, "C"));
+    for (const char* kind : {"M", "V", "F"}) CHECK(count(split, kind) == count(withC, kind));
+    CHECK(split["frame_attributes"] == json::array({"2D"}));
+    // Frame 0 has the folded form's vertices, so both frames share every index.
+    const json& folded = split["file_frames"][0];
+    CHECK(split["vertices_coords"].size() == folded["vertices_coords"].size());
+    CHECK(split["faces_vertices"] == folded["faces_vertices"]);
+    CHECK(split["edges_vertices"] == folded["edges_vertices"]);
+    CHECK(withC["faces_vertices"].size() == split["faces_vertices"].size());
+    // Copies of a vertex share its coordinates: the same points as the C variant.
+    std::set<std::vector<double>> pointsWithC, pointsSplit;
+    for (const json& p : withC["vertices_coords"]) pointsWithC.insert(p.get<std::vector<double>>());
+    for (const json& p : split["vertices_coords"]) pointsSplit.insert(p.get<std::vector<double>>());
+    CHECK(pointsWithC == pointsSplit);
+    // Read back, both are the same plan.
+    auto a = planFromFold(withC.dump()), b = planFromFold(split.dump());
+    REQUIRE(a.isOk());
+    INFO(b.status().message());
+    REQUIRE(b.isOk());
+    CHECK(b.value().patches.size() == a.value().patches.size());
+    CHECK(b.value().folds.size() == a.value().folds.size());
+    CHECK(b.value().cuts.size() == a.value().cuts.size());
+    CHECK(b.value().holes.size() == a.value().holes.size());
+    const Verdict va = verdictOf(a.value()), vb = verdictOf(b.value());
+    CHECK(vb.foldable == va.foldable);
+    CHECK(vb.kinds == va.kinds);
+    CHECK(vb.stable == va.stable);
+    CHECK(vb.dof == va.dof);
+  }
+}
+
+TEST_CASE("FOLD metadata: creator, title, frame titles and the model-to-card placement", "[exports]") {
+  const Plan plan = built(boxPlan());
+  FoldOptions options;
+  options.title = "house.glb";
+  options.modelToCardMm = {1000, 0, 0, 0, 0, 1000, 0, 0, 0, 0, 1000, 0, 138.5, 0, 12, 1};
+  const json doc = json::parse(exportFold(plan, options).value());
+  CHECK(doc["file_creator"] == "popcard");
+  CHECK(doc["file_title"] == "house.glb");
+  CHECK(doc["frame_title"] == "crease pattern (flat card, printed side up)");
+  CHECK(doc["file_frames"][0]["frame_title"] == "card standing open at 90 degrees");
+  CHECK(doc["popcard:modelToCardMm"].get<std::vector<double>>() == options.modelToCardMm);
+  CHECK_FALSE(foldJson(plan).contains("popcard:modelToCardMm"));
+  CHECK(planFromFold(doc.dump()).isOk());
+  for (const std::vector<double>& bad : {std::vector<double>(15, 1.0), std::vector<double>(16, std::nan(""))}) {
+    options.modelToCardMm = bad;
+    const auto refused = exportFold(plan, options);
+    CHECK(refused.status().code() == ErrorCode::InvalidArgument);
+    CHECK(refused.status().message().find("modelToCardMm") != std::string::npos);
+  }
+}
+
 TEST_CASE("FOLD round trip: the checks give the same verdict and counts", "[exports]") {
   for (const auto& [name, art] : testPlans()) {
     INFO(name);

@@ -124,7 +124,19 @@ TEST_CASE("auto-fit keeps every vertex inside the closed card, on the floor, cen
       REQUIRE(placed.isOk());
       const PlacedMesh& m = placed.value();
       CHECK(m.clippedTriangles == 0);
-      CHECK(m.indices.size() == mesh.indices.size());
+      REQUIRE(m.indices.size() == mesh.indices.size());
+      // modelToCardMm takes every model corner to its placed point.
+      const auto& M = m.modelToCardMm;
+      CHECK(M[3] == 0);
+      CHECK(M[7] == 0);
+      CHECK(M[11] == 0);
+      CHECK(M[15] == 1);
+      for (size_t k = 0; k < mesh.indices.size(); k += 97) {
+        const float* q = &mesh.positions[3 * mesh.indices[k]];
+        const Vec3 p = vertex(m, m.indices[k]);
+        for (size_t row = 0; row < 3; ++row)
+          CHECK(M[row] * q[0] + M[4 + row] * q[1] + M[8 + row] * q[2] + M[12 + row] == Approx(p[row]).margin(1e-9 * card.widthMm));
+      }
       const double limit = card.closedLimitMm();
       double worst = 0;
       for (size_t v = 0; v < m.positions.size() / 3; ++v) {

@@ -133,15 +133,29 @@ val bytesValue(const std::string& text) {
   return copyToJs(std::vector<uint8_t>(text.begin(), text.end()));
 }
 
-popcard::Result<std::string> exportText(const popcard::Plan& plan, const std::string& format,
+popcard::Result<std::string> exportText(const popcard::Design& design, const std::string& format,
                                         const val& options) {
+  const popcard::Plan& plan = design.plan;
   std::string title;
   if (!options.isUndefined() && options["title"].typeOf().as<std::string>() == "string")
     title = options["title"].as<std::string>();
   if (format == "svg") return popcard::exportPrintSvg(plan, {10, title});
   if (format == "cut-svg") return popcard::exportCutSvg(plan);
   if (format == "dxf") return popcard::exportDxf(plan);
-  if (format == "fold") return popcard::exportFold(plan, {"popcard", title});
+  if (format == "fold") {
+    popcard::FoldOptions fold;
+    fold.title = title;
+    fold.modelToCardMm = design.report.modelToCardMm;
+    const val cuts = options.isUndefined() ? val::undefined() : options["foldCuts"];
+    if (!cuts.isUndefined()) {
+      const bool named = cuts.typeOf().as<std::string>() == "string";
+      const std::string name = named ? cuts.as<std::string>() : "";
+      if (name == "split") fold.cuts = popcard::FoldCuts::Split;
+      else if (name != "c")
+        return popcard::Status(popcard::ErrorCode::InvalidArgument, "foldCuts must be 'c' or 'split'");
+    }
+    return popcard::exportFold(plan, fold);
+  }
   if (format == "pdf") {
     popcard::PdfOptions pdf;
     pdf.title = title;
@@ -205,7 +219,7 @@ class Session {
       auto glb = popcard::exportGlb(design_->plan, gltf);
       return glb.isOk() ? okValue(copyToJs(glb.value())) : errorValue(glb.status());
     }
-    auto text = exportText(design_->plan, format, options);
+    auto text = exportText(*design_, format, options);
     return text.isOk() ? okValue(bytesValue(text.value())) : errorValue(text.status());
   }
 

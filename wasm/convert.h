@@ -269,6 +269,11 @@ inline val reportValue(const DesignReport& report) {
   out.set("frontWeight", report.frontWeight);
   out.set("stripGapMm", report.stripGapMm);
   out.set("beatsBaseline", report.beatsBaseline);
+  val placement = val::object();
+  val matrix = val::array();
+  for (size_t i = 0; i < report.modelToCardMm.size(); ++i) matrix.set(i, report.modelToCardMm[i]);
+  placement.set("modelToCardMm", matrix);
+  out.set("placement", placement);
   out.set("fidelity", fidelityValue(report.fidelity));
   out.set("changes", changesValue(report.changes));
   return out;

@@ -104,6 +104,12 @@ export interface DesignReport {
   stripGapMm: number;
   /** Auto only: the card beats the naive height-field card on surface, both contours and cuts */
   beatsBaseline: boolean;
+  /**
+   * where the model stands on the card: modelToCardMm is the 4 x 4 matrix (16 numbers,
+   * column-major as in glTF) from the model's scene coordinates to card mm at 90 degrees
+   * (x along the central fold, y up the back, z out along the floor)
+   */
+  placement: { modelToCardMm: number[] };
   /** the card against the model (engine fidelity.h): percent differences, 0 = exact */
   fidelity: {
     volumeDifferencePercent: number;
@@ -165,7 +171,7 @@ export interface Popcard {
   design(bytes: Uint8Array | ArrayBuffer, options?: Options, onProgress?: (progress: DesignProgress) => void): { stats: MeshStats; report: DesignReport; plan: Plan };
   designArrays(positions: Float32Array, indices: Uint32Array, options?: Options, onProgress?: (progress: DesignProgress) => void): { stats: MeshStats; report: DesignReport; plan: Plan };
   strength(): StrengthReport;
-  exportFile(format: ExportFormat, options?: { title?: string; page?: 'a4' | 'letter'; angleDeg?: number }): Uint8Array;
+  exportFile(format: ExportFormat, options?: { title?: string; page?: 'a4' | 'letter'; angleDeg?: number; foldCuts?: 'c' | 'split' }): Uint8Array;
   dispose(): void;
 }
 

@@ -133,7 +133,8 @@ class Popcard {
 
   /**
    * A template of the last design as bytes: format 'pdf' ({page: 'a4'|'letter', title}),
-   * 'svg' (print), 'cut-svg' (cutting machines), 'dxf', 'fold' or 'glb' ({angleDeg}).
+   * 'svg' (print), 'cut-svg' (cutting machines), 'dxf', 'fold' ({foldCuts: 'c', the default, for
+   * C edges, or 'split' for pairs of B edges}) or 'glb' ({angleDeg}).
    */
   exportFile(format, options = {}) {
     if (!EXPORT_FORMATS.includes(format))

@@ -271,6 +271,7 @@ struct ExportRequest {
   std::string title;  // the input's file name, printed on templates (as the web page does)
   popcard::PdfOptions pdf;
   popcard::GltfOptions gltf;
+  popcard::FoldOptions fold;
 };
 
 const char* kExportFileOptions[] = {"--pdf", "--svg", "--cut-svg", "--dxf", "--fold", "--gltf"};
@@ -280,7 +281,7 @@ const char* kExportFileOptions[] = {"--pdf", "--svg", "--cut-svg", "--dxf", "--f
 bool parseExportOption(const std::vector<std::string>& args, size_t& k, ExportRequest& request, std::string& error) {
   const std::string& arg = args[k];
   const bool isFile = std::find(std::begin(kExportFileOptions), std::end(kExportFileOptions), arg) != std::end(kExportFileOptions);
-  if (!isFile && arg != "--page" && arg != "--angle") return false;
+  if (!isFile && arg != "--page" && arg != "--angle" && arg != "--fold-cuts") return false;
   if (k + 1 >= args.size()) {
     error = arg + " needs a value";
     return true;
@@ -292,6 +293,10 @@ bool parseExportOption(const std::vector<std::string>& args, size_t& k, ExportRe
     if (value == "a4") request.pdf.page = popcard::PageSize::A4;
     else if (value == "letter") request.pdf.page = popcard::PageSize::Letter;
     else error = "--page must be a4 or letter, got '" + value + "'";
+  } else if (arg == "--fold-cuts") {
+    if (value == "c") request.fold.cuts = popcard::FoldCuts::Assigned;
+    else if (value == "split") request.fold.cuts = popcard::FoldCuts::Split;
+    else error = "--fold-cuts must be c or split, got '" + value + "'";
   } else if (!parseNumber(value, request.gltf.angleDeg)) {
     error = "--angle '" + value + "' is not a finite number";
   }
@@ -315,7 +320,9 @@ popcard::Status writeExports(const popcard::Plan& plan, const ExportRequest& req
     if (option == "--svg") bytes = popcard::exportPrintSvg(plan, {10, request.title});
     if (option == "--cut-svg") bytes = popcard::exportCutSvg(plan);
     if (option == "--dxf") bytes = popcard::exportDxf(plan);
-    if (option == "--fold") bytes = popcard::exportFold(plan, {"popcard", request.title});
+    popcard::FoldOptions fold = request.fold;
+    fold.title = request.title;
+    if (option == "--fold") bytes = popcard::exportFold(plan, fold);
     if (option == "--gltf") {
       auto glb = popcard::exportGlb(plan, request.gltf);
       if (!glb.isOk()) return glb.status();
@@ -330,12 +337,13 @@ popcard::Status writeExports(const popcard::Plan& plan, const ExportRequest& req
 
 const char* kExportUsage =
     "usage: popcard export FILE.fold [--pdf F] [--svg F] [--cut-svg F] [--dxf F] [--fold F]\n"
-    "                      [--gltf F] [--page a4|letter] [--angle DEG]\n"
+    "                      [--gltf F] [--page a4|letter] [--angle DEG] [--fold-cuts c|split]\n"
     "\n"
     "Reads a FOLD crease pattern (see 'check') and writes the requested files: --pdf a printable\n"
     "template (--page a4, the default, or letter), --svg the print SVG, --cut-svg the SVG for\n"
-    "cutting machines, --dxf DXF R12 in mm, --fold FOLD 1.2 again, --gltf a GLB of the card\n"
-    "opened to --angle degrees (default 90). Exit status 2 for unreadable input or a failed\n"
+    "cutting machines, --dxf DXF R12 in mm, --fold FOLD 1.2 again (cuts as C edges, or with\n"
+    "--fold-cuts split as pairs of B edges for tools that do not read C), --gltf a GLB of the\n"
+    "card opened to --angle degrees (default 90). Exit status 2 for unreadable input or a failed\n"
     "export.\n";
 
 int runExport(const std::vector<std::string>& args) {
@@ -367,7 +375,7 @@ const char* kDesignUsage =
     "                      [--report F.json] [--yaw DEG] [--scale S] [--width-mm W] [--back-mm H]\n"
     "                      [--floor-mm D] [--paper PRESET] [--pitch MM] [--min-patch-mm W]\n"
     "                      [--weak correct|warn] [--construction auto|stairs|boxes]\n"
-    "                      [--angle DEG] [--page a4|letter]\n"
+    "                      [--angle DEG] [--page a4|letter] [--fold-cuts c|split]\n"
     "\n"
     "Turns a glTF/GLB model into a parallel OA pop-up card and writes the requested files (see\n"
     "'export'); --report writes the design report as JSON. The model is turned by --yaw degrees\n"
@@ -433,7 +441,13 @@ std::string reportJson(const popcard::DesignReport& r) {
     out += std::string(i ? ",\n  " : "\n  ") + "{\"kind\": \"" + changeKindName(c.kind) + "\", " + range +
            ", \"reason\": " + jsonString(c.reason) + "}";
   }
-  out += "],\n \"strength\": {";
+  out += "],\n \"placement\": {\"modelToCardMm\": [";
+  for (size_t i = 0; i < r.modelToCardMm.size(); ++i) {
+    char number[32];
+    std::snprintf(number, sizeof number, "%s%.9g", i ? ", " : "", r.modelToCardMm[i]);
+    out += number;
+  }
+  out += "]},\n \"strength\": {";
   char head[160];
   std::snprintf(head, sizeof head,
                 "\"weakThresholdMm\": %.4f, \"weakCount\": %zu, \"weakBeforeCorrection\": %zu, "
@@ -530,6 +544,7 @@ int runDesign(const std::vector<std::string>& args) {
     if (!written.isOk()) return printError(written);
   }
   request.title = model.substr(model.find_last_of('/') + 1);
+  request.fold.modelToCardMm = report.modelToCardMm;
   const popcard::Status written = writeExports(design.value().plan, request);
   return written.isOk() ? 0 : printError(written);
 }

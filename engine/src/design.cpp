@@ -653,7 +653,12 @@ Result<Design> designFromMesh(const Mesh& mesh, const Card& card, const DesignFr
     design.progress = [&reached](std::string_view stage, double fraction) {
       reached(stage, kSegmentedShare + (1 - kSegmentedShare) * fraction);
     };
-  return designParallel(maps.value(), segments.value(), card, design);
+  auto designed = designParallel(maps.value(), segments.value(), card, design);
+  if (designed.isOk()) {
+    const auto& matrix = placed.value().modelToCardMm;
+    designed.value().report.modelToCardMm.assign(matrix.begin(), matrix.end());
+  }
+  return designed;
 }
 
 }  // namespace popcard

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "export_graph.h"
+#include "numbers.h"
 #include "plan_geometry.h"
 #include "union_find.h"
 #include "popcard/exports.h"
@@ -40,18 +41,17 @@ const char* assignmentOf(EdgeKind kind) {
   return "U";
 }
 
-// The card at 90 degrees as its own mesh. A cut separates the paper on its two sides, so one
-// crease-pattern vertex can stand at several places: the corners of the triangles around a
-// vertex are one folded vertex only where they are joined across non-cut edges.
-struct FoldedForm {
-  std::vector<Point3> vertices;
-  std::vector<std::array<size_t, 3>> faces;  // parallel to the crease pattern's triangles
-  std::vector<std::pair<std::pair<size_t, size_t>, EdgeKind>> edges;
+// The paper's own vertices: a cut separates the paper on its two sides, so one crease-pattern
+// vertex can be several vertices of the paper. The corners of the triangles around a vertex
+// are one paper vertex only where they are joined across non-cut edges.
+struct PaperVertices {
+  std::vector<size_t> ofCorner;    // triangle corner 3 t + k -> paper vertex
+  std::vector<size_t> graphVertex;  // paper vertex -> crease-pattern (graph) vertex
+  std::vector<size_t> patch;        // paper vertex -> the patch of its first corner
 };
 
-FoldedForm foldedForm(const Plan& plan, const detail::PlanGraph& graph, const std::vector<detail::Triangle>& triangles) {
-  std::map<std::pair<size_t, size_t>, EdgeKind> kindOf;
-  for (const detail::GraphEdge& e : graph.edges) kindOf[{e.a, e.b}] = e.kind;
+PaperVertices paperVertices(const std::vector<detail::Triangle>& triangles,
+                            const std::map<std::pair<size_t, size_t>, EdgeKind>& kindOf) {
   std::map<std::pair<size_t, size_t>, size_t> sideOf;  // directed side -> corner item 3 t + k
   for (size_t t = 0; t < triangles.size(); ++t)
     for (size_t k = 0; k < 3; ++k) sideOf[{triangles[t].v[k], triangles[t].v[(k + 1) % 3]}] = 3 * t + k;
@@ -59,73 +59,167 @@ FoldedForm foldedForm(const Plan& plan, const detail::PlanGraph& graph, const st
   auto next = [](size_t item) { return item - item % 3 + (item % 3 + 1) % 3; };
   for (const auto& [side, item] : sideOf) {
     const auto twin = sideOf.find({side.second, side.first});
-    if (twin == sideOf.end() || kindOf[detail::orderedPair(side.first, side.second)] == EdgeKind::Cut) continue;
+    if (twin == sideOf.end() || kindOf.at(detail::orderedPair(side.first, side.second)) == EdgeKind::Cut) continue;
     corners.join(item, next(twin->second));
     corners.join(next(item), twin->second);
   }
-  FoldedForm form;
-  std::map<size_t, size_t> vertexOf;  // corner class -> folded vertex
-  for (size_t t = 0; t < triangles.size(); ++t) {
-    std::array<size_t, 3> face{};
-    for (size_t k = 0; k < 3; ++k) {
-      const auto inserted = vertexOf.emplace(corners.find(3 * t + k), form.vertices.size());
-      if (inserted.second) form.vertices.push_back(plan.patches[triangles[t].patch].frame.map(graph.vertices[triangles[t].v[k]]));
-      face[k] = inserted.first->second;
+  PaperVertices paper;
+  std::map<size_t, size_t> vertexOf;  // corner class -> paper vertex
+  for (size_t item = 0; item < 3 * triangles.size(); ++item) {
+    const auto inserted = vertexOf.emplace(corners.find(item), paper.graphVertex.size());
+    if (inserted.second) {
+      paper.graphVertex.push_back(triangles[item / 3].v[item % 3]);
+      paper.patch.push_back(triangles[item / 3].patch);
     }
-    form.faces.push_back(face);
+    paper.ofCorner.push_back(inserted.first->second);
   }
+  return paper;
+}
+
+struct FrameEdge {
+  size_t a = 0, b = 0;
+  EdgeKind kind = EdgeKind::Boundary;
+};
+
+// The edges of the paper: one per triangle side, a cut's two sides being two boundary edges.
+std::vector<FrameEdge> paperEdges(const PaperVertices& paper, const std::vector<detail::Triangle>& triangles,
+                                  const std::map<std::pair<size_t, size_t>, EdgeKind>& kindOf) {
+  std::vector<FrameEdge> edges;
   std::set<std::pair<size_t, size_t>> seen;
   for (size_t t = 0; t < triangles.size(); ++t)
     for (size_t k = 0; k < 3; ++k) {
-      const auto folded = detail::orderedPair(form.faces[t][k], form.faces[t][(k + 1) % 3]);
-      if (!seen.insert(folded).second) continue;
-      const EdgeKind kind = kindOf[detail::orderedPair(triangles[t].v[k], triangles[t].v[(k + 1) % 3])];
-      form.edges.push_back({folded, kind == EdgeKind::Cut ? EdgeKind::Boundary : kind});
+      const auto ends = detail::orderedPair(paper.ofCorner[3 * t + k], paper.ofCorner[3 * t + (k + 1) % 3]);
+      if (!seen.insert(ends).second) continue;
+      const EdgeKind kind = kindOf.at(detail::orderedPair(triangles[t].v[k], triangles[t].v[(k + 1) % 3]));
+      edges.push_back({ends.first, ends.second, kind == EdgeKind::Cut ? EdgeKind::Boundary : kind});
     }
-  return form;
+  return edges;
 }
 
 double foldAngleOf(EdgeKind kind) { return kind == EdgeKind::Valley ? 90 : kind == EdgeKind::Mountain ? -90 : 0; }
+
+// Per vertex, its edges ordered counter-clockwise around it in the plane, starting from +x.
+// Copies of a split vertex make two edges leave in one direction (at the tip of a cut); the one
+// with paper on its clockwise side comes first, so the paper lies between consecutive edges.
+std::vector<std::vector<size_t>> edgesAroundVertices(const std::vector<PlanPoint>& points, const std::vector<FrameEdge>& edges,
+                                                     const std::set<std::pair<size_t, size_t>>& directedSides) {
+  constexpr double kTwoPi = 2 * kPi;
+  std::vector<std::vector<std::tuple<double, int, size_t>>> around(points.size());
+  for (size_t e = 0; e < edges.size(); ++e)
+    for (const auto& [from, to] : {std::pair{edges[e].a, edges[e].b}, std::pair{edges[e].b, edges[e].a}}) {
+      const PlanPoint d = sub(points[to], points[from]);
+      double angle = std::atan2(d.u, d.x);
+      if (angle < 0) angle += kTwoPi;
+      const int paperCounterClockwise = directedSides.count({from, to}) ? 1 : 0;
+      around[from].push_back({angle, paperCounterClockwise, e});
+    }
+  std::vector<std::vector<size_t>> out(points.size());
+  for (size_t v = 0; v < points.size(); ++v) {
+    std::sort(around[v].begin(), around[v].end());
+    for (const auto& entry : around[v]) out[v].push_back(std::get<2>(entry));
+  }
+  return out;
+}
+
+nlohmann::ordered_json frameJson(const std::vector<std::vector<double>>& coords, const std::vector<FrameEdge>& edges,
+                                 const std::vector<std::array<size_t, 3>>& faces) {
+  nlohmann::ordered_json frame;
+  frame["vertices_coords"] = coords;
+  nlohmann::ordered_json ends = nlohmann::ordered_json::array();
+  nlohmann::ordered_json assignment = nlohmann::ordered_json::array();
+  nlohmann::ordered_json angle = nlohmann::ordered_json::array();
+  for (const FrameEdge& e : edges) {
+    ends.push_back({e.a, e.b});
+    assignment.push_back(assignmentOf(e.kind));
+    angle.push_back(foldAngleOf(e.kind));
+  }
+  frame["edges_vertices"] = std::move(ends);
+  frame["edges_assignment"] = std::move(assignment);
+  frame["edges_foldAngle"] = std::move(angle);
+  frame["faces_vertices"] = faces;
+  return frame;
+}
+
+// vertices_vertices and vertices_edges of a flat frame.
+void addVertexAdjacency(nlohmann::ordered_json& frame, const std::vector<PlanPoint>& points, const std::vector<FrameEdge>& edges,
+                        const std::vector<std::array<size_t, 3>>& faces) {
+  std::set<std::pair<size_t, size_t>> directedSides;
+  for (const auto& f : faces)
+    for (size_t k = 0; k < 3; ++k) directedSides.insert({f[k], f[(k + 1) % 3]});
+  nlohmann::ordered_json neighbours = nlohmann::ordered_json::array();
+  nlohmann::ordered_json incident = nlohmann::ordered_json::array();
+  const auto around = edgesAroundVertices(points, edges, directedSides);
+  for (size_t v = 0; v < points.size(); ++v) {
+    nlohmann::ordered_json vv = nlohmann::ordered_json::array(), ve = nlohmann::ordered_json::array();
+    for (size_t e : around[v]) {
+      vv.push_back(edges[e].a == v ? edges[e].b : edges[e].a);
+      ve.push_back(e);
+    }
+    neighbours.push_back(std::move(vv));
+    incident.push_back(std::move(ve));
+  }
+  frame["vertices_vertices"] = std::move(neighbours);
+  frame["vertices_edges"] = std::move(incident);
+}
 
 }  // namespace
 
 Result<std::string> exportFold(const Plan& plan, const FoldOptions& options) {
   const Status valid = detail::validatePlanForExport(plan);
   if (!valid.isOk()) return valid;
+  if (!options.modelToCardMm.empty() &&
+      (options.modelToCardMm.size() != 16 ||
+       !std::all_of(options.modelToCardMm.begin(), options.modelToCardMm.end(), [](double v) { return std::isfinite(v); })))
+    return Status(ErrorCode::InvalidArgument, "FoldOptions.modelToCardMm must be empty or 16 finite numbers, got " +
+                                                  std::to_string(options.modelToCardMm.size()) + " numbers");
   try {
     detail::PlanGraph graph = detail::buildPlanGraph(plan);
-    auto triangles = detail::triangulatePatches(plan, graph);
-    if (!triangles.isOk()) return triangles.status();
+    auto triangulated = detail::triangulatePatches(plan, graph);
+    if (!triangulated.isOk()) return triangulated.status();
+    const std::vector<detail::Triangle>& triangles = triangulated.value();
+    std::map<std::pair<size_t, size_t>, EdgeKind> kindOf;
+    for (const detail::GraphEdge& e : graph.edges) kindOf[{e.a, e.b}] = e.kind;
 
-    const FoldedForm form = foldedForm(plan, graph, triangles.value());
+    const PaperVertices paper = paperVertices(triangles, kindOf);
+    const std::vector<FrameEdge> foldedEdges = paperEdges(paper, triangles, kindOf);
+    std::vector<std::array<size_t, 3>> paperFaces;
+    for (size_t t = 0; t < triangles.size(); ++t)
+      paperFaces.push_back({paper.ofCorner[3 * t], paper.ofCorner[3 * t + 1], paper.ofCorner[3 * t + 2]});
+
+    // Frame 0: the crease pattern, its vertices the graph's or, with split cuts, the paper's.
+    const bool split = options.cuts == FoldCuts::Split;
+    std::vector<PlanPoint> flatPoints;
+    std::vector<FrameEdge> flatEdges;
+    std::vector<std::array<size_t, 3>> flatFaces;
+    if (split) {
+      for (size_t v : paper.graphVertex) flatPoints.push_back(graph.vertices[v]);
+      flatEdges = foldedEdges;
+      flatFaces = paperFaces;
+    } else {
+      flatPoints = graph.vertices;
+      for (const detail::GraphEdge& e : graph.edges) flatEdges.push_back({e.a, e.b, e.kind});
+      for (const detail::Triangle& t : triangles) flatFaces.push_back(t.v);
+    }
+    std::vector<std::vector<double>> flatCoords;
+    for (const PlanPoint& p : flatPoints) flatCoords.push_back({p.x, p.u});
+    std::vector<std::vector<double>> foldedCoords;
+    for (size_t v = 0; v < paper.graphVertex.size(); ++v) {
+      const Point3 q = plan.patches[paper.patch[v]].frame.map(graph.vertices[paper.graphVertex[v]]);
+      foldedCoords.push_back({q.x, q.y, q.z});
+    }
 
     nlohmann::ordered_json fold;
     fold["file_spec"] = 1.2;
     fold["file_creator"] = options.creator;
     if (!options.title.empty()) fold["file_title"] = options.title;
     fold["file_classes"] = {"singleModel"};
+    if (!options.modelToCardMm.empty()) fold["popcard:modelToCardMm"] = options.modelToCardMm;
     fold["frame_title"] = "crease pattern (flat card, printed side up)";
     fold["frame_classes"] = {"creasePattern"};
-    fold["frame_attributes"] = {"2D", "cuts"};
+    fold["frame_attributes"] = split ? nlohmann::ordered_json{"2D"} : nlohmann::ordered_json{"2D", "cuts"};
     fold["frame_unit"] = "mm";
-    nlohmann::ordered_json coords = nlohmann::ordered_json::array();
-    for (const PlanPoint& p : graph.vertices) coords.push_back({p.x, p.u});
-    nlohmann::ordered_json edges = nlohmann::ordered_json::array();
-    nlohmann::ordered_json assignment = nlohmann::ordered_json::array();
-    nlohmann::ordered_json angle = nlohmann::ordered_json::array();
-    for (const detail::GraphEdge& e : graph.edges) {
-      edges.push_back({e.a, e.b});
-      assignment.push_back(assignmentOf(e.kind));
-      angle.push_back(foldAngleOf(e.kind));
-    }
-    nlohmann::ordered_json faces = nlohmann::ordered_json::array();
-    for (const detail::Triangle& t : triangles.value()) faces.push_back({t.v[0], t.v[1], t.v[2]});
-
-    fold["vertices_coords"] = std::move(coords);
-    fold["edges_vertices"] = std::move(edges);
-    fold["edges_assignment"] = std::move(assignment);
-    fold["edges_foldAngle"] = std::move(angle);
-    fold["faces_vertices"] = std::move(faces);
+    fold.update(frameJson(flatCoords, flatEdges, flatFaces));
+    addVertexAdjacency(fold, flatPoints, flatEdges, flatFaces);
 
     nlohmann::ordered_json standing;
     standing["frame_title"] = "card standing open at 90 degrees";
@@ -134,23 +228,7 @@ Result<std::string> exportFold(const Plan& plan, const FoldOptions& options) {
     standing["frame_parent"] = 0;
     standing["frame_inherit"] = false;
     standing["frame_unit"] = "mm";
-    nlohmann::ordered_json coords3 = nlohmann::ordered_json::array();
-    for (const Point3& p : form.vertices) coords3.push_back({p.x, p.y, p.z});
-    nlohmann::ordered_json edges3 = nlohmann::ordered_json::array();
-    nlohmann::ordered_json assignment3 = nlohmann::ordered_json::array();
-    nlohmann::ordered_json angle3 = nlohmann::ordered_json::array();
-    for (const auto& [ends, kind] : form.edges) {
-      edges3.push_back({ends.first, ends.second});
-      assignment3.push_back(assignmentOf(kind));
-      angle3.push_back(foldAngleOf(kind));
-    }
-    nlohmann::ordered_json faces3 = nlohmann::ordered_json::array();
-    for (const auto& f : form.faces) faces3.push_back({f[0], f[1], f[2]});
-    standing["vertices_coords"] = std::move(coords3);
-    standing["edges_vertices"] = std::move(edges3);
-    standing["edges_assignment"] = std::move(assignment3);
-    standing["edges_foldAngle"] = std::move(angle3);
-    standing["faces_vertices"] = std::move(faces3);
+    standing.update(frameJson(foldedCoords, foldedEdges, paperFaces));
     nlohmann::ordered_json frames = nlohmann::ordered_json::array();  // not {standing}: that is a copy for some compilers
     frames.push_back(std::move(standing));
     fold["file_frames"] = std::move(frames);
@@ -327,8 +405,17 @@ std::vector<std::pair<PlanPoint, PlanPoint>> straightRuns(const std::vector<Plan
 Plan readPlan(const Json& doc) {
   if (!doc.is_object()) fail("the top level is not a JSON object");
   const double scale = unitScale(doc, 1);
+  // Copies of one point (a file whose cuts are split) are one vertex: `canonical` maps each
+  // frame-0 index to the first vertex at its point, so the paper on the two sides of a cut meets.
   std::vector<PlanPoint> V;
-  for (const Point3& p : readCoords(doc, scale, "frame 0")) V.push_back({p.x, p.y});
+  std::vector<size_t> canonical, firstAt;
+  detail::VertexPool pool;
+  for (const Point3& p : readCoords(doc, scale, "frame 0")) {
+    V.push_back({p.x, p.y});
+    const size_t at = pool.add(V.back());
+    if (at == firstAt.size()) firstAt.push_back(V.size() - 1);
+    canonical.push_back(firstAt[at]);
+  }
   const size_t nv = V.size();
   if (nv < 3) fail("fewer than 3 vertices");
 
@@ -358,15 +445,14 @@ Plan readPlan(const Json& doc) {
   for (size_t i = 0; i < edgesJson.size(); ++i) {
     const std::string at = "edges_vertices[" + std::to_string(i) + "]";
     if (!edgesJson[i].is_array() || edgesJson[i].size() != 2) fail(at + " is not a pair of vertex indices");
-    const size_t a = index(edgesJson[i][0], nv, at), b = index(edgesJson[i][1], nv, at);
+    const size_t a = canonical[index(edgesJson[i][0], nv, at)], b = canonical[index(edgesJson[i][1], nv, at)];
     if (a == b) fail(at + " joins a vertex to itself");
     if (!assignJson[i].is_string() || assignJson[i].get<std::string>().size() != 1)
       fail("edges_assignment[" + std::to_string(i) + "] is not one of \"B\", \"M\", \"V\", \"F\", \"U\", \"C\", \"J\"");
     const char c = char(std::toupper(static_cast<unsigned char>(assignJson[i].get<std::string>()[0])));
     if (std::string("BMVFUCJ").find(c) == std::string::npos)
       fail("edges_assignment[" + std::to_string(i) + "] = \"" + assignJson[i].get<std::string>() + "\" is not a FOLD assignment");
-    assignment.emplace(detail::orderedPair(a, b), c);
-    edgeList.push_back({{a, b}, c});
+    if (assignment.emplace(detail::orderedPair(a, b), c).second) edgeList.push_back({{a, b}, c});
   }
 
   const Json& facesJson = arrayMember(doc, "faces_vertices");
@@ -380,17 +466,19 @@ Plan readPlan(const Json& doc) {
     const std::string at = "faces_vertices[" + std::to_string(f) + "]";
     if (!facesJson[f].is_array() || facesJson[f].size() < 3) fail(at + " does not list 3 or more vertices");
     std::vector<size_t> face;
-    for (const Json& v : facesJson[f]) face.push_back(index(v, nv, at));
+    std::vector<Point3> corners;
+    for (const Json& v : facesJson[f]) {
+      const size_t vertex = index(v, nv, at);
+      face.push_back(canonical[vertex]);
+      if (!foldedFaces) corners.push_back(folded[vertex]);
+    }
     const double area = ringArea(V, face);
     if (std::fabs(area) < 1e-12) fail(at + " has no area");
-    std::vector<Point3> corners;
     if (foldedFaces) {
       const Json& other = (*foldedFaces)[f];
       const std::string where = "foldedForm faces_vertices[" + std::to_string(f) + "]";
       if (!other.is_array() || other.size() != face.size()) fail(where + " does not have the corners of " + at);
       for (const Json& v : other) corners.push_back(folded[index(v, folded.size(), where)]);
-    } else {
-      for (size_t v : face) corners.push_back(folded[v]);
     }
     if (area < 0) {  // tolerate clockwise faces
       std::reverse(face.begin(), face.end());
@@ -405,6 +493,10 @@ Plan readPlan(const Json& doc) {
     }
     faces.push_back(std::move(face));
   }
+
+  // A boundary with paper on both sides is a cut (the two B edges of a split cut).
+  for (auto& [edge, c] : edgeList)
+    if (c == 'B' && faceOf.count(edge) && faceOf.count({edge.second, edge.first})) c = assignment[detail::orderedPair(edge.first, edge.second)] = 'C';
 
   // Faces joined by F/J edges, or by a shared side with no edge, are one patch.
   detail::UnionFind patches(faces.size());
@@ -568,7 +660,7 @@ Plan readPlan(const Json& doc) {
     const PlanPoint a = corners[s], b = corners[(s + 1) % 4];
     std::vector<std::pair<double, size_t>> on;
     for (size_t v = 0; v < nv; ++v)
-      if (detail::pointSegmentDistance(V[v], a, b) <= tol) on.push_back({dot(sub(V[v], a), sub(b, a)), v});
+      if (canonical[v] == v && detail::pointSegmentDistance(V[v], a, b) <= tol) on.push_back({dot(sub(V[v], a), sub(b, a)), v});
     std::sort(on.begin(), on.end());
     for (size_t i = 0; i + 1 < on.size(); ++i)
       if (on[i + 1].first - on[i].first > tol * length(sub(b, a))) addDirected({on[i].second, on[i + 1].second});

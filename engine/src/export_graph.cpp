@@ -6,8 +6,11 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <optional>
+#include <set>
 #include <utility>
 
+#include "numbers.h"
 #include "plan_geometry.h"
 
 namespace popcard::detail {
@@ -17,34 +20,6 @@ namespace {
 bool finitePoint(PlanPoint p) { return std::isfinite(p.x) && std::isfinite(p.u); }
 
 bool finiteRing(const PlanRing& ring) { return std::all_of(ring.begin(), ring.end(), finitePoint); }
-
-// Deduplicates points within kGraphToleranceMm through a hash grid of cells a few tolerances
-// wide, so that neighbours straddling a cell border are still found (3 x 3 cells are searched).
-class VertexPool {
- public:
-  size_t add(PlanPoint p) {
-    const auto [cx, cu] = cellOf(p);
-    for (int64_t dx = -1; dx <= 1; ++dx)
-      for (int64_t du = -1; du <= 1; ++du) {
-        const auto it = cells_.find({cx + dx, cu + du});
-        if (it == cells_.end()) continue;
-        for (size_t k : it->second)
-          if (length(sub(points_[k], p)) <= kGraphToleranceMm) return k;
-      }
-    cells_[{cx, cu}].push_back(points_.size());
-    points_.push_back(p);
-    return points_.size() - 1;
-  }
-  const std::vector<PlanPoint>& points() const { return points_; }
-
- private:
-  static constexpr double kCell = 4 * kGraphToleranceMm;
-  static std::pair<int64_t, int64_t> cellOf(PlanPoint p) {
-    return {int64_t(std::floor(p.x / kCell)), int64_t(std::floor(p.u / kCell))};
-  }
-  std::map<std::pair<int64_t, int64_t>, std::vector<size_t>> cells_;
-  std::vector<PlanPoint> points_;
-};
 
 // What the sources say about one graph edge, before it gets its kind.
 struct EdgeFacts {
@@ -306,6 +281,185 @@ bool earClip(const std::vector<PlanPoint>& V, const std::vector<size_t>& ring, s
   return true;
 }
 
+// The angle at `corner` between the directions to a and b, 0..pi.
+double angleAt(PlanPoint corner, PlanPoint a, PlanPoint b) {
+  const PlanPoint da = sub(a, corner), db = sub(b, corner);
+  return std::atan2(std::fabs(cross(da, db)), dot(da, db));
+}
+
+// Length over width of triangle abc: its longest side over the height on that side.
+double lengthOverWidth(PlanPoint a, PlanPoint b, PlanPoint c) {
+  const double longest = std::fmax(length(sub(b, a)), std::fmax(length(sub(c, b)), length(sub(a, c))));
+  return longest * longest / std::fabs(cross3(a, b, c));
+}
+
+// One patch's triangles [first, end) made into a good triangulation:
+// - Lawson flips: a diagonal whose two facing angles sum to more than pi is replaced by the other
+//   diagonal of its quadrilateral when that is strictly convex. Any triangulation of a polygon
+//   reaches the constrained Delaunay one this way (the ring edges are the constraints), which
+//   maximises the smallest angle over all triangulations of the same vertices.
+// - Interior refinement: a triangle thinner than kMaxInteriorRatio whose longest side is a
+//   diagonal gets that diagonal split at its midpoint (a new vertex inside the patch), then
+//   flips again. Thinness across the middle of a patch is never forced by its shape, so only a
+//   triangle whose longest side lies on the patch's outline stays thin; the outline is shared
+//   with the neighbouring patches and the drawn lines, and is left as the designer made it.
+// Ear clipping alone leaves slivers that physics consumers of the FOLD file (bar-and-hinge
+// solvers, which stiffen as 1 / width) cannot integrate.
+class PatchTriangulation {
+ public:
+  static constexpr double kMaxInteriorRatio = 4;
+
+  PatchTriangulation(std::vector<PlanPoint>& V, const std::vector<std::vector<size_t>>& rings, std::vector<Triangle>& triangles,
+                     size_t first)
+      : V_(V), triangles_(triangles), first_(first) {
+    for (const auto& ring : rings)
+      for (size_t i = 0; i < ring.size(); ++i) constrained_.insert(orderedPair(ring[i], ring[(i + 1) % ring.size()]));
+    for (size_t t = first; t < triangles.size(); ++t) {
+      index(t);
+      for (size_t k = 0; k < 3; ++k) pending_.push_back(side(t, k));
+    }
+    // Each refinement halves a diagonal; the cap only bounds the work on pathological rings.
+    attemptBudget_ = std::min<size_t>(4 * (triangles.size() - first) + 64, 2048);
+  }
+
+  void run() {
+    flipAll();
+    for (size_t attempts = 0; attempts < attemptBudget_; ++attempts) {
+      const std::optional<Thin> thin = thinDiagonal();
+      if (!thin) break;
+      // The split is kept when the triangles around the new vertex, after the flips, are all
+      // clearly less thin than the triangle it was for; in a strip between two long outline
+      // edges they are not (the outline stays as long, the width halves), and the strip keeps
+      // its two triangles.
+      const std::vector<Triangle> saved(triangles_.begin() + std::ptrdiff_t(first_), triangles_.end());
+      const size_t vertexCount = V_.size();
+      const size_t m = split(thin->diagonal);
+      flipAll();
+      if (worstAround(m) < 0.9 * thin->ratio) continue;
+      triangles_.resize(first_);
+      triangles_.insert(triangles_.end(), saved.begin(), saved.end());
+      V_.resize(vertexCount);
+      triangleOf_.clear();
+      for (size_t t = first_; t < triangles_.size(); ++t) index(t);
+      kept_.insert(thin->diagonal);
+    }
+  }
+
+ private:
+  std::pair<size_t, size_t> side(size_t t, size_t k) const {
+    return orderedPair(triangles_[t].v[k], triangles_[t].v[(k + 1) % 3]);
+  }
+  void index(size_t t) {
+    for (size_t k = 0; k < 3; ++k) triangleOf_[{triangles_[t].v[k], triangles_[t].v[(k + 1) % 3]}] = t;
+  }
+  void unindex(size_t t) {
+    for (size_t k = 0; k < 3; ++k) triangleOf_.erase({triangles_[t].v[k], triangles_[t].v[(k + 1) % 3]});
+  }
+  // Replaces two triangles that share a side; both are unindexed first, since the new ones may
+  // take over each other's sides.
+  void replace(size_t t1, std::array<size_t, 3> v1, size_t t2, std::array<size_t, 3> v2) {
+    unindex(t1);
+    unindex(t2);
+    triangles_[t1].v = v1;
+    triangles_[t2].v = v2;
+    index(t1);
+    index(t2);
+  }
+  size_t opposite(size_t t, size_t a, size_t b) const {
+    for (size_t v : triangles_[t].v)
+      if (v != a && v != b) return v;
+    return a;
+  }
+
+  void flipAll() {
+    // Each flip raises the sorted angle vector strictly, so this ends; the cap only guards
+    // against rounding cycling on cocircular points.
+    size_t budget = 64 * (triangles_.size() - first_) + 64;
+    while (!pending_.empty() && budget-- > 0) {
+      const auto [a, b] = pending_.back();
+      pending_.pop_back();
+      if (constrained_.count({a, b})) continue;
+      const auto left = triangleOf_.find({a, b}), right = triangleOf_.find({b, a});
+      if (left == triangleOf_.end() || right == triangleOf_.end()) continue;
+      const size_t t1 = left->second, t2 = right->second;
+      const size_t c = opposite(t1, a, b), d = opposite(t2, b, a);  // c left of a->b, d right
+      if (c == d || triangleOf_.count({c, d}) || triangleOf_.count({d, c})) continue;
+      const PlanPoint pa = V_[a], pb = V_[b], pc = V_[c], pd = V_[d];
+      if (angleAt(pc, pa, pb) + angleAt(pd, pa, pb) <= kPi + 1e-9) continue;
+      // Strictly convex quadrilateral a, d, b, c: both new triangles keep an area well above
+      // rounding, relative to their size.
+      const double scale = dot(sub(pc, pd), sub(pc, pd)) + dot(sub(pa, pb), sub(pa, pb));
+      if (cross3(pa, pd, pc) <= 1e-12 * scale || cross3(pd, pb, pc) <= 1e-12 * scale) continue;
+      replace(t1, {a, d, c}, t2, {d, b, c});
+      for (const auto& outer : {orderedPair(a, d), orderedPair(d, b), orderedPair(b, c), orderedPair(c, a)}) pending_.push_back(outer);
+    }
+    pending_.clear();
+  }
+
+  struct Thin {
+    std::pair<size_t, size_t> diagonal;  // its longest side
+    double ratio = 0;
+  };
+
+  // The thinnest triangle too thin whose longest side is a diagonal long enough to split
+  // without making vertices the graph tolerance would merge.
+  std::optional<Thin> thinDiagonal() const {
+    std::optional<Thin> found;
+    double worst = kMaxInteriorRatio;
+    for (size_t t = first_; t < triangles_.size(); ++t) {
+      const auto& v = triangles_[t].v;
+      const double ratio = lengthOverWidth(V_[v[0]], V_[v[1]], V_[v[2]]);
+      if (ratio <= worst) continue;
+      size_t longest = 0;
+      for (size_t k = 1; k < 3; ++k)
+        if (length(sub(V_[v[(k + 1) % 3]], V_[v[k]])) > length(sub(V_[v[(longest + 1) % 3]], V_[v[longest]]))) longest = k;
+      const auto ends = side(t, longest);
+      if (constrained_.count(ends) || kept_.count(ends) || !triangleOf_.count(ends) || !triangleOf_.count({ends.second, ends.first}) ||
+          length(sub(V_[ends.first], V_[ends.second])) < 64 * kGraphToleranceMm)
+        continue;
+      worst = ratio;
+      found = Thin{ends, ratio};
+    }
+    return found;
+  }
+
+  double worstAround(size_t vertex) const {
+    double worst = 0;
+    for (size_t t = first_; t < triangles_.size(); ++t) {
+      const auto& v = triangles_[t].v;
+      if (v[0] == vertex || v[1] == vertex || v[2] == vertex) worst = std::fmax(worst, lengthOverWidth(V_[v[0]], V_[v[1]], V_[v[2]]));
+    }
+    return worst;
+  }
+
+  // Splits diagonal a-b at its midpoint m: triangles (a, b, c) and (b, a, d) become four.
+  size_t split(std::pair<size_t, size_t> diagonal) {
+    const auto [a, b] = diagonal;
+    const size_t t1 = triangleOf_.at({a, b}), t2 = triangleOf_.at({b, a});
+    const size_t c = opposite(t1, a, b), d = opposite(t2, b, a);
+    const size_t m = V_.size();
+    V_.push_back({(V_[a].x + V_[b].x) / 2, (V_[a].u + V_[b].u) / 2});
+    const size_t patch = triangles_[t1].patch;
+    replace(t1, {a, m, c}, t2, {b, m, d});
+    triangles_.push_back({{m, b, c}, patch});
+    index(triangles_.size() - 1);
+    triangles_.push_back({{m, a, d}, patch});
+    index(triangles_.size() - 1);
+    for (const auto& outer : {orderedPair(b, c), orderedPair(c, a), orderedPair(a, d), orderedPair(d, b), orderedPair(m, c), orderedPair(m, d)})
+      pending_.push_back(outer);
+    return m;
+  }
+
+  std::vector<PlanPoint>& V_;
+  std::vector<Triangle>& triangles_;
+  const size_t first_;
+  std::set<std::pair<size_t, size_t>> constrained_;
+  std::map<std::pair<size_t, size_t>, size_t> triangleOf_;  // directed side -> triangle
+  std::vector<std::pair<size_t, size_t>> pending_;          // sides to test for a flip
+  std::set<std::pair<size_t, size_t>> kept_;                // diagonals a split would not help
+  size_t attemptBudget_ = 0;
+};
+
 }  // namespace
 
 Status validatePlanForExport(const Plan& plan) {
@@ -347,6 +501,7 @@ Result<std::vector<Triangle>> triangulatePatches(const Plan& plan, PlanGraph& gr
     if (!bridgeHoles(graph.vertices, ring, holes) || !earClip(graph.vertices, ring, p, triangles))
       return Status(ErrorCode::Internal, "patch " + std::to_string(plan.patches[p].id) +
                                              " cannot be triangulated; its rings cross or touch themselves");
+    PatchTriangulation(graph.vertices, rings, triangles, first).run();
     for (size_t t = first; t < triangles.size(); ++t)
       for (int k = 0; k < 3; ++k) {
         const auto key = orderedPair(triangles[t].v[size_t(k)], triangles[t].v[size_t((k + 1) % 3)]);

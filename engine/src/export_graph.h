@@ -5,8 +5,11 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "popcard/plan.h"
@@ -17,6 +20,34 @@ namespace popcard::detail {
 /// Points closer than this are one vertex, and a vertex closer than this to an edge splits it,
 /// mm: far below cutting precision, far above the rounding of snapped designer coordinates.
 constexpr double kGraphToleranceMm = 1e-4;
+
+/// Deduplicates points within kGraphToleranceMm through a hash grid of cells a few tolerances
+/// wide, so that neighbours straddling a cell border are still found (3 x 3 cells are searched).
+class VertexPool {
+ public:
+  size_t add(PlanPoint p) {
+    const auto [cx, cu] = cellOf(p);
+    for (int64_t dx = -1; dx <= 1; ++dx)
+      for (int64_t du = -1; du <= 1; ++du) {
+        const auto it = cells_.find({cx + dx, cu + du});
+        if (it == cells_.end()) continue;
+        for (size_t k : it->second)
+          if (std::hypot(points_[k].x - p.x, points_[k].u - p.u) <= kGraphToleranceMm) return k;
+      }
+    cells_[{cx, cu}].push_back(points_.size());
+    points_.push_back(p);
+    return points_.size() - 1;
+  }
+  const std::vector<PlanPoint>& points() const { return points_; }
+
+ private:
+  static constexpr double kCell = 4 * kGraphToleranceMm;
+  static std::pair<int64_t, int64_t> cellOf(PlanPoint p) {
+    return {int64_t(std::floor(p.x / kCell)), int64_t(std::floor(p.u / kCell))};
+  }
+  std::map<std::pair<int64_t, int64_t>, std::vector<size_t>> cells_;
+  std::vector<PlanPoint> points_;
+};
 
 enum class EdgeKind : uint8_t {
   Boundary,    ///< paper on one side: sheet or hole outline (FOLD "B")
@@ -53,9 +84,12 @@ struct Triangle {
   size_t patch = 0;           ///< index into plan.patches
 };
 
-/// Counter-clockwise triangles covering every patch exactly (holes bridged, ear clipping that
-/// never leaves a vertex inside an edge), patches in plan order; appends a Flat edge per
-/// diagonal to graph.edges. Internal naming the patch when its rings cannot be triangulated.
+/// Counter-clockwise triangles covering every patch exactly, patches in plan order: each patch's
+/// constrained Delaunay triangulation (its rings are the constraints; no vertex is left inside
+/// an edge), with vertices added inside the patch (appended to graph.vertices) where a diagonal
+/// across it would otherwise leave a triangle more than 4 times longer than wide; the rings keep
+/// their vertices, so a triangle stays thinner only along a patch's own outline (a narrow strip).
+/// Appends a Flat edge per diagonal to graph.edges. Internal naming the patch when its rings cannot be triangulated.
 Result<std::vector<Triangle>> triangulatePatches(const Plan& plan, PlanGraph& graph);
 
 /// A drawn line: maximal chain of graph edges of one layer.

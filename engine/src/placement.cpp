@@ -165,6 +165,14 @@ Result<PlacedMesh> placeOnCard(const Mesh& mesh, const Card& card,
 
   PlacedMesh placed;
   placed.scale = scale;
+  // Rows of scale * tilt * yaw, then the offset column; stored column by column.
+  const double rows[3][4] = {{scale * cy, 0, scale * sy, offset[0]},
+                             {scale * st * sy, scale * ct, -scale * st * cy, offset[1]},
+                             {-scale * ct * sy, scale * st, scale * ct * cy, offset[2]}};
+  for (size_t column = 0; column < 4; ++column) {
+    for (size_t row = 0; row < 3; ++row) placed.modelToCardMm[4 * column + row] = rows[row][column];
+    placed.modelToCardMm[4 * column + 3] = column == 3 ? 1 : 0;
+  }
   std::vector<uint32_t> newIndex(vertexCount, UINT32_MAX);
   const double tolerance = 1e-9 * std::max(card.widthMm, card.backHeightMm + card.floorDepthMm);
   // Rounding noise just outside a card plane (a base face at y = 0 after a tilt) is snapped onto

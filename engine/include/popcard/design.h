@@ -272,6 +272,10 @@ struct DesignReport {
   /// than designBaseline's card on the same maps. False otherwise, and always for Staircase or
   /// Box alone.
   bool beatsBaseline = false;
+  /// designFromMesh's placement of the model (PlacedMesh::modelToCardMm: 16 numbers, 4 x 4
+  /// column-major, model scene units to card mm at 90 degrees), so that anyone can measure the
+  /// card against its model; empty for a design made from maps.
+  std::vector<double> modelToCardMm;
   /// The spec-5 metrics of the returned plan against the model as the maps show it
   /// (measureFidelity on the maps, at their pitch and the default tolerances).
   FidelityReport fidelity;

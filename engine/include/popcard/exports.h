@@ -26,9 +26,24 @@
 namespace popcard {
 
 /// FOLD 1.2 (edemaine/fold spec) crease pattern plus the folded form at 90 degrees.
+/// How a FOLD file writes the plan's cuts.
+enum class FoldCuts : uint8_t {
+  /// One "C" edge per cut stretch between the crease-pattern vertices it joins (FOLD 1.2 cuts).
+  Assigned,
+  /// Cuts already split, for consumers that do not handle "C": each cut stretch is two "B"
+  /// edges, and every crease-pattern vertex on a cut is one vertex per side of the cut (the
+  /// copies share their coordinates), as in the folded form.
+  Split,
+};
+
 struct FoldOptions {
   std::string creator = "popcard";  ///< file_creator
-  std::string title;                ///< file_title; omitted when empty
+  std::string title;                ///< file_title (the model's name); omitted when empty
+  FoldCuts cuts = FoldCuts::Assigned;  ///< default Assigned
+  /// The model-to-card placement, written as "popcard:modelToCardMm" (16 numbers, column-major
+  /// 4 x 4 as in glTF: model scene coordinates to card mm at 90 degrees); omitted when empty.
+  /// Must be empty or 16 finite numbers.
+  std::vector<double> modelToCardMm;
 };
 
 /// The plan as a FOLD 1.2 file, UTF-8 JSON. Frame 0 (frame_classes ["creasePattern"],
@@ -43,8 +58,16 @@ struct FoldOptions {
 /// card frame (plan.h): its faces_vertices list the same triangles corner by corner, but a
 /// crease-pattern vertex on a cut becomes one folded vertex per side of the cut (cut paper
 /// separates), so it has its own vertices_coords [x, y, z], edges (C edges become B) and faces.
+/// With FoldCuts::Split frame 0 has those vertices too, so both frames share every index.
+/// The triangles are each patch's constrained Delaunay triangulation, with vertices added inside
+/// a patch where a triangle across it would be more than 4 times longer than wide, so that no
+/// face is thinner than the patch's outline forces (bar-and-hinge solvers such as Origami
+/// Simulator's stiffen as 1 / width). Frame 0 also has vertices_vertices (the neighbours of each vertex,
+/// counter-clockwise from the +x direction) and vertices_edges (the edges to them, in the same
+/// order), which consumers need to split cuts.
 /// Where a misplaced fold makes two hinged patches disagree, the first patch in plan order wins.
-/// Errors: the common ones; Internal if a patch polygon cannot be triangulated (self-crossing).
+/// Errors: the common ones; InvalidArgument when modelToCardMm is neither empty nor 16 finite
+/// numbers; Internal if a patch polygon cannot be triangulated (self-crossing).
 Result<std::string> exportFold(const Plan& plan, const FoldOptions& options = {});
 
 /// Reads a FOLD file back into a Plan that checkFoldability and checkStability can judge.
@@ -58,6 +81,9 @@ Result<std::string> exportFold(const Plan& plan, const FoldOptions& options = {}
 /// Folds are the maximal straight runs of M/V edges between the same two patches; cuts the
 /// maximal straight runs of C edges and of B edges off the sheet rectangle (hole outlines); the
 /// sheet is the bounding rectangle of all vertices; holes are what no face covers inside it.
+/// Frame-0 vertices at the same point (within 1e-4 mm) are one vertex, and a "B" edge with paper
+/// on both sides is a cut, so a file whose cuts are split (FoldCuts::Split) reads as the same
+/// plan as one with "C" edges.
 /// frame_unit mm (default), cm, m, in or pt is converted to mm.
 /// Errors: ParseError with a message naming the key, index or problem for text that is not
 /// JSON, a missing or mistyped required key (vertices_coords, edges_vertices, edges_assignment,

@@ -3,6 +3,7 @@
 // back, z depth forward along the floor).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -42,6 +43,9 @@ struct PlacedMesh {
   std::vector<uint32_t> indices;       ///< 3 per triangle
   std::vector<uint32_t> triangleParts; ///< part id per triangle (from Mesh::triangleParts)
   double scale = 0;                    ///< model units -> mm actually used
+  /// The placement as one affine map, a 4 x 4 matrix column-major as in glTF: the mesh's
+  /// coordinates (the model's scene, in its units) to card mm at 90 degrees, before clipping.
+  std::array<double, 16> modelToCardMm{};
   double boundsMinMm[3] = {0, 0, 0};
   double boundsMaxMm[3] = {0, 0, 0};
   size_t clippedTriangles = 0;  ///< input triangles cut (or removed) by back, floor or card sides
