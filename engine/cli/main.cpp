@@ -444,7 +444,7 @@ std::string reportJson(const popcard::DesignReport& r) {
   out += "],\n \"placement\": {\"modelToCardMm\": [";
   for (size_t i = 0; i < r.modelToCardMm.size(); ++i) {
     char number[32];
-    std::snprintf(number, sizeof number, "%s%.9g", i ? ", " : "", r.modelToCardMm[i]);
+    std::snprintf(number, sizeof number, "%s%.17g", i ? ", " : "", r.modelToCardMm[i]);
     out += number;
   }
   out += "]},\n \"strength\": {";

@@ -170,7 +170,7 @@ Result<PlacedMesh> placeOnCard(const Mesh& mesh, const Card& card,
                              {scale * st * sy, scale * ct, -scale * st * cy, offset[1]},
                              {-scale * ct * sy, scale * st, scale * ct * cy, offset[2]}};
   for (size_t column = 0; column < 4; ++column) {
-    for (size_t row = 0; row < 3; ++row) placed.modelToCardMm[4 * column + row] = rows[row][column];
+    for (size_t row = 0; row < 3; ++row) placed.modelToCardMm[4 * column + row] = rows[row][column] + 0.0;  // no -0
     placed.modelToCardMm[4 * column + 3] = column == 3 ? 1 : 0;
   }
   std::vector<uint32_t> newIndex(vertexCount, UINT32_MAX);

@@ -7,6 +7,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { popcard, repoRoot } from './cli.mjs';
+import { worstTriangleRatio } from './bar-hinge.mjs';
 
 const out = fs.mkdtempSync(path.join(os.tmpdir(), 'popcard-consumers-'));
 const modelDir = path.join(repoRoot, 'tests', 'data', 'models');
@@ -52,11 +53,76 @@ for (const model of models) {
     assert.equal(fields.stable, yesNo(report.stable));
     assert.match(stdout, new RegExp(`^foldable ${fields.foldable}\nstable ${fields.stable}\n`));
     assert.deepEqual([fields.patches, fields.folds, fields.cuts].map(Number), [report.patchCount, report.foldCount, report.cutCount]);
+    // The placement in the report and the FOLD file takes the model's bounds (popcard info) to
+    // where the fit puts them: on the floor, against the back, centred on the card's width.
+    const matrix = report.placement.modelToCardMm;
+    assert.deepEqual(JSON.parse(fs.readFileSync(fold, 'utf8'))['popcard:modelToCardMm'], matrix);
+    const info = popcard('info', path.join(modelDir, `${model}.glb`)).stdout;
+    const bound = (key) => /^\S+ (\S+) (\S+) (\S+)$/m.exec(info.split('\n').find((l) => l.startsWith(key))).slice(1).map(Number);
+    const [lo, hi] = [bound('bounds_min_m'), bound('bounds_max_m')];
+    const card = (p, row) => matrix[row] * p[0] + matrix[4 + row] * p[1] + matrix[8 + row] * p[2] + matrix[12 + row];
+    // popcard info prints 6 significant digits: 1e-6 of the card.
+    assert.ok(Math.abs(card(lo, 1)) < 1e-3, `${model} stands on the floor`);
+    assert.ok(Math.abs(card(lo, 2)) < 1e-3, `${model} touches the back`);
+    assert.ok(Math.abs((card(lo, 0) + card(hi, 0)) / 2 - 277 / 2) < 1e-3, `${model} is centred`);
     // The summary prints the report's construction and fidelity.
     assert.match(stdout, new RegExp(`\nconstruction ${report.construction}\n`));
     const f = report.fidelity;
     assert.match(stdout, new RegExp(`fidelity: volume ${f.volumeDifferencePercent.toFixed(1)} %, surface `
       + `${f.surfaceDifferencePercent.toFixed(1)} %, contour front ${f.contourDifferenceFrontPercent.toFixed(1)} %`));
+  });
+}
+
+/** Asserts vertices_vertices and vertices_edges list each vertex's edges counter-clockwise. */
+function assertVertexAdjacency(doc, name) {
+  const { vertices_coords: coords, edges_vertices: edges, vertices_vertices: around, vertices_edges: incident } = doc;
+  assert.equal(around.length, coords.length, `${name}: vertices_vertices per vertex`);
+  assert.equal(incident.length, coords.length, `${name}: vertices_edges per vertex`);
+  const degree = new Array(coords.length).fill(0);
+  for (const [a, b] of edges) degree[a]++, degree[b]++;
+  coords.forEach((p, v) => {
+    assert.equal(around[v].length, degree[v], `${name}: vertex ${v} lists every edge`);
+    let previous = -1;
+    around[v].forEach((n, i) => {
+      const [a, b] = edges[incident[v][i]];
+      assert.ok((a === v && b === n) || (a === n && b === v), `${name}: vertex ${v}'s edge ${i} joins it to ${n}`);
+      const angle = (Math.atan2(coords[n][1] - p[1], coords[n][0] - p[0]) + 2 * Math.PI) % (2 * Math.PI);
+      assert.ok(angle >= previous, `${name}: vertex ${v}'s neighbours run counter-clockwise`);
+      previous = angle;
+    });
+  });
+}
+
+// The FOLD writer's triangles before the constrained Delaunay triangulation, as measured on the
+// shared models' cards (the ear-clipped file of the bunny is tests/data/fold/bunny-ear-clipped.fold).
+const earClippedWorstRatio = { house: 80.2, stairs: 160.3, sphere: 1853.0, torus: 2027.5, bunny: 35165.0 };
+// What a patch's own outline forces: a strip w wide between two outline edges L long has no
+// triangulation less thin than about L / w without vertices on its outline, which it shares with
+// its neighbours (the worst triangles left, e.g. the stairs' 1 x 89.5 mm strip, are such strips).
+// The designer's strips on these cards are at least 1 mm wide and under 100 mm long.
+const worstRatioBound = 100;
+
+for (const model of ['house', 'stairs', 'sphere', 'torus', 'bunny']) {
+  test(`${model}: FOLD faces are well-shaped triangles, vertices list their edges, split cuts check the same`, () => {
+    const { fold } = design(model);
+    const doc = JSON.parse(fs.readFileSync(fold, 'utf8'));
+    assert.ok(doc.faces_vertices.every((f) => f.length === 3), 'every face is a triangle');
+    const worst = worstTriangleRatio(doc.vertices_coords, doc.faces_vertices);
+    console.log(`${model}: worst triangle length/width ${worst.toFixed(1)} (ear clipping: ${earClippedWorstRatio[model]})`);
+    assert.ok(worst <= worstRatioBound, `${model}: worst triangle ratio ${worst}`);
+    assertVertexAdjacency(doc, model);
+
+    const splitFold = path.join(out, `${model}-split.fold`);
+    const exported = popcard('export', fold, '--fold', splitFold, '--fold-cuts', 'split');
+    assert.equal(exported.status, 0, exported.stderr);
+    const split = JSON.parse(fs.readFileSync(splitFold, 'utf8'));
+    assert.ok(doc.edges_assignment.includes('C'));
+    assert.ok(!split.edges_assignment.includes('C'), 'no C edge once cuts are split');
+    assert.equal(split.vertices_coords.length, split.file_frames[0].vertices_coords.length);
+    assertVertexAdjacency(split, `${model} (split cuts)`);
+    const [withC, withB] = [check(fold), check(splitFold)];
+    assert.equal(withB.status, withC.status, withB.stdout);
+    assert.equal(withB.stdout, withC.stdout, 'popcard check says the same of both');
   });
 }
 

@@ -101,9 +101,23 @@ test('design returns a checked plan and the session exports it', () => {
   assert.equal(plan.patches.length, report.patchCount);
   assert.ok(plan.patches.some((p) => p.role === 'back') && plan.patches.some((p) => p.role === 'floor'));
   for (const fold of plan.folds) assert.equal(fold.a[1], fold.b[1], 'parallel folds run along x');
-  const fold = JSON.parse(new TextDecoder().decode(engine.exportFile('fold')));
+  const fold = JSON.parse(new TextDecoder().decode(engine.exportFile('fold', { title: 'house.glb' })));
   assert.equal(fold.file_spec, 1.2);
   assert.equal(fold.frame_unit, 'mm');
+  assert.equal(fold.file_title, 'house.glb');
+  // The placement: 16 numbers, column-major; the house stands at true scale times the fit, its
+  // model origin on the floor in the middle of the card's width.
+  const matrix = report.placement.modelToCardMm;
+  assert.equal(matrix.length, 16);
+  assert.deepEqual(fold['popcard:modelToCardMm'], matrix);
+  assert.deepEqual([matrix[3], matrix[7], matrix[11], matrix[15]], [0, 0, 0, 1]);
+  assert.ok(matrix[0] > 0 && matrix[0] === matrix[5] && matrix[5] === matrix[10], 'an unturned uniform scale');
+  assert.ok(fold.edges_assignment.includes('C'));
+  assert.equal(fold.vertices_vertices.length, fold.vertices_coords.length);
+  const split = JSON.parse(new TextDecoder().decode(engine.exportFile('fold', { foldCuts: 'split' })));
+  assert.ok(!split.edges_assignment.includes('C'));
+  assert.equal(split.vertices_coords.length, split.file_frames[0].vertices_coords.length);
+  assert.throws(() => engine.exportFile('fold', { foldCuts: 'cut' }), { code: 'InvalidArgument', message: /foldCuts must be 'c' or 'split'/ });
   const pdf = new TextDecoder().decode(engine.exportFile('pdf').slice(0, 8));
   assert.match(pdf, /^%PDF-1\./);
   // The default card is sized for A4: on Letter it is refused with the sizes named.
