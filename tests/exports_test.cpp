@@ -79,6 +79,15 @@ Verdict verdictOf(const Plan& plan) {
   return v;
 }
 
+void checkSameVerdict(const Verdict& read, const Verdict& original) {
+  CHECK(read.foldable == original.foldable);
+  CHECK(read.kinds == original.kinds);
+  CHECK(read.stable == original.stable);
+  CHECK(read.dof == original.dof);
+  CHECK(read.byPaths == original.byPaths);
+  CHECK(read.movable == original.movable);
+}
+
 std::string describe(const Plan& plan) {
   auto f = checkFoldability(plan);
   std::string text;
@@ -375,11 +384,7 @@ TEST_CASE("FOLD with split cuts: no C edge, the folded form's vertices, the same
     CHECK(b.value().folds.size() == a.value().folds.size());
     CHECK(b.value().cuts.size() == a.value().cuts.size());
     CHECK(b.value().holes.size() == a.value().holes.size());
-    const Verdict va = verdictOf(a.value()), vb = verdictOf(b.value());
-    CHECK(vb.foldable == va.foldable);
-    CHECK(vb.kinds == va.kinds);
-    CHECK(vb.stable == va.stable);
-    CHECK(vb.dof == va.dof);
+    checkSameVerdict(verdictOf(b.value()), verdictOf(a.value()));
   }
 }
 
@@ -419,14 +424,8 @@ TEST_CASE("FOLD round trip: the checks give the same verdict and counts", "[expo
     CHECK(back.value().widthMm == plan.widthMm);
     CHECK(back.value().backHeightMm == plan.backHeightMm);
     CHECK(back.value().floorDepthMm == plan.floorDepthMm);
-    const Verdict original = verdictOf(plan), read = verdictOf(back.value());
     INFO(describe(back.value()));
-    CHECK(read.foldable == original.foldable);
-    CHECK(read.kinds == original.kinds);
-    CHECK(read.stable == original.stable);
-    CHECK(read.dof == original.dof);
-    CHECK(read.byPaths == original.byPaths);
-    CHECK(read.movable == original.movable);
+    checkSameVerdict(verdictOf(back.value()), verdictOf(plan));
   }
   CHECK(verdictOf(built(windowPlan())).foldable);
 }
