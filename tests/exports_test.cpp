@@ -508,21 +508,12 @@ TEST_CASE("golden FOLD files of test plans (the CLI tests read them)", "[exports
   }
 }
 
-TEST_CASE("print SVG: mm size with matching viewBox, named layers, styles, legend, check square", "[exports]") {
+TEST_CASE("print SVG: named layers, styles, legend, check square, the card centred on the sheet", "[exports]") {
   const Plan plan = built(boxPlan());
   auto svg = exportPrintSvg(plan, {10, "Box"});
   REQUIRE(svg.isOk());
   const std::string& s = svg.value();
   CHECK(s.rfind("<?xml", 0) == 0);
-  const auto viewBox = attributeNumbers(s, "viewBox");
-  REQUIRE(viewBox.size() == 4);
-  const auto width = attributeNumbers(s, "width"), height = attributeNumbers(s, "height");
-  CHECK(s.find("mm\" viewBox=") != std::string::npos);
-  CHECK(width == std::vector<double>{viewBox[2]});
-  CHECK(height == std::vector<double>{viewBox[3]});
-  CHECK(viewBox[0] == 0);
-  CHECK(viewBox[1] == 0);
-  CHECK(viewBox[2] == Approx(165 + 20));
   for (const char* layer : {"cut", "mountain", "valley", "guides"}) {
     INFO(layer);
     CHECK(s.find(std::string("<g id=\"") + layer + "\" inkscape:groupmode=\"layer\" inkscape:label=\"" + layer + "\"") != std::string::npos);
@@ -536,11 +527,93 @@ TEST_CASE("print SVG: mm size with matching viewBox, named layers, styles, legen
   CHECK(s.find("mountain fold (dash-dot)") != std::string::npos);
   CHECK(s.find("valley fold (dashed)") != std::string::npos);
   CHECK(s.find("Print at 100 % / Actual size") != std::string::npos);
-  // The 25 mm square on the guides layer: 10 mm margin, 80 mm card, 10 mm gap, 8 mm title.
-  CHECK(s.find("<path d=\"M10 133 L35 133 L35 108 L10 108 Z\"/>", s.find("id=\"guides\"")) != std::string::npos);
-  // The card outline is a 60 x 80 mm closed path at the margin.
-  CHECK(s.find("<path d=\"M10 90 L70 90 L70 10 L10 10 Z\"/>") != std::string::npos);
+  // The 60 x 80 mm card centred on A4 portrait: x 75..135, y 108.5..188.5 from the top.
+  CHECK(s.find("width=\"210mm\" height=\"297mm\" viewBox=\"0 0 210 297\"") != std::string::npos);
+  CHECK(s.find("<path d=\"M75 188.5 L135 188.5 L135 108.5 L75 108.5 Z\"/>") != std::string::npos);
+  // One check square, 25 mm on a side, on the guides layer.
+  const size_t guides = s.find("id=\"guides\"");
+  REQUIRE(countOf(s.substr(guides), " Z\"/>") == 1);
+  const size_t square = s.find(" Z\"/>", guides);
+  const auto corners = pathPoints(s.substr(s.rfind("<path", square), square + 5 - s.rfind("<path", square)));
+  REQUIRE(corners.size() == 4);
+  CHECK(std::fabs(corners[1].first - corners[0].first) == Approx(25));
+  CHECK(std::fabs(corners[2].second - corners[1].second) == Approx(25));
+  // Steps in order: score, cut, fold, pop up, close.
+  std::vector<size_t> steps;
+  for (const char* step : {"Score every fold line", "Cut every solid line", "Pre-crease each fold", "Pop it up", "Close it"})
+    steps.push_back(s.find(step));
+  CHECK(std::is_sorted(steps.begin(), steps.end()));
+  CHECK(steps.front() != std::string::npos);
   CHECK(exportPrintSvg(plan, {-1, ""}).status().code() == ErrorCode::InvalidArgument);
+  CHECK(exportPrintSvg(plan, {60, ""}).status().code() == ErrorCode::InvalidArgument);
+}
+
+TEST_CASE("print SVG: one A4 or Letter sheet holding the card, the legend and the notes", "[exports]") {
+  struct Case {
+    const char* name;
+    ArtPlan art;
+  };
+  const Case cases[] = {{"box", boxPlan()},
+                        {"staircase", staircasePlan(0)},
+                        {"box 138 x 184", boxPlan(2.3)},
+                        {"balcony", balconyPlan()},
+                        {"flat 240 x 120", artPlan({"BBBB", "FFFF"}, 60, 60, {{'B', backPatch()}, {'F', floorPatch()}})},
+                        {"flat 270 x 60", artPlan({"BBBBBBBBB", "FFFFFFFFF"}, 30, 30, {{'B', backPatch()}, {'F', floorPatch()}})}};
+  for (const auto& [name, art] : cases)
+    for (const PageSize page : {PageSize::A4, PageSize::Letter}) {
+      const Plan plan = built(art);
+      const bool letter = page == PageSize::Letter;
+      INFO(name << (letter ? " on Letter" : " on A4"));
+      PrintSvgOptions options;
+      options.title = "Sheet test";
+      options.page = page;
+      auto svg = exportPrintSvg(plan, options);
+      if (letter && plan.widthMm > 279.4 - 20) {  // wider than Letter's printable area either way
+        CHECK(svg.status().code() == ErrorCode::TooLarge);
+        CHECK(svg.status().message().find("270 x 60 mm") != std::string::npos);
+        CHECK(svg.status().message().find("195.9 x 259.4 mm printable area of US Letter") != std::string::npos);
+        continue;
+      }
+      REQUIRE(svg.isOk());
+      const std::string& s = svg.value();
+      // Exactly the paper's size in mm, one way up or the other.
+      const char* sides[2] = {letter ? "215.9" : "210", letter ? "279.4" : "297"};
+      const bool portrait = s.find(std::string("width=\"") + sides[0] + "mm\" height=\"" + sides[1] + "mm\"") != std::string::npos;
+      const bool landscape = s.find(std::string("width=\"") + sides[1] + "mm\" height=\"" + sides[0] + "mm\"") != std::string::npos;
+      CHECK(portrait != landscape);
+      const double w = attributeNumbers(s, "width")[0], h = attributeNumbers(s, "height")[0];
+      CHECK(attributeNumbers(s, "viewBox") == std::vector<double>{0, 0, w, h});
+      // Landscape when only that holds the card.
+      if (plan.widthMm > (letter ? 215.9 : 210) - 20) CHECK(w > h);
+      // Every line, and every text from its start to its end at Helvetica's average advance
+      // (about 0.45 em over English text), lies inside the sheet, within the 10 mm margin but
+      // for the central-fold ticks.
+      for (const auto& [x, y] : pathPoints(s)) {
+        CHECK(x >= 4);
+        CHECK(x <= w - 4);
+        CHECK(y >= 10 - 1e-9);
+        CHECK(y <= h - 10 + 1e-9);
+      }
+      size_t texts = 0;
+      for (size_t at = s.find("<text x=\""); at != std::string::npos; at = s.find("<text x=\"", at + 1), ++texts) {
+        const std::string element = s.substr(at, s.find("</text>", at) - at);
+        const double x = attributeNumbers(element, "x")[0], y = attributeNumbers(element, "y")[0];
+        const double size = attributeNumbers(element, "font-size")[0];
+        const size_t length = element.size() - element.find('>') - 1;
+        CHECK(x >= 10);
+        CHECK(x + 0.45 * size * double(length) <= w - 10);
+        CHECK(y - size >= 10);
+        CHECK(y <= h - 10);
+      }
+      // The legend, the check square, the half names and the title on this one sheet; the
+      // steps too where the paper around the card holds all of them (never some, never on it).
+      for (const char* text : {"cut (solid)", "mountain fold (dash-dot)", "valley fold (dashed)", ">25 mm<",
+                               ">BACK (stands up)<", ">FLOOR (lies on the table)<", ">Sheet test<"})
+        CHECK(s.find(text) != std::string::npos);
+      const bool steps = s.find("How to make the card") != std::string::npos;
+      CHECK(steps == (s.find("Close it") != std::string::npos));
+      CHECK(texts >= (steps ? 20u : 7u));
+    }
 }
 
 TEST_CASE("cutting SVG: hairline strokes only, exact colours, inside the viewBox, holes first, outline last", "[exports]") {
@@ -634,11 +707,15 @@ TEST_CASE("PDF: xref offsets, page sizes, PrintScaling, text; too large is refus
   CHECK(wide.status().code() == ErrorCode::TooLarge);
   auto narrow = exportPdf(built(boxPlan(3.4)));  // 204 x 272 mm: too wide upright, too tall lying
   CHECK(narrow.status().code() == ErrorCode::TooLarge);
-  auto twoPages = exportPdf(built(boxPlan(2.3)));  // 138 x 184 mm: portrait, notes on page 2
+  CHECK(a4.value().find("/Count 1") != std::string::npos);
+  // 156 x 208 mm: portrait, and not every step finds room on page 1; page 2 holds all the notes.
+  auto twoPages = exportPdf(built(boxPlan(2.6)));
   REQUIRE(twoPages.isOk());
   check(twoPages.value());
   CHECK(twoPages.value().find("/MediaBox [0 0 595.28 841.89]") != std::string::npos);
   CHECK(twoPages.value().find("/Count 2") != std::string::npos);
+  const std::string last = twoPages.value().substr(twoPages.value().rfind(">>\nstream\n"));
+  for (const char* text : {"(25 mm) Tj", "(How to make the card) Tj", "(cut \\(solid\\)) Tj"}) CHECK(last.find(text) != std::string::npos);
   const Plan flat = built(artPlan({"BBBB", "FFFF"}, 60, 60, {{'B', backPatch()}, {'F', floorPatch()}}));  // 240 x 120
   auto landscape = exportPdf(flat);
   REQUIRE(landscape.isOk());
@@ -647,6 +724,49 @@ TEST_CASE("PDF: xref offsets, page sizes, PrintScaling, text; too large is refus
   PdfOptions badTitle;
   badTitle.title = "caf\xc3\xa9";
   CHECK(exportPdf(box, badTitle).status().code() == ErrorCode::InvalidArgument);
+}
+
+// The content stream of page 1: the first stream after the first /Type /Page object.
+std::string firstPageContent(const std::string& pdf) {
+  const size_t page = pdf.find("/Type /Page ");
+  REQUIRE(page != std::string::npos);
+  const size_t start = pdf.find("stream\n", page);
+  REQUIRE(start != std::string::npos);
+  return pdf.substr(start, pdf.find("endstream", start) - start);
+}
+
+TEST_CASE("PDF page 1: the card with its title, check square, legend and BACK / FLOOR labels", "[exports]") {
+  const Named cases[] = {{"box", boxPlan()},
+                         {"box 156 x 208", boxPlan(2.6)},
+                         {"273 x 126, landscape", artPlan({"BBBBBBBBBBBBB", "BBBBrrrrrBBBB", "BBBBfffffBBBB", "FFFFfffffFFFF",
+                                                        "FFFFFFFFFFFFF", "FFFFFFFFFFFFF"},
+                                                       21, 63, {{'B', backPatch()}, {'F', floorPatch()}, {'r', hPatch(2, 21)}, {'f', vPatch(3, 21)}})}};
+  for (const auto& [name, art] : cases) {
+    INFO(name);
+    const Plan plan = built(art);
+    PdfOptions options;
+    options.title = "My (model).glb";
+    auto pdf = exportPdf(plan, options);
+    REQUIRE(pdf.isOk());
+    const std::string page1 = firstPageContent(pdf.value());
+    for (const char* text : {"(My \\(model\\).glb) Tj", "(25 mm) Tj", "(BACK \\(stands up\\)) Tj",
+                             "(FLOOR \\(lies on the table\\)) Tj", "(Print at 100 % / Actual size) Tj",
+                             "(valley fold \\(dashed\\): folds towards you) Tj"})
+      CHECK(page1.find(text) != std::string::npos);
+    // The check square: a closed 25 mm path (x y m, x y l three times, s) in guides grey.
+    CHECK(page1.find("0.35 0.35 0.35 RG 0.2 w [] 0 d\n") != std::string::npos);
+    bool square = false;
+    for (size_t at = page1.find(" m\n"); at != std::string::npos && !square; at = page1.find(" m\n", at + 1)) {
+      std::istringstream in(page1.substr(page1.rfind('\n', at) + 1, 200));
+      double x[4], y[4];
+      std::string op[4], close;
+      for (int k = 0; k < 4; ++k) in >> x[k] >> y[k] >> op[k];
+      in >> close;
+      square = op[0] == "m" && op[1] == "l" && op[3] == "l" && close == "s" && std::fabs(x[1] - x[0]) == Approx(25) &&
+               std::fabs(y[2] - y[1]) == Approx(25);
+    }
+    CHECK(square);
+  }
 }
 
 TEST_CASE("DXF R12: header units, layers, one polyline per drawn line", "[exports]") {

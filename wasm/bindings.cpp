@@ -139,7 +139,10 @@ popcard::Result<std::string> exportText(const popcard::Design& design, const std
   std::string title;
   if (!options.isUndefined() && options["title"].typeOf().as<std::string>() == "string")
     title = options["title"].as<std::string>();
-  if (format == "svg") return popcard::exportPrintSvg(plan, {10, title});
+  const bool letter = !options.isUndefined() && options["page"].typeOf().as<std::string>() == "string" &&
+                      options["page"].as<std::string>() == "letter";
+  const popcard::PageSize page = letter ? popcard::PageSize::Letter : popcard::PageSize::A4;
+  if (format == "svg") return popcard::exportPrintSvg(plan, {10, title, page});
   if (format == "cut-svg") return popcard::exportCutSvg(plan);
   if (format == "dxf") return popcard::exportDxf(plan);
   if (format == "fold") {
@@ -159,9 +162,7 @@ popcard::Result<std::string> exportText(const popcard::Design& design, const std
   if (format == "pdf") {
     popcard::PdfOptions pdf;
     pdf.title = title;
-    if (!options.isUndefined() && options["page"].typeOf().as<std::string>() == "string" &&
-        options["page"].as<std::string>() == "letter")
-      pdf.page = popcard::PageSize::Letter;
+    pdf.page = page;
     return popcard::exportPdf(plan, pdf);
   }
   return popcard::Status(popcard::ErrorCode::InvalidArgument,

@@ -317,7 +317,7 @@ popcard::Status writeExports(const popcard::Plan& plan, const ExportRequest& req
     popcard::PdfOptions pdf = request.pdf;
     pdf.title = request.title;
     if (option == "--pdf") bytes = popcard::exportPdf(plan, pdf);
-    if (option == "--svg") bytes = popcard::exportPrintSvg(plan, {10, request.title});
+    if (option == "--svg") bytes = popcard::exportPrintSvg(plan, {10, request.title, request.pdf.page});
     if (option == "--cut-svg") bytes = popcard::exportCutSvg(plan);
     if (option == "--dxf") bytes = popcard::exportDxf(plan);
     popcard::FoldOptions fold = request.fold;

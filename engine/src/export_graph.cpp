@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <iterator>
 #include <map>
 #include <memory>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "numbers.h"
@@ -619,49 +621,443 @@ void drawCard(Drawing& drawing, const PlanLines& lines, const Plan& plan, double
 
 namespace {
 
-const char* kHowTo[] = {
-    "1. Score every fold line with a blunt stylus against a steel ruler.",
-    "2. Cut the solid lines with a craft knife: inner openings first, the card outline last.",
-    "3. Fold the central fold gently while pushing the pop-up out: valley folds (dashed) bend",
-    "   towards you, mountain folds (dash-dot) away from you, seen from the printed side.",
-    "4. Close the card flat to set the creases, then open it to 90 degrees to stand it up.",
-};
 constexpr double kTextMm = 3.2;
 constexpr double kLineMm = 4.6;
 constexpr double kSquareMm = 25;
+constexpr double kClearMm = 2;    // placed notes keep this far from every line
+constexpr double kGapMm = 4;      // between notes
+constexpr double kNarrowMm = 92;   // a column that fits beside a model on the card
+constexpr double kSlimMm = 62;     // the slimmest, with its diagram below the text
+constexpr double kDiagramWMm = 30, kDiagramHMm = 14;
 
-}  // namespace
-
-double notesHeightMm(const std::string& title) {
-  return (title.empty() ? 0 : 8) + kSquareMm + 6 + 2 * kLineMm + double(std::size(kHowTo)) * kLineMm;
+// Helvetica advance widths come in a few sizes; each class takes about its widest member.
+double charEm(char c) {
+  if (std::strchr("ijl.,:;'!| ", c)) return 0.28;
+  if (std::strchr("frtI()-/", c)) return 0.34;
+  if (std::strchr("mwMW%", c)) return 0.95;
+  if (c >= 'A' && c <= 'Z') return 0.73;
+  return 0.56;
 }
 
-void drawNotes(Drawing& drawing, double left, double top, const std::string& title) {
-  double y = top;
-  if (!title.empty()) {
-    drawing.labels.push_back({left, y - 5, 5, title});
-    y -= 8;
+std::vector<std::string> wrapped(const std::string& text, double widthMm, double sizeMm) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  std::istringstream words(text);
+  while (words >> word) {
+    const std::string longer = line.empty() ? word : line + " " + word;
+    if (!line.empty() && textWidthMm(longer, sizeMm) > widthMm) lines.push_back(line), line = word;
+    else line = longer;
   }
-  // The check square, on its own so that it can be measured with a ruler.
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+// One note, drawn with its top-left corner at (0, 0) (y up) inside [0, widthMm] x [-heightMm, 0].
+struct Note {
+  double widthMm = 0, heightMm = 0;
+  Drawing drawing;
+  bool keepInks = false;  // line samples that must keep their styles on the card too
+};
+
+void line(Drawing& d, Ink ink, std::vector<PlanPoint> points) { d.strokes.push_back({ink, {std::move(points), false}}); }
+
+// Copies a note's drawing moved to (left, top); on the card its ink turns to the guides colour.
+void place(Drawing& into, const Note& note, double left, double top, bool onCard) {
+  for (Stroke s : note.drawing.strokes) {
+    for (PlanPoint& p : s.path.points) p = {p.x + left, p.u + top};
+    if (onCard && !note.keepInks && s.ink == Ink::Cut) s.ink = Ink::Guide;
+    into.strokes.push_back(std::move(s));
+  }
+  for (Label l : note.drawing.labels) {
+    l.xMm += left, l.yMm += top;
+    if (onCard) l.ink = Ink::Guide;
+    into.labels.push_back(std::move(l));
+  }
+}
+
+Note textNote(const std::string& text, double sizeMm) {
+  Note n;
+  n.widthMm = textWidthMm(text, sizeMm), n.heightMm = sizeMm * 1.3;
+  n.drawing.labels.push_back({0, -sizeMm, sizeMm, text});
+  return n;
+}
+
+Note titleNote(std::string title, double maxWidthMm) {
+  while (title.size() > 4 && textWidthMm(title, 5) > maxWidthMm) title = title.substr(0, title.size() - 4) + "...";
+  return textNote(title, 5);
+}
+
+// The check square on its own, so that it can be measured with a ruler, and the print note.
+Note squareNote() {
+  Note n;
   const double s = kSquareMm;
-  drawing.strokes.push_back({Ink::Guide, {{{left, y - s}, {left + s, y - s}, {left + s, y}, {left, y}}, true}});
-  drawing.labels.push_back({left + 6.5, y - s / 2 - 1.2, kTextMm, "25 mm"});
-  // The legend beside it: a sample of each line style.
+  n.drawing.strokes.push_back({Ink::Guide, {{{0, -s}, {s, -s}, {s, 0}, {0, 0}}, true}});
+  n.drawing.labels.push_back({6.5, -s / 2 - 1.2, kTextMm, "25 mm"});
+  const char* text[] = {"Print at 100 % / Actual size", "(turn off 'fit to page').", "The square must measure 25 mm."};
+  double y = -5, width = 0;
+  for (const char* t : text) {
+    n.drawing.labels.push_back({s + 4, y, kTextMm, t});
+    width = std::fmax(width, textWidthMm(t, kTextMm));
+    y -= kLineMm;
+  }
+  n.widthMm = s + 4 + width, n.heightMm = s;
+  return n;
+}
+
+Note legendNote() {
+  Note n;
+  n.keepInks = true;
   const std::pair<Ink, const char*> legend[] = {{Ink::Cut, "cut (solid)"},
                                                 {Ink::Mountain, "mountain fold (dash-dot): folds away from you"},
                                                 {Ink::Valley, "valley fold (dashed): folds towards you"}};
-  double ly = y - 5;
+  double y = -3, width = 0;
   for (const auto& [ink, text] : legend) {
-    drawing.strokes.push_back({ink, {{{left + s + 8, ly}, {left + s + 30, ly}}, false}});
-    drawing.labels.push_back({left + s + 33, ly - 1.1, kTextMm, text});
-    ly -= 7.5;
+    line(n.drawing, ink, {{0, y}, {22, y}});
+    n.drawing.labels.push_back({25, y - 1.1, kTextMm, text});
+    width = std::fmax(width, 25 + textWidthMm(text, kTextMm));
+    y -= 7.5;
   }
-  y -= s + 6;
-  drawing.labels.push_back({left, y, kTextMm, "Print at 100 % / Actual size (turn off 'fit to page'); the square must measure 25 mm."});
-  y -= 2 * kLineMm;
-  for (const char* line : kHowTo) {
-    drawing.labels.push_back({left, y, kTextMm, line});
-    y -= kLineMm;
+  n.widthMm = width, n.heightMm = 2 * 7.5 + 5;
+  return n;
+}
+
+// The diagrams, drawn in a kDiagramWMm x kDiagramHMm box whose top-left corner is at (x, y).
+void foldsDiagram(Drawing& d, double x, double y) {
+  // Side views seen edge-on, you above: the dashed valley line bends its sides up towards you,
+  // the dash-dot mountain line rises towards you.
+  line(d, Ink::Valley, {{x + 1, y - 2}, {x + 6.5, y - 9}, {x + 12, y - 2}});
+  line(d, Ink::Mountain, {{x + 17, y - 9}, {x + 22.5, y - 2}, {x + 28, y - 9}});
+  d.labels.push_back({x + 1.5, y - 13, 2.4, "valley"});
+  d.labels.push_back({x + 16.5, y - 13, 2.4, "mountain"});
+}
+
+void popUpDiagram(Drawing& d, double x, double y) {
+  // The open card from the side: the back standing, the floor lying, a step popped out between.
+  line(d, Ink::Guide, {{x + 3, y - 1}, {x + 3, y - 12}, {x + 29, y - 12}});
+  line(d, Ink::Guide, {{x + 3, y - 6}, {x + 11, y - 6}, {x + 11, y - 12}});
+  d.labels.push_back({x + 4.5, y - 4, 2.4, "back"});
+  d.labels.push_back({x + 15, y - 10.5, 2.4, "floor"});
+}
+
+void closeDiagram(Drawing& d, double x, double y) {
+  // The card nearly shut around the central fold, its halves pressed together.
+  line(d, Ink::Guide, {{x + 27, y - 3.5}, {x + 3, y - 7}, {x + 27, y - 10.5}});
+  for (const double sign : {1.0, -1.0}) {
+    const double tip = y - 7 + sign * 4.2, tail = tip + sign * 3;
+    line(d, Ink::Guide, {{x + 21, tail}, {x + 21, tip}});
+    line(d, Ink::Guide, {{x + 19.8, tip + sign * 1.2}, {x + 21, tip}, {x + 22.2, tip + sign * 1.2}});
+  }
+}
+
+struct Step {
+  const char* text;
+  void (*diagram)(Drawing&, double, double);
+};
+
+const Step kSteps[] = {
+    {"Print at 100 % on white card stock (160 to 250 gsm); check that the square measures 25 mm.", nullptr},
+    {"Score every fold line, dashed and dash-dot, with a blunt stylus or an empty ballpoint pen against a steel "
+     "ruler: press a firm groove, do not cut through.",
+     nullptr},
+    {"Cut every solid line with a craft knife on a cutting mat: the inner openings first, the card outline last. "
+     "Never cut a dashed or dash-dot line.",
+     nullptr},
+    {"Pre-crease each fold, seen from the printed side: valley folds (blue, dashed) bend towards you, their sides "
+     "rising; mountain folds (red, dash-dot) bend away from you, their crease rising.",
+     foldsDiagram},
+    {"Pop it up: printed side up, fold the central fold as a valley while you push the pieces out from behind, "
+     "so every fold bends its own way at once. At 90 degrees the BACK stands up and the FLOOR lies on the table.",
+     popUpDiagram},
+    {"Close it: fold on until the card lies flat with the pop-up folded inside it, and press to set the creases. "
+     "Open it to 90 degrees to show it.",
+     closeDiagram},
+};
+
+Note stepNote(size_t index, double widthMm) {
+  const Step& step = kSteps[index];
+  Note n;
+  n.widthMm = widthMm;
+  // The diagram beside the text, or below it in a narrow column.
+  const bool below = widthMm < 80;
+  const double textW = widthMm - 5 - (step.diagram && !below ? kDiagramWMm + 3 : 0);
+  const std::vector<std::string> lines = wrapped(step.text, textW, kTextMm);
+  n.drawing.labels.push_back({0, -kTextMm, kTextMm, std::to_string(index + 1) + "."});
+  double y = -kTextMm;
+  for (const std::string& l : lines) n.drawing.labels.push_back({5, y, kTextMm, l}), y -= kLineMm;
+  n.heightMm = double(lines.size() - 1) * kLineMm + kTextMm + 1;
+  if (step.diagram && below) {
+    step.diagram(n.drawing, 5, -n.heightMm - 1);
+    n.heightMm += 1 + kDiagramHMm;
+  } else if (step.diagram) {
+    step.diagram(n.drawing, widthMm - kDiagramWMm, 0);
+    n.heightMm = std::fmax(n.heightMm, kDiagramHMm);
+  }
+  return n;
+}
+
+struct Box {
+  double left, bottom, right, top;
+};
+
+// The printable area as a 1 mm grid of cells, each marked when ink or a placed note lies in it;
+// a summed-area table answers "is this box clear" in constant time.
+class Room {
+ public:
+  Room(const Paper& paper, double marginMm, const Plan& plan, Box card)
+      : plan_(plan), card_(card), print_{marginMm, marginMm, paper.widthMm - marginMm, paper.heightMm - marginMm},
+        nx_(size_t(std::ceil(paper.widthMm))), ny_(size_t(std::ceil(paper.heightMm))), cells_(nx_ * ny_, 0) {}
+
+  void block(const Drawing& drawing) {
+    for (const Stroke& s : drawing.strokes) {
+      const std::vector<PlanPoint>& p = s.path.points;
+      const size_t n = p.size() + (s.path.closed ? 1 : 0);
+      for (size_t i = 1; i < n; ++i) {
+        const PlanPoint a = p[i - 1], b = p[i % p.size()];
+        const int steps = int(std::ceil(std::hypot(b.x - a.x, b.u - a.u) / 0.25)) + 1;
+        for (int k = 0; k <= steps; ++k) mark(a.x + (b.x - a.x) * k / steps, a.u + (b.u - a.u) * k / steps);
+      }
+    }
+    for (const Label& l : drawing.labels)
+      block({l.xMm, l.yMm - 0.3 * l.sizeMm, l.xMm + textWidthMm(l.text, l.sizeMm), l.yMm + l.sizeMm});
+  }
+  void block(Box b) {
+    for (size_t j = row(b.bottom); j < row(b.top) + 1 && j < ny_; ++j)
+      for (size_t i = column(b.left); i < column(b.right) + 1 && i < nx_; ++i) cells_[j * nx_ + i] = 1;
+    dirty_ = true;
+  }
+
+  struct Spot {
+    Box box;
+    bool onCard = false;
+    double cost = 0;
+  };
+
+  // The clear w x h box inside `within` (and the printable area) whose top-left corner is
+  // nearest `anchor` (with `reading`, next after it in reading order), off the card before on
+  // it (never on it unless `mayUseCard`); nothing when no box is clear.
+  std::optional<Spot> find(double w, double h, PlanPoint anchor, Box within, bool reading, bool mayUseCard = true) {
+    if (dirty_) summed();
+    const double left = std::fmax(within.left, print_.left), right = std::fmin(within.right, print_.right);
+    const double bottom = std::fmax(within.bottom, print_.bottom), top = std::fmin(within.top, print_.top);
+    std::optional<Spot> best;
+    for (double x = left; x + w <= right + 1e-9; x += 1)
+      for (double y = top; y - h >= bottom - 1e-9; y -= 1) {
+        const Box b{x, y - h, x + w, y};
+        const bool off = b.right + kClearMm <= card_.left || b.left - kClearMm >= card_.right ||
+                         b.top + kClearMm <= card_.bottom || b.bottom - kClearMm >= card_.top;
+        const double cost = (reading ? readingCost(x, y, anchor) : std::hypot(x - anchor.x, y - anchor.u)) + (off ? 0 : 1e6);
+        if (best && cost >= best->cost) continue;
+        if (!clear(b)) continue;
+        if (!off && (!mayUseCard || !onBackOrFloor(b))) continue;
+        best = Spot{b, !off, cost};
+      }
+    return best;
+  }
+
+ private:
+  // Down the column from the anchor, or to the right of it further down; else the top of the
+  // nearest other place.
+  double readingCost(double x, double y, PlanPoint anchor) const {
+    if (y <= anchor.u + 0.5 && x >= anchor.x - 0.5) return anchor.u - y + 2 * (x - anchor.x);
+    return 1000 + std::fabs(x - anchor.x) + print_.top - y;
+  }
+  size_t column(double x) const { return size_t(std::clamp(std::floor(x), 0.0, double(nx_ - 1))); }
+  size_t row(double y) const { return size_t(std::clamp(std::floor(y), 0.0, double(ny_ - 1))); }
+  void mark(double x, double y) {
+    if (x >= 0 && y >= 0 && x < double(nx_) && y < double(ny_)) cells_[row(y) * nx_ + column(x)] = 1;
+    dirty_ = true;
+  }
+  void summed() {
+    sums_.assign((nx_ + 1) * (ny_ + 1), 0);
+    for (size_t j = 0; j < ny_; ++j)
+      for (size_t i = 0; i < nx_; ++i)
+        sums_[(j + 1) * (nx_ + 1) + i + 1] = cells_[j * nx_ + i] + sums_[j * (nx_ + 1) + i + 1] +
+                                             sums_[(j + 1) * (nx_ + 1) + i] - sums_[j * (nx_ + 1) + i];
+    dirty_ = false;
+  }
+  bool clear(Box b) const {
+    const size_t i0 = column(b.left - kClearMm), i1 = column(b.right + kClearMm) + 1;
+    const size_t j0 = row(b.bottom - kClearMm), j1 = row(b.top + kClearMm) + 1;
+    const auto at = [&](size_t i, size_t j) { return sums_[j * (nx_ + 1) + i]; };
+    return at(i1, j1) - at(i0, j1) - at(i1, j0) + at(i0, j0) == 0;
+  }
+  // A box clear of lines inside the card lies on one piece of paper: the one under its centre.
+  bool onBackOrFloor(Box b) const {
+    if (b.left < card_.left || b.right > card_.right || b.bottom < card_.bottom || b.top > card_.top) return false;
+    const PlanPoint c{(b.left + b.right) / 2 - card_.left, (b.bottom + b.top) / 2 - card_.bottom - plan_.floorDepthMm};
+    for (const Patch& patch : plan_.patches) {
+      if (patch.role == PatchRole::Structure || !inside(patch.polygon.outer, c)) continue;
+      return std::none_of(patch.polygon.holes.begin(), patch.polygon.holes.end(),
+                          [&](const PlanRing& hole) { return inside(hole, c); });
+    }
+    return false;
+  }
+  static bool inside(const PlanRing& ring, PlanPoint p) {
+    bool in = false;
+    for (size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+      if ((ring[i].u > p.u) != (ring[j].u > p.u) &&
+          p.x < ring[j].x + (p.u - ring[j].u) * (ring[i].x - ring[j].x) / (ring[i].u - ring[j].u))
+        in = !in;
+    return in;
+  }
+
+  const Plan& plan_;
+  Box card_, print_;
+  size_t nx_, ny_;
+  std::vector<uint8_t> cells_;
+  std::vector<int32_t> sums_;
+  bool dirty_ = true;
+};
+
+struct Layout {
+  Sheet sheet;
+  size_t onCard = 0;  // notes placed on the card's paper
+};
+
+// With `withSteps` false the how-to is left out (and the sheet is not complete).
+std::optional<Layout> layoutOn(const Plan& plan, const PlanLines& lines, const Paper& paper, double m,
+                               const std::string& title, bool withSteps) {
+  const double cardW = plan.widthMm, cardH = plan.backHeightMm + plan.floorDepthMm, slack = 1e-6;
+  const double printW = paper.widthMm - 2 * m, printH = paper.heightMm - 2 * m;
+  if (cardW > printW + slack || cardH > printH + slack) return std::nullopt;
+  const double left = m + (printW - cardW) / 2, bottom = m + (printH - cardH) / 2, fold = bottom + plan.floorDepthMm;
+  Layout out;
+  out.sheet.paper = paper;
+  Drawing& drawing = out.sheet.drawing;
+  drawCard(drawing, lines, plan, left, fold, std::fmin(5, left - 1));
+  Room room(paper, m, plan, {left, bottom, left + cardW, bottom + cardH});
+  room.block(drawing);
+  const Box anywhere{0, 0, paper.widthMm, paper.heightMm};
+  auto put = [&](const Note& note, PlanPoint anchor, Box within, bool reading, bool mayUseCard = true) -> std::optional<Box> {
+    const auto spot = room.find(note.widthMm, note.heightMm, anchor, within, reading, mayUseCard);
+    if (!spot) return std::nullopt;
+    place(drawing, note, spot->box.left, spot->box.top, spot->onCard);
+    room.block(spot->box);
+    out.onCard += spot->onCard ? 1 : 0;
+    return spot->box;
+  };
+
+  // Each half's name beside it, within its height, next to the central fold.
+  const std::pair<const char*, Box> halves[] = {{"BACK (stands up)", {0, fold, paper.widthMm, bottom + cardH}},
+                                                {"FLOOR (lies on the table)", {0, bottom, paper.widthMm, fold}}};
+  for (const auto& [text, half] : halves) {
+    const Note note = textNote(text, kTextMm);
+    const bool back = half.bottom == fold;
+    put(note, {left - note.widthMm - kGapMm, back ? fold + note.heightMm + 3 : fold - 3}, half, false);
+  }
+
+  // The notes in reading order from the top of the printable area, each placed after the one before.
+  bool complete = true;
+  PlanPoint anchor{m, paper.heightMm - m};
+  const double column = std::fmin(kColumnMm, printW);
+  if (!title.empty()) {
+    if (const auto box = put(titleNote(title, printW), anchor, anywhere, true)) anchor = {box->left, box->bottom - 2};
+    else complete = false;
+  }
+  const auto square = put(squareNote(), anchor, anywhere, true);
+  complete = complete && square;
+  // The legend beside the square when it fits right there, else below it.
+  const Note legendN = legendNote();
+  PlanPoint legendAnchor = square ? PlanPoint{square->left, square->bottom - kGapMm} : anchor;
+  if (square) {
+    const PlanPoint beside{square->right + 8, square->top};
+    const auto spot = room.find(legendN.widthMm, legendN.heightMm, beside, anywhere, true);
+    if (spot && spot->cost < 10) legendAnchor = beside;
+  }
+  const auto legend = put(legendN, legendAnchor, anywhere, true);
+  complete = complete && legend;
+  if (legend) anchor = {std::fmin(legend->left, square ? square->left : legend->left), legend->bottom - kGapMm};
+  else if (square) anchor = {square->left, square->bottom - kGapMm};
+  if (!withSteps) {
+    out.sheet.complete = false;
+    return out;
+  }
+  // The steps are read before the card is made, not on it: they go off the card or, where the
+  // paper around it is too small, to a page of their own (the print SVG leaves them out).
+  if (const auto box = put(textNote("How to make the card", 4), anchor, anywhere, true, false)) anchor = {box->left, box->bottom - 1};
+  else complete = false;
+  for (size_t i = 0; i < std::size(kSteps); ++i) {
+    // The widest column that fits soonest after the note before.
+    std::optional<Room::Spot> best;
+    Note chosen;
+    for (const double width : {column, std::fmin(kNarrowMm, column), std::fmin(kSlimMm, column)}) {
+      Note note = stepNote(i, width);
+      const auto spot = room.find(note.widthMm, note.heightMm, anchor, anywhere, true, false);
+      if (spot && (!best || spot->cost < best->cost)) best = spot, chosen = std::move(note);
+    }
+    if (!best) {
+      complete = false;
+      continue;
+    }
+    place(drawing, chosen, best->box.left, best->box.top, best->onCard);
+    room.block(best->box);
+    out.onCard += best->onCard ? 1 : 0;
+    anchor = {best->box.left, best->box.bottom - 2};
+  }
+  out.sheet.complete = complete;
+  return out;
+}
+
+}  // namespace
+
+double textWidthMm(const std::string& text, double sizeMm) {
+  double em = 0;
+  for (char c : text) em += charEm(c);
+  return em * sizeMm;
+}
+
+Paper paperOf(PageSize size, bool landscape) {
+  if (size == PageSize::Letter) return landscape ? Paper{279.4, 215.9, "US Letter", true} : Paper{215.9, 279.4, "US Letter", false};
+  return landscape ? Paper{297, 210, "A4", true} : Paper{210, 297, "A4", false};
+}
+
+Result<Sheet> layoutSheet(const Plan& plan, PageSize size, double marginMm, const std::string& title) {
+  const PlanLines lines = planLines(buildPlanGraph(plan));
+  // Portrait before landscape among equals: every note off the card, then every note placed.
+  std::optional<Layout> best;
+  auto rank = [](const Layout& l) { return l.sheet.complete ? (l.onCard == 0 ? 2 : 1) : 0; };
+  for (const bool landscape : {false, true}) {
+    std::optional<Layout> layout = layoutOn(plan, lines, paperOf(size, landscape), marginMm, title, true);
+    // Half a how-to is worse than none: without room for every step, the sheet has none.
+    if (layout && !layout->sheet.complete) layout = layoutOn(plan, lines, paperOf(size, landscape), marginMm, title, false);
+    if (layout && (!best || rank(*layout) > rank(*best))) best = std::move(layout);
+  }
+  if (!best) {
+    const Paper p = paperOf(size, false);
+    const double m = marginMm;
+    return Status(ErrorCode::TooLarge, "the card, " + formatMm(plan.widthMm) + " x " +
+                                           formatMm(plan.backHeightMm + plan.floorDepthMm) + " mm, does not fit the " +
+                                           formatMm(p.widthMm - 2 * m) + " x " + formatMm(p.heightMm - 2 * m) +
+                                           " mm printable area of " + p.name + " (" + formatMm(m) +
+                                           " mm margins) in either orientation; use a smaller card or a larger page");
+  }
+  return std::move(best->sheet);
+}
+
+void drawNotes(Drawing& drawing, double left, double top, double widthMm, const std::string& title) {
+  double y = top;
+  if (!title.empty()) {
+    const Note note = titleNote(title, widthMm);
+    place(drawing, note, left, y, false);
+    y -= note.heightMm + 2;
+  }
+  const Note square = squareNote(), legend = legendNote();
+  place(drawing, square, left, y, false);
+  if (square.widthMm + 8 + legend.widthMm <= widthMm) {
+    place(drawing, legend, left + square.widthMm + 8, y, false);
+    y -= std::fmax(square.heightMm, legend.heightMm) + kGapMm;
+  } else {
+    y -= square.heightMm + kGapMm;
+    place(drawing, legend, left, y, false);
+    y -= legend.heightMm + kGapMm;
+  }
+  const Note heading = textNote("How to make the card", 4);
+  place(drawing, heading, left, y, false);
+  y -= heading.heightMm + 1;
+  for (size_t i = 0; i < std::size(kSteps); ++i) {
+    const Note step = stepNote(i, widthMm);
+    place(drawing, step, left, y, false);
+    y -= step.heightMm + 2;
   }
 }
 

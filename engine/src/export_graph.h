@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "popcard/exports.h"
 #include "popcard/plan.h"
 #include "popcard/status.h"
 
@@ -119,6 +120,7 @@ struct Label {
   double xMm = 0, yMm = 0;  ///< start of the baseline
   double sizeMm = 3;        ///< font size (em height)
   std::string text;         ///< ASCII
+  Ink ink = Ink::Cut;       ///< colour: Cut black, Guide grey (text printed on the card itself)
 };
 
 struct Drawing {
@@ -140,12 +142,43 @@ const InkStyle& inkStyle(Ink ink);
 /// and central-fold ticks of up to tickMm outside both card ends (none when tickMm <= 0).
 void drawCard(Drawing& drawing, const PlanLines& lines, const Plan& plan, double originX, double originY, double tickMm);
 
-/// Size of the notes block (legend, 25 mm check square, print note, how-to), mm.
-constexpr double kNotesWidthMm = 165;
-double notesHeightMm(const std::string& title);
+/// Estimated width of Helvetica text, mm: per-character classes that never undershoot the
+/// font's widths by much, so that placed text keeps clear of the card's lines.
+double textWidthMm(const std::string& text, double sizeMm);
 
-/// Draws the notes block with its top-left corner at (left, top).
-void drawNotes(Drawing& drawing, double left, double top, const std::string& title);
+/// A sheet of paper, mm, and its name for messages.
+struct Paper {
+  double widthMm = 0, heightMm = 0;
+  const char* name = "";
+  bool landscape = false;
+};
+Paper paperOf(PageSize size, bool landscape);
+
+/// Page 1 of a printed template: the card centred in the printable area (paper minus margins),
+/// portrait or landscape, and around it the notes, each placed in the printable area where it
+/// keeps 2 mm from every line: BACK / FLOOR labels beside their halves, the title, the 25 mm
+/// check square with the print-at-100 % note, the legend, then the numbered steps (with
+/// diagrams). Off the card first; where the paper around the card is too small, the labels,
+/// title, square and legend go on the card's back or floor paper away from the model, in the
+/// guides colour, but the steps never do (they are read before the card is made, and would
+/// stay printed inside it): a sheet without them is not complete.
+struct Sheet {
+  Paper paper;
+  Drawing drawing;
+  bool complete = false;  ///< every note found a place
+};
+
+/// The sheet in the first orientation, portrait before landscape, where the card fits and every
+/// note is placed, else the first where the card fits. TooLarge naming the card's size and the
+/// printable area when it fits neither.
+Result<Sheet> layoutSheet(const Plan& plan, PageSize size, double marginMm, const std::string& title);
+
+/// The widest notes column, mm.
+constexpr double kColumnMm = 165;
+
+/// The whole notes block as a column at most widthMm wide with its top-left corner at
+/// (left, top), for a page of its own.
+void drawNotes(Drawing& drawing, double left, double top, double widthMm, const std::string& title);
 
 /// "12.345" with up to 4 decimals and no trailing zeros: coordinates in text formats.
 std::string formatMm(double v);

@@ -19,16 +19,11 @@ namespace {
 
 constexpr double kPointsPerMm = 72 / 25.4;
 
-struct Page {
-  double widthMm, heightMm;
-  const char* mediaBox;  // in points, as viewers and pdfinfo report the standard sizes
-  const char* name;
-};
-
-Page pageOf(PageSize size, bool landscape) {
-  if (size == PageSize::Letter)
-    return landscape ? Page{279.4, 215.9, "0 0 792 612", "US Letter"} : Page{215.9, 279.4, "0 0 612 792", "US Letter"};
-  return landscape ? Page{297, 210, "0 0 841.89 595.28", "A4"} : Page{210, 297, "0 0 595.28 841.89", "A4"};
+// In points, as viewers and pdfinfo report the standard sizes.
+const char* mediaBox(const detail::Paper& paper) {
+  if (paper.widthMm == 215.9) return "0 0 612 792";
+  if (paper.widthMm == 279.4) return "0 0 792 612";
+  return paper.landscape ? "0 0 841.89 595.28" : "0 0 595.28 841.89";
 }
 
 std::string pdfString(const std::string& text) {
@@ -56,9 +51,8 @@ std::string contentStream(const detail::Drawing& drawing) {
       out += formatMm(s.path.points[i].x) + " " + formatMm(s.path.points[i].u) + (i == 0 ? " m\n" : " l\n");
     out += s.path.closed ? "s\n" : "S\n";
   }
-  out += "0 g\n";
   for (const detail::Label& label : drawing.labels)
-    out += "BT /F1 " + formatMm(label.sizeMm) + " Tf " + formatMm(label.xMm) + " " + formatMm(label.yMm) + " Td " +
+    out += rgb(detail::inkStyle(label.ink).rgb) + " rg BT /F1 " + formatMm(label.sizeMm) + " Tf " + formatMm(label.xMm) + " " + formatMm(label.yMm) + " Td " +
            pdfString(label.text) + " Tj ET\n";
   return out + "Q\n";
 }
@@ -106,35 +100,14 @@ Result<std::string> exportPdf(const Plan& plan, const PdfOptions& options) {
     if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126)
       return Status(ErrorCode::InvalidArgument, "the PDF title must be printable ASCII (the standard font has no other glyphs)");
   const double m = options.marginMm;
-  const double cardW = plan.widthMm, cardH = plan.backHeightMm + plan.floorDepthMm;
-  const double notesH = detail::notesHeightMm(options.title), gap = 8, slack = 1e-6;
-
-  // Portrait before landscape; notes on the card's page when they fit below the centred card.
-  bool found = false, notesBeside = false;
-  Page page{};
-  for (bool together : {true, false})
-    for (bool landscape : {false, true}) {
-      if (found) break;
-      const Page p = pageOf(options.page, landscape);
-      const double printW = p.widthMm - 2 * m, printH = p.heightMm - 2 * m;
-      if (cardW > printW + slack || cardH > printH + slack || detail::kNotesWidthMm > printW + slack) continue;
-      if (together && (printH - cardH) / 2 < notesH + gap) continue;
-      found = true, notesBeside = together, page = p;
-    }
-  if (!found) {
-    const Page p = pageOf(options.page, false);
-    return Status(ErrorCode::TooLarge, "the card, " + formatMm(cardW) + " x " + formatMm(cardH) + " mm, does not fit the " +
-                                           formatMm(p.widthMm - 2 * m) + " x " + formatMm(p.heightMm - 2 * m) +
-                                           " mm printable area of " + p.name + " (" + formatMm(m) +
-                                           " mm margins) in either orientation; use a smaller card or a larger page");
+  Result<detail::Sheet> sheet = detail::layoutSheet(plan, options.page, m, options.title);
+  if (!sheet.isOk()) return sheet.status();
+  const detail::Paper paper = sheet.value().paper;
+  std::vector<detail::Drawing> pages{std::move(sheet.value().drawing)};
+  if (!sheet.value().complete) {
+    pages.emplace_back();
+    detail::drawNotes(pages.back(), m, paper.heightMm - m, std::fmin(detail::kColumnMm, paper.widthMm - 2 * m), options.title);
   }
-
-  const detail::PlanLines lines = detail::planLines(detail::buildPlanGraph(plan));
-  const double left = m + (page.widthMm - 2 * m - cardW) / 2, bottom = m + (page.heightMm - 2 * m - cardH) / 2;
-  std::vector<detail::Drawing> pages(notesBeside ? 1 : 2);
-  detail::drawCard(pages[0], lines, plan, left, bottom + plan.floorDepthMm, std::fmin(5, left - 1));
-  if (notesBeside) detail::drawNotes(pages[0], m, m + notesH, options.title);
-  else detail::drawNotes(pages[1], m, page.heightMm - m, options.title);
 
   PdfWriter pdf;
   const int catalog = pdf.reserve(), pagesObject = pdf.reserve(), font = pdf.reserve(), info = pdf.reserve();
@@ -144,7 +117,7 @@ Result<std::string> exportPdf(const Plan& plan, const PdfOptions& options) {
   for (size_t i = 0; i < pages.size(); ++i) {
     const int object = pageObjects[i], contents = object + 1;
     kids += std::to_string(object) + " 0 R ";
-    pdf.object(object, "<< /Type /Page /Parent " + std::to_string(pagesObject) + " 0 R /MediaBox [" + page.mediaBox +
+    pdf.object(object, "<< /Type /Page /Parent " + std::to_string(pagesObject) + " 0 R /MediaBox [" + mediaBox(paper) +
                            "] /Resources << /Font << /F1 " + std::to_string(font) + " 0 R >> >> /Contents " +
                            std::to_string(contents) + " 0 R >>");
     pdf.stream(contents, contentStream(pages[i]));

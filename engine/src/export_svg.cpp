@@ -81,19 +81,13 @@ bool isHexColour(const std::string& colour) {
 Result<std::string> exportPrintSvg(const Plan& plan, const PrintSvgOptions& options) {
   const Status valid = detail::validatePlanForExport(plan);
   if (!valid.isOk()) return valid;
-  if (!std::isfinite(options.marginMm) || options.marginMm < 0 || options.marginMm > 100)
-    return Status(ErrorCode::InvalidArgument, "marginMm " + formatMm(options.marginMm) + " is outside [0, 100]");
-  const double m = options.marginMm;
-  const double cardHeight = plan.backHeightMm + plan.floorDepthMm;
-  const double width = std::fmax(plan.widthMm, detail::kNotesWidthMm) + 2 * m;
-  const double notesTop = 10 + detail::notesHeightMm(options.title);
-  const double height = cardHeight + notesTop + 2 * m;
-
-  // Drawn y-up with the card on top and the notes below it.
-  detail::Drawing drawing;
-  const detail::PlanLines lines = detail::planLines(detail::buildPlanGraph(plan));
-  detail::drawCard(drawing, lines, plan, m, height - m - plan.backHeightMm, std::fmin(5, m - 1));
-  detail::drawNotes(drawing, m, height - m - cardHeight - 10, options.title);
+  if (!std::isfinite(options.marginMm) || options.marginMm < 5 || options.marginMm > 50)
+    return Status(ErrorCode::InvalidArgument, "marginMm " + formatMm(options.marginMm) + " is outside [5, 50]");
+  // Page 1 of the PDF, so that the sheet prints the same from either file.
+  Result<detail::Sheet> sheet = detail::layoutSheet(plan, options.page, options.marginMm, options.title);
+  if (!sheet.isOk()) return sheet.status();
+  const double width = sheet.value().paper.widthMm, height = sheet.value().paper.heightMm;
+  const detail::Drawing& drawing = sheet.value().drawing;
 
   std::string out = header(width, height, options.title.empty() ? "Pop-up card template" : options.title);
   const std::pair<detail::Ink, const char*> layers[] = {
@@ -106,7 +100,9 @@ Result<std::string> exportPrintSvg(const Plan& plan, const PrintSvgOptions& opti
       out += "<g fill=\"#000000\" stroke=\"none\" font-family=\"Helvetica, Arial, sans-serif\">\n";
       for (const detail::Label& label : drawing.labels)
         out += "<text x=\"" + formatMm(label.xMm) + "\" y=\"" + formatMm(height - label.yMm) + "\" font-size=\"" +
-               formatMm(label.sizeMm) + "\">" + xmlEscaped(label.text) + "</text>\n";
+               formatMm(label.sizeMm) + "\"" +
+               (label.ink == detail::Ink::Cut ? "" : " fill=\"" + rgbHex(detail::inkStyle(label.ink).rgb) + "\"") + ">" +
+               xmlEscaped(label.text) + "</text>\n";
       out += "</g>\n";
     }
     out += "</g>\n";

@@ -92,6 +92,14 @@ async function renderShownSvg(svgFile) {
   return { width: image.width, height: image.height, ink };
 }
 
+/** The bounding boxes of the shown SVG's text elements in its user units (mm from the top-left). */
+function textBoxesMm() {
+  return page.evaluate(() => [...document.querySelectorAll('svg text')].map((text) => {
+    const { x, y, width, height } = text.getBBox();
+    return { x, y, width, height };
+  }));
+}
+
 /**
  * The card outline in a render, in pixels: the first and last rows (columns) inked over at least
  * 80 % of the card's width (height). Nothing else on a template is that long: folds are dashed,
@@ -165,8 +173,8 @@ function inkDistances(from, to, w, h) {
   return { count, maxMm: max, meanMm: sum / count, within1mm: within / count };
 }
 
-// The default card, alone on page 1 of A4 landscape, and a small one with the notes below it
-// on A4 portrait.
+// The default card filling A4 landscape (the notes on its empty paper), and a small one with
+// the notes around it on A4 portrait.
 const layouts = [['house'], ['bunny'], ['house', '--width-mm', '150', '--back-mm', '55', '--floor-mm', '55']];
 for (const [model, ...options] of layouts) {
   const label = [model, ...options].join(' ');
@@ -185,9 +193,20 @@ for (const [model, ...options] of layouts) {
     assert.ok(Math.abs((pdfBox.left + pdfBox.right - pdf.width) / 2) / pxPerMm < 0.5, 'PDF card centred across');
     assert.ok(Math.abs((pdfBox.top + pdfBox.bottom - pdf.height) / 2) / pxPerMm < 0.5, 'PDF card centred down');
 
+    // Both are the same sheet: the same paper size and layout.
+    assert.equal(svg.width, pdf.width);
+    assert.equal(svg.height, pdf.height);
     // Compared: the card plus 7 mm left and right (the central-fold ticks reach 6 mm out) and
-    // 2 mm above and below, placed by each render's outline; the notes (legend, how-to) lie
-    // 8 mm or more from the card in both files, so no text is compared.
+    // 2 mm above and below, placed by each render's outline. Notes may stand on the card's empty
+    // paper; their text (set in different fonts by poppler and Chromium) is left out of both.
+    for (const box of await textBoxesMm()) {
+      for (const image of [pdf, svg]) {
+        const [x0, y0] = [Math.floor((box.x - 1) * pxPerMm), Math.floor((box.y - 1) * pxPerMm)];
+        const [x1, y1] = [Math.ceil((box.x + box.width + 1) * pxPerMm), Math.ceil((box.y + box.height + 1) * pxPerMm)];
+        for (let y = Math.max(0, y0); y < Math.min(image.height, y1); y++)
+          image.ink.fill(0, y * image.width + Math.max(0, x0), y * image.width + Math.min(image.width, x1));
+      }
+    }
     const marginX = Math.round(7 * pxPerMm), marginY = Math.round(2 * pxPerMm);
     const w = pdfBox.right - pdfBox.left + 2 * marginX, h = pdfBox.bottom - pdfBox.top + 2 * marginY;
     const pdfInk = crop(pdf, pdfBox.left - marginX, pdfBox.top - marginY, w, h);
@@ -248,4 +267,35 @@ test('the print SVG check square measures 25 mm in Chromium at 96 dpi', async ()
   }, [...png]);
   console.log(`check square: ${drawn.width.toFixed(3)} x ${drawn.height.toFixed(3)} px between its drawn sides`);
   assert.ok(Math.abs(drawn.width - side) <= 0.5 && Math.abs(drawn.height - side) <= 0.5, JSON.stringify(drawn));
+});
+
+test('the print SVG is a sheet of A4 or Letter that Chromium prints on one page of that paper', async () => {
+  const cases = [['house'], ['house', '--page', 'letter', '--width-mm', '150', '--back-mm', '55', '--floor-mm', '55'],
+    ['bunny', '--width-mm', '180', '--back-mm', '70', '--floor-mm', '70']];
+  for (const [model, ...options] of cases) {
+    const files = design(model, ...options);
+    const svg = fs.readFileSync(files.svg, 'utf8');
+    const [, width, height] = /<svg [^>]*width="([\d.]+)mm" height="([\d.]+)mm"/.exec(svg);
+    const letter = options.includes('letter');
+    const sides = letter ? ['215.9', '279.4'] : ['210', '297'];
+    assert.ok([sides.join(), [...sides].reverse().join()].includes([width, height].join()), `${model}: ${width} x ${height} mm`);
+    assert.match(svg, new RegExp(`viewBox="0 0 ${width} ${height}"`));
+    // The legend and the check square are on this one sheet; the steps only where the paper
+    // around the card holds them (the default card leaves 10 mm on A4).
+    for (const text of ['cut (solid)', 'valley fold (dashed)', '25 mm', 'BACK (stands up)'])
+      assert.ok(svg.includes(text), `${model}: ${text}`);
+    assert.equal(svg.includes('How to make the card'), options.length > 0, `${model} ${options.join(' ')}: the steps`);
+
+    const landscape = Number(width) > Number(height);
+    await page.setContent(`<!doctype html><html><head><style>@page { size: ${width}mm ${height}mm; margin: 0 }
+      html, body { margin: 0 } svg { display: block }</style></head><body>${svg.replace(/^<\?xml[^>]*>\s*/, '')}</body></html>`);
+    const printed = path.join(out, `${path.basename(files.svg, '.svg')}-printed.pdf`);
+    await page.pdf({ path: printed, format: letter ? 'Letter' : 'A4', landscape, margin: { top: 0, right: 0, bottom: 0, left: 0 },
+      printBackground: false });
+    const info = execFileSync('pdfinfo', [printed], { encoding: 'utf8' });
+    assert.match(info, /^Pages:\s+1$/m, `${model}: ${info}`);
+    const [, w, h] = /^Page size:\s+([\d.]+) x ([\d.]+) pts/m.exec(info);
+    const expected = (landscape ? [...sides].reverse() : sides).map((mm) => Number(mm) * 72 / 25.4);
+    assert.ok(Math.abs(Number(w) - expected[0]) < 1 && Math.abs(Number(h) - expected[1]) < 1, `${model}: ${w} x ${h} pt`);
+  }
 });

@@ -92,17 +92,31 @@ Result<std::string> exportFold(const Plan& plan, const FoldOptions& options = {}
 /// not one connected region, or a sheet whose x does not start at 0 or y does not span 0.
 Result<Plan> planFromFold(const std::string& json);
 
-/// Print SVG: the card at 1:1 for a home printer.
-struct PrintSvgOptions {
-  double marginMm = 10;  ///< blank border around the card and the notes, 0..100
-  std::string title;     ///< printed above the notes; omitted when empty
+enum class PageSize : uint8_t {
+  A4,      ///< 210 x 297 mm (595.28 x 841.89 pt)
+  Letter,  ///< 8.5 x 11 in (612 x 792 pt)
 };
 
-/// An SVG document with width/height in mm and a matching viewBox (1 user unit = 1 mm). Layers
-/// (<g> with id and inkscape:label, inkscape:groupmode="layer"): "cut" (solid black: cuts, hole
-/// outlines and the card outline), "mountain" (red dash-dot), "valley" (blue dashed), "guides"
-/// (central-fold ticks outside the card, the 25 mm check square, legend and how-to text).
-/// Same errors as exportFold, without Internal.
+/// Print SVG: the card at 1:1 for a home printer, on one sheet of paper.
+struct PrintSvgOptions {
+  double marginMm = 10;          ///< printable-area margin on every side, 5..50 (as PdfOptions)
+  std::string title;             ///< printed above the notes; omitted when empty
+  PageSize page = PageSize::A4;  ///< the paper the SVG is a sheet of
+};
+
+/// An SVG document whose width/height are the paper's in mm, portrait or landscape as the PDF
+/// chooses, with a matching viewBox (1 user unit = 1 mm): page 1 of exportPdf's layout, i.e. the
+/// card centred in the printable area and on the same sheet the BACK / FLOOR labels, title,
+/// 25 mm check square and legend, off the card where there is room, else on the card's empty
+/// back and floor paper in the guides colour; then the step-by-step instructions with diagrams
+/// when all of them fit off the card (never on it: they would stay printed inside the card), else
+/// none (the PDF then gives them a page of their own).
+/// Layers (<g> with id and inkscape:label, inkscape:groupmode="layer"): "cut" (solid black: cuts,
+/// hole outlines and the card outline), "mountain" (red dash-dot), "valley" (blue dashed),
+/// "guides" (central-fold ticks outside the card, the check square, diagrams and all text).
+/// Same errors as exportPdf (TooLarge when the card does not fit the printable area either way,
+/// naming both sizes; InvalidArgument for marginMm outside [5, 50]), without the ASCII rule:
+/// the title is XML-escaped.
 Result<std::string> exportPrintSvg(const Plan& plan, const PrintSvgOptions& options = {});
 
 /// SVG for cutting machines and lasers (Cricut, Silhouette Designer, Glowforge, LightBurn).
@@ -117,14 +131,9 @@ struct CutSvgOptions {
 /// every path inside it. File order: layers "score-valley", "score-mountain" (scored before the
 /// sheet is cut loose), then "cut": hole outlines first, then the other inner cuts, the card
 /// outline last, because not every machine sorts inner contours first.
-/// Same errors as exportPrintSvg; InvalidArgument for a colour that is not "#rrggbb" or equal
-/// cut and score colours (the machine would merge the operations).
+/// The common errors; InvalidArgument for marginMm or strokeMm out of range, a colour that is
+/// not "#rrggbb" or equal cut and score colours (the machine would merge the operations).
 Result<std::string> exportCutSvg(const Plan& plan, const CutSvgOptions& options = {});
-
-enum class PageSize : uint8_t {
-  A4,      ///< 210 x 297 mm (595.28 x 841.89 pt)
-  Letter,  ///< 8.5 x 11 in (612 x 792 pt)
-};
 
 struct PdfOptions {
   PageSize page = PageSize::A4;
@@ -132,11 +141,12 @@ struct PdfOptions {
   std::string title;     ///< printed above the notes and stored as /Title; ASCII, may be empty
 };
 
-/// A vector PDF 1.4 printed at 100 %: the card centred in the printable area (page minus
-/// margins) in portrait, or landscape when only that fits; the same lines, legend and 25 mm
-/// check square as the print SVG, plus "print at 100 % / actual size" and a short how-to (score,
-/// cut, fold). The notes share the card's page when they fit beside it, otherwise they get a
-/// second page (with its own check square). /ViewerPreferences << /PrintScaling /None >>.
+/// A vector PDF 1.4 printed at 100 %: page 1 is the print SVG's sheet (exportPrintSvg: the card
+/// centred, BACK / FLOOR labels, title, 25 mm check square, "print at 100 % / actual size",
+/// legend and, where they fit off the card, the steps: score, cut, fold, pop up, close). When a
+/// note finds no place on it (the default 277 x 190 mm card leaves no room for the steps on A4)
+/// a second page holds all the notes (with its own check square).
+/// /ViewerPreferences << /PrintScaling /None >>.
 /// Errors: the common ones; TooLarge when the card does not fit the printable area in either
 /// orientation (message gives both sizes); InvalidArgument for a title with non-ASCII bytes.
 Result<std::string> exportPdf(const Plan& plan, const PdfOptions& options = {});
