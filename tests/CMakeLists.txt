@@ -17,6 +17,7 @@ set(POPCARD_TEST_SUITES
   design
   progress
   fidelity
+  grade
 )
 
 set(test_sources test_main.cpp)

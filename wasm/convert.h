@@ -72,6 +72,7 @@ val copyToJs(const std::vector<T>& values) {
 
 #include "popcard/design.h"
 #include "popcard/exports.h"
+#include "popcard/grade.h"
 #include "popcard/plan.h"
 #include "popcard/strength.h"
 
@@ -242,6 +243,28 @@ inline val changesValue(const std::vector<DesignChange>& changes) {
   return list;
 }
 
+inline val notesValue(const std::vector<GradeNote>& notes) {
+  val list = val::array();
+  for (size_t k = 0; k < notes.size(); ++k) {
+    val item = val::object();
+    item.set("code", notes[k].code);
+    item.set("text", notes[k].text);
+    list.set(k, item);
+  }
+  return list;
+}
+
+/// {level: 'good' | 'fair' | 'poor' | 'blank', score, reasons: [{code, text}], tips: [{code, text}]},
+/// as the CLI's --report JSON.
+inline val gradeValue(const Grade& grade) {
+  val out = val::object();
+  out.set("level", std::string(gradeLevelName(grade.level)));
+  out.set("score", grade.score);
+  out.set("reasons", notesValue(grade.reasons));
+  out.set("tips", notesValue(grade.tips));
+  return out;
+}
+
 inline val reportValue(const DesignReport& report) {
   val out = val::object();
   out.set("foldable", report.foldable);
@@ -269,6 +292,7 @@ inline val reportValue(const DesignReport& report) {
   out.set("frontWeight", report.frontWeight);
   out.set("stripGapMm", report.stripGapMm);
   out.set("beatsBaseline", report.beatsBaseline);
+  out.set("grade", gradeValue(report.grade));
   val placement = val::object();
   val matrix = val::array();
   for (size_t i = 0; i < report.modelToCardMm.size(); ++i) matrix.set(i, report.modelToCardMm[i]);

@@ -67,6 +67,31 @@ export interface Plan {
   holes: Float64Array[];
 }
 
+/** One line of a grade: a stable code and a sentence for a visitor. */
+export interface GradeNote {
+  code: string;
+  text: string;
+}
+
+/**
+ * The engine's verdict on how much the card looks like its model (engine grade.h; the CLI's
+ * --report JSON has the same object). level 'blank': nothing or almost nothing of the model
+ * pops up (an error-like verdict, score 0); a card that fails a check is never 'good'.
+ */
+export interface Grade {
+  level: 'good' | 'fair' | 'poor' | 'blank';
+  /** likeness, a whole number 0..100 (100 minus the weighted fidelity mismatch, times the share of the model on the card) */
+  score: number;
+  /**
+   * why, the reasons that set the level first; codes: 'blankCard', 'notFoldable', 'notStable',
+   * 'modelDoesNotFit', 'modelClipped', 'modelTooSmall', 'weakPieces', 'partsLeftOut',
+   * 'partsShownBadly', 'curvedSurfacesStepped', 'outlineDiffers', 'shapeDiffers'
+   */
+  reasons: GradeNote[];
+  /** what to try, each once; codes: 'fitCard', 'largerScale', 'largerCard', 'turnModel', 'finerDetail', 'heavierPaper' */
+  tips: GradeNote[];
+}
+
 export interface DesignReport {
   foldable: boolean;
   stable: boolean;
@@ -104,6 +129,8 @@ export interface DesignReport {
   stripGapMm: number;
   /** Auto only: the card beats the naive height-field card on surface, both contours and cuts */
   beatsBaseline: boolean;
+  /** how much the card looks like its model, why, and what to try */
+  grade: Grade;
   /**
    * where the model stands on the card: modelToCardMm is the 4 x 4 matrix (16 numbers,
    * column-major as in glTF) from the model's scene coordinates to card mm at 90 degrees

@@ -17,6 +17,7 @@
 #include "popcard/checks.h"
 #include "popcard/design.h"
 #include "popcard/exports.h"
+#include "popcard/grade.h"
 #include "popcard/mesh.h"
 #include "popcard/plate.h"
 
@@ -387,7 +388,8 @@ const char* kDesignUsage =
     "only reported (--weak warn). Strips are staircases or boxes, or both are designed, each also\n"
     "fitted surface first, and the card closest to the model is kept (--construction auto,\n"
     "default). Prints a summary, with the card's fidelity metrics against the model (percent,\n"
-    "0 = exact).\n"
+    "0 = exact) and its grade: good, fair, poor or blank, a likeness score (0..100), the reasons\n"
+    "and what to try.\n"
     "Exit status 2 for bad input or a failed design or export.\n";
 
 std::string jsonString(const std::string& text) {
@@ -414,6 +416,30 @@ const char* changeKindName(popcard::DesignChange::Kind kind) {
   return "Unknown";
 }
 
+std::string notesJson(const std::vector<popcard::GradeNote>& notes) {
+  std::string out = "[";
+  for (size_t i = 0; i < notes.size(); ++i)
+    out += std::string(i ? ", " : "") + "{\"code\": " + jsonString(notes[i].code) + ", \"text\": " + jsonString(notes[i].text) + "}";
+  return out + "]";
+}
+
+std::string gradeJson(const popcard::Grade& grade) {
+  char head[96];
+  std::snprintf(head, sizeof head, "{\"level\": \"%s\", \"score\": %.0f", popcard::gradeLevelName(grade.level), grade.score);
+  return std::string(head) + ", \"reasons\": " + notesJson(grade.reasons) + ", \"tips\": " + notesJson(grade.tips) + "}";
+}
+
+// "grade fair (likeness 46): reason; reason", then the tips, for the design summary.
+void printGrade(const popcard::Grade& grade) {
+  std::printf("grade %s (likeness %.0f)", popcard::gradeLevelName(grade.level), grade.score);
+  for (size_t i = 0; i < grade.reasons.size(); ++i) std::printf("%s%s", i ? "; " : ": ", grade.reasons[i].text.c_str());
+  std::printf("\n");
+  if (grade.tips.empty()) return;
+  std::printf("tips");
+  for (size_t i = 0; i < grade.tips.size(); ++i) std::printf("%s%s", i ? "; " : ": ", grade.tips[i].text.c_str());
+  std::printf("\n");
+}
+
 std::string reportJson(const popcard::DesignReport& r) {
   char numbers[1024];
   std::snprintf(numbers, sizeof numbers,
@@ -432,7 +458,7 @@ std::string reportJson(const popcard::DesignReport& r) {
                 r.stripGapMm, r.beatsBaseline ? "true" : "false",
                 r.fidelity.volumeDifferencePercent, r.fidelity.surfaceDifferencePercent, r.fidelity.meanDepthErrorMm,
                 r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent);
-  std::string out = std::string("{") + numbers + ",\n \"changes\": [";
+  std::string out = std::string("{") + numbers + ",\n \"grade\": " + gradeJson(r.grade) + ",\n \"changes\": [";
   for (size_t i = 0; i < r.changes.size(); ++i) {
     const auto& c = r.changes[i];
     char range[128];
@@ -536,6 +562,7 @@ int runDesign(const std::vector<std::string>& args) {
   for (const auto& p : report.strength) worst = std::max({worst, p.standingMaxMm, p.lyingMaxMm});
   std::printf("strength: worst %.2f mm, threshold %.2f mm, %zu weak (%zu before correction), %zu supports added\n",
               worst, report.weakThresholdMm, report.weakCount, report.weakBeforeCorrection, report.strengthenedCount);
+  printGrade(report.grade);
   if (report.weakCount > 0)
     std::fprintf(stderr, "popcard design: warning: %zu patches bend more than %.2f mm under their own weight\n",
                  report.weakCount, report.weakThresholdMm);

@@ -22,6 +22,7 @@
 #include "popcard/baseline.h"
 #include "popcard/checks.h"
 #include "popcard/fidelity.h"
+#include "popcard/grade.h"
 #include "popcard/plan_from_grid.h"
 
 namespace popcard {
@@ -564,7 +565,9 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   };
   if (options.construction != Construction::Auto) {
     auto one = measured(options, options.construction, share(0, 1));
-    if (one.isOk()) reached("done", 1);
+    if (!one.isOk()) return one;
+    one.value().report.grade = gradeDesign(one.value().report);
+    reached("done", 1);
     return one;
   }
   DesignOptions surfaceFirst = options;
@@ -634,6 +637,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     const DesignReport& b = cards[best].value().report;
     if (r.beatsBaseline != b.beatsBaseline ? r.beatsBaseline : mismatchScore(r) < mismatchScore(b)) best = k;
   }
+  cards[best].value().report.grade = gradeDesign(cards[best].value().report);
   return std::move(cards[best]);
 }
 
@@ -655,8 +659,10 @@ Result<Design> designFromMesh(const Mesh& mesh, const Card& card, const DesignFr
     };
   auto designed = designParallel(maps.value(), segments.value(), card, design);
   if (designed.isOk()) {
+    DesignReport& report = designed.value().report;
     const auto& matrix = placed.value().modelToCardMm;
-    designed.value().report.modelToCardMm.assign(matrix.begin(), matrix.end());
+    report.modelToCardMm.assign(matrix.begin(), matrix.end());
+    report.grade = gradeDesign(report, measurePlacementFit(mesh, placed.value(), card));
   }
   return designed;
 }

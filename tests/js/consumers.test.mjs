@@ -190,3 +190,42 @@ test('a real design with the foot of a support leg cut: not stable, the freed pa
   assert.ok(Number(fields.degrees_of_freedom) > 0, stdout);
   assert.match(fields.movable_patches, /^\d+( \d+)*$/);
 });
+
+/** `popcard design` of a model with extra options; its parsed report and summary. */
+function designWith(model, name, ...options) {
+  const report = path.join(out, `${name}.json`);
+  const run = popcard('design', path.join(modelDir, `${model}.glb`), '--report', report, ...options);
+  assert.equal(run.status, 0, `design ${model}: ${run.stderr}`);
+  return { report: JSON.parse(fs.readFileSync(report, 'utf8')), stdout: run.stdout };
+}
+
+/** The summary's grade line as the report's grade would print it. */
+function gradeLine(grade) {
+  const reasons = grade.reasons.map((r) => r.text).join('; ');
+  return `grade ${grade.level} (likeness ${grade.score})${reasons ? `: ${reasons}` : ''}`;
+}
+
+test('the grade: the stairs good, the duck at true size on a blank card, in the report and the summary', () => {
+  const stairs = designWith('stairs', 'stairs-graded');
+  const { grade } = stairs.report;
+  assert.equal(grade.level, 'good');
+  assert.ok(grade.score >= 70 && grade.score <= 100, `score ${grade.score}`);
+  assert.deepEqual(grade.tips, []);
+  assert.ok(stairs.stdout.split('\n').includes(gradeLine(grade)), stairs.stdout);
+
+  // The 1.65 m duck at 1000 mm per metre: a sliver of it on the card, no cuts.
+  const duck = designWith('assimp/duck', 'duck-true-size', '--scale', '1000');
+  const blank = duck.report.grade;
+  assert.equal(blank.level, 'blank');
+  assert.equal(blank.score, 0);
+  assert.equal(blank.reasons[0].code, 'blankCard');
+  assert.ok(blank.reasons.some((r) => r.code === 'modelDoesNotFit'), JSON.stringify(blank.reasons));
+  for (const note of [...blank.reasons, ...blank.tips]) {
+    assert.match(note.code, /^[a-z][A-Za-z]+$/);
+    assert.ok(note.text.length > 0);
+  }
+  assert.ok(blank.tips.some((t) => t.code === 'fitCard'), JSON.stringify(blank.tips));
+  assert.match(duck.stdout, /^grade blank \(likeness 0\): The card is blank/m);
+  assert.ok(duck.stdout.split('\n').includes(gradeLine(blank)), duck.stdout);
+  assert.match(duck.stdout, new RegExp(`^tips: ${blank.tips[0].text.replace(/[()]/g, '\\$&')}`, 'm'));
+});

@@ -29,6 +29,7 @@
 
 #include "popcard/card.h"
 #include "popcard/fidelity.h"
+#include "popcard/grade.h"
 #include "popcard/maps.h"
 #include "popcard/mesh.h"
 #include "popcard/placement.h"
@@ -279,6 +280,9 @@ struct DesignReport {
   /// The spec-5 metrics of the returned plan against the model as the maps show it
   /// (measureFidelity on the maps, at their pitch and the default tolerances).
   FidelityReport fidelity;
+  /// The verdict for a visitor (gradeDesign of this report): by designFromMesh with the
+  /// placement's fit (measurePlacementFit), by designParallel without it.
+  Grade grade;
 };
 
 struct Design {
