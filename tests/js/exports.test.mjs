@@ -38,7 +38,8 @@ test('design house.glb on an A4-portrait card: every file is accepted by its con
   assert.equal(pageSize(paths.pdf), '595.28 x 841.89 pts (A4)');
   const text = execFileSync('pdftotext', [paths.pdf, '-'], { encoding: 'utf8' });
   for (const phrase of ['cut (solid)', 'mountain fold (dash-dot)', 'valley fold (dashed)', '25 mm', 'Print at 100 % / Actual size',
-    '1. Score every fold line', '2. Cut the solid lines', 'inner openings first', '4. Close the card flat'])
+    'BACK (stands up)', 'FLOOR (lies on the table)', '2. Score every fold line', '3. Cut every solid line',
+    'inner openings first', '4. Pre-crease each fold', '6. Close it'])
     assert.ok(text.includes(phrase), `pdftotext lacks "${phrase}"`);
 
   const report = await validator.validateBytes(new Uint8Array(fs.readFileSync(paths.gltf)));
