@@ -48,6 +48,7 @@ test('a dropped model loads', async () => {
   }, bytes);
   await page.dispatchEvent('body', 'drop', { dataTransfer: transfer });
   await page.waitForFunction(() => document.getElementById('model-name').textContent === 'stairs.glb');
+  await waitForStatus(page, 'ready');
   assert.match(await page.locator('#stats').textContent(), /72/);
   assert.deepEqual(errors, []);
   await page.close();

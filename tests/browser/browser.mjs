@@ -60,6 +60,19 @@ export async function openPage(browser, url, viewport = { width: 1280, height: 8
   return { page, errors };
 }
 
+/** Resolves once the page has designed its card and analysed its strength. */
+export async function waitReady(page) {
+  await page.waitForFunction(() => document.body.dataset.status === 'ready' && document.body.dataset.strength === 'ready',
+    null, { timeout: 90000 });
+}
+
+/** Opens the served app (withServedApp's) at `viewport` and waits for its first card: {page, errors}. */
+export async function openApp(app, viewport) {
+  const opened = await openPage(app.browser, app.server.url, viewport);
+  await waitReady(opened.page);
+  return opened;
+}
+
 /** The value of the design report's row `term` (the page's #report list), or null. */
 export function reportRow(page, term) {
   return page.evaluate((wanted) => {

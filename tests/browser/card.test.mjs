@@ -95,3 +95,23 @@ test('an option change re-designs the card', async () => {
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('the verdict grades the card: good for the stairs, a blank card at a huge scale with no downloads', async () => {
+  const stairs = path.join(repoRoot, 'tests', 'data', 'models', 'stairs.glb');
+  const { page, errors } = await openWithModel(stairs);
+  const verdict = page.locator('#verdict');
+  assert.equal(await verdict.getAttribute('data-verdict'), 'good');
+  assert.match(await verdict.textContent(), /^✓ Looks like the model: likeness \d+\/100Folds flat and stands up by itself/);
+  assert.equal(await page.locator('#downloads button[data-format="pdf"]').isDisabled(), false);
+  // Fit off at 5 times true size: half a metre of stairs, of which 4 % is on the card.
+  await page.uncheck('#auto-scale');
+  await page.waitForFunction(() => document.body.dataset.status === 'ready');
+  await page.fill('#scale', '5000');
+  await page.locator('#scale').dispatchEvent('change');
+  await page.waitForFunction(() => document.getElementById('verdict').dataset.verdict === 'blank', null, { timeout: 60000 });
+  assert.match(await verdict.textContent(), /A blank card.*The model does not fit the card.*Try: /s);
+  assert.equal(await page.locator('#verdict details').evaluate((details) => details.open), true, 'the reasons show');
+  assert.equal(await page.locator('#downloads button[data-format="pdf"]').isDisabled(), true);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -231,7 +231,10 @@ test('the <popcard-designer> example renders the card and fires design events', 
   assert.equal(first.report.foldable, true);
   assert.equal(first.report.stable, true);
   assert.equal(first.plan.widthMm, 277);
-  assert.match(await page.locator('popcard-designer .verdict').textContent(), /Foldable and stable/);
+  // The element says what the page and the CLI say: the engine's grade, then its checks.
+  const verdict = await page.locator('popcard-designer .verdict').textContent();
+  assert.match(verdict, new RegExp(`^. (Looks like|Partly like|Looks little like) the model: likeness ${first.report.grade.score}/100`));
+  assert.match(verdict, /Folds flat and stands up by itself/);
   assert.equal(await page.evaluate(() => document.getElementById('designer').status), 'ready');
   await page.waitForTimeout(300);
   const canvas = 'popcard-designer canvas';

@@ -12,7 +12,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { openPage, outputDir, reportRow, repoRoot, withServedApp } from './browser.mjs';
+import { openApp, outputDir, repoRoot, reportRow, waitReady, withServedApp } from './browser.mjs';
 
 const models = path.join(repoRoot, 'tests', 'data', 'models');
 const referenceDir = path.join(repoRoot, 'tests', 'browser', 'reference');
@@ -20,17 +20,6 @@ const updateReference = process.env.POPCARD_UPDATE_REFERENCE === '1';
 const { deflectionColour, WEAK_COLOUR } = await import(path.join(repoRoot, 'web', 'src', 'heat-map.js'));
 const { BAND_COLOURS } = await import(path.join(repoRoot, 'web', 'src', 'overlays.js'));
 const app = withServedApp();
-
-async function waitReady(page) {
-  await page.waitForFunction(() => document.body.dataset.status === 'ready' && document.body.dataset.strength === 'ready',
-    null, { timeout: 90000 });
-}
-
-async function openApp(viewport) {
-  const opened = await openPage(app.browser, app.server.url, viewport);
-  await waitReady(opened.page);
-  return opened;
-}
 
 async function loadModel(page, file) {
   await page.setInputFiles('#file-input', path.join(models, file));
@@ -111,7 +100,7 @@ function planShare(page, colours, tolerance = 10) {
 }
 
 test('a reload restores the model and the options', async () => {
-  const { page, errors } = await openApp();
+  const { page, errors } = await openApp(app);
   await loadModel(page, 'house.glb');
   let report = await cardFacts(page);
   await page.selectOption('#paper', 'cardstock-300');
@@ -145,7 +134,7 @@ test('a reload restores the model and the options', async () => {
 });
 
 test('undo and redo put the options back and the card follows', async () => {
-  const { page, errors } = await openApp();  // the sample bunny
+  const { page, errors } = await openApp(app);  // the sample bunny
   assert.equal(await page.locator('#undo').isDisabled(), true);
   const reports = [await cardFacts(page)];
   await page.selectOption('#pitch', '1');
@@ -185,7 +174,7 @@ test('undo and redo put the options back and the card follows', async () => {
 });
 
 test('the strength heat map colours the plan and the 3D card, with a legend in mm', async () => {
-  const { page, errors } = await openApp();
+  const { page, errors } = await openApp(app);
   await loadModel(page, 'stairs.glb');
   assert.equal(await page.locator('#plan-figure').isHidden(), true);
   const before = await page.locator('#card-view').screenshot();
@@ -229,7 +218,7 @@ test('the strength heat map colours the plan and the 3D card, with a legend in m
 });
 
 test('a large card on light paper lists the props added for strength', async () => {
-  const { page, errors } = await openApp();
+  const { page, errors } = await openApp(app);
   await loadModel(page, 'stairs.glb');
   const report = await cardFacts(page);
   await page.selectOption('#paper', 'cardstock-160');
@@ -259,7 +248,7 @@ test('a large card on light paper lists the props added for strength', async () 
 });
 
 test('the bunny\'s left-out parts show as bands, and a note highlights its region', async () => {
-  const { page, errors } = await openApp();
+  const { page, errors } = await openApp(app);
   const dropped = page.locator('#findings li[data-kind="dropped"]');
   assert.ok(await dropped.count() >= 1);
   assert.match(await dropped.first().textContent(), /is left out: a pop-up card cannot show it/);
@@ -324,7 +313,7 @@ test('the bunny\'s left-out parts show as bands, and a note highlights its regio
 });
 
 test('Tab reaches every control, each labelled and with a visible focus', async () => {
-  const { page, errors } = await openApp();
+  const { page, errors } = await openApp(app);
   await page.selectOption('#card-size', 'custom');
   await page.waitForFunction(() => document.body.dataset.status === 'ready');
   await page.uncheck('#auto-scale');
@@ -365,7 +354,7 @@ test('Tab reaches every control, each labelled and with a visible focus', async 
 });
 
 test('at 768 x 1024 nothing overflows sideways', async () => {
-  const { page, errors } = await openApp({ width: 768, height: 1024 });
+  const { page, errors } = await openApp(app, { width: 768, height: 1024 });
   await page.check('#overlay-heat');
   await page.check('#overlay-changes');
   await page.selectOption('#card-size', 'custom');
@@ -381,7 +370,7 @@ test('at 768 x 1024 nothing overflows sideways', async () => {
 });
 
 test('the card at 0, 90 and 180 degrees differs by angle and matches the reference screenshots', async () => {
-  const { page, errors } = await openApp();
+  const { page, errors } = await openApp(app);
   await loadModel(page, 'house.glb');
   const shots = {};
   for (const angle of [0, 90, 180]) {

@@ -4,7 +4,7 @@
 // the same for every point, so an angle is one matrix on the whole card: nothing is uploaded
 // per frame (rewriting every vertex each frame held the fold animation under 50 fps).
 import * as THREE from 'three';
-import { OrbitScene } from './orbit-scene.js';
+import { DESIGN_DIRECTION, FIRST_DIRECTION, OrbitScene } from './orbit-scene.js';
 
 const MM = 0.001;  // scene units are metres
 const FRONT_COLOUR = 0xfbf8f1;  // card stock, printed side
@@ -73,6 +73,8 @@ export class CardView {
   #angleDeg = 90;
   #materials = [];
   #surface = null;  // a CanvasTexture of the plan drawn over the paper, or null
+  #framing = null;  // {centre, distance} of the pop-up structure
+  #direction = FIRST_DIRECTION;
 
   constructor(canvas) {
     this.#view = new OrbitScene(canvas, 0xeee9df,
@@ -175,6 +177,16 @@ export class CardView {
     const height = Math.max(plan.backHeightMm, plan.floorDepthMm) * MM;
     if (box.isEmpty()) box.set(new THREE.Vector3(0, 0, 0), new THREE.Vector3(plan.widthMm * MM, height, height));
     const distance = Math.max(box.getSize(new THREE.Vector3()).length() * 2.4, height * 1.6);
-    this.#view.lookAt(box.getCenter(new THREE.Vector3()), distance, new THREE.Vector3(-0.35, 0.55, 1));
+    this.#framing = { centre: box.getCenter(new THREE.Vector3()), distance };
+    this.#view.lookAt(this.#framing.centre, distance, this.#direction);
+  }
+
+  /**
+   * Looks from the design direction (the front, 45 degrees down, where the plan is the model's
+   * image) when `at45`, otherwise from the first view's direction; later cards keep it.
+   */
+  viewFrom45(at45 = true) {
+    this.#direction = at45 ? DESIGN_DIRECTION : FIRST_DIRECTION;
+    if (this.#framing) this.#view.lookAt(this.#framing.centre, this.#framing.distance, this.#direction);
   }
 }

@@ -1,15 +1,19 @@
 // The page: loads the built-in sample, then any model the visitor picks or drops; the engine
 // (in a worker) designs the card, the views show the model, the card at any opening angle and
-// the flat template, and the templates download from the same engine.
+// the flat template, and the templates download from the same engine. A new design runs on a
+// fresh engine: the card on show, its name and its downloads stay usable until it succeeds,
+// and a design that fails or is cancelled (Cancel, Esc) leaves them as they were.
 import { CardView } from './card-view.js';
 import { DesignProgress } from './design-progress.js';
-import { EngineClient } from './engine-client.js';
+import { DesignEngines } from './engine-client.js';
 import { fillList, Findings } from './findings.js';
 import { drawMaps } from './maps-view.js';
 import { decodeWithThree, fetchSameOrigin, formatOfName, needsThreeDecoding } from './model-input.js';
 import { engineOptions, readOptions } from './options-form.js';
+import { TemplateZoom } from './template-zoom.js';
+import { renderVerdict } from './verdict.js';
 import { ModelViewer } from './viewer.js';
-import { rememberModel, restoreSavedWork, watchOptionState } from './work-state.js';
+import { rememberModel, resetPlacement, restoreSavedWork, revertOptions, watchOptionState } from './work-state.js';
 
 const FIRST_SAMPLE = 'bunny.glb';
 const MAX_FILE_BYTES = 512 * 1024 * 1024;
@@ -19,16 +23,22 @@ const FILE_TYPES = {
 };
 
 const $ = (id) => document.getElementById(id);
-const engine = new EngineClient(new URL('./engine-worker.js', import.meta.url));
+const engine = new DesignEngines(new URL('./engine-worker.js', import.meta.url));
 const viewer = new ModelViewer($('view'));
 const cardView = new CardView($('card-view'));
-const progress = new DesignProgress($('progress-bar'), $('progress'));
+const progress = new DesignProgress($('progress-bar'), $('progress'), $('design-status'));
 const findings = new Findings(engine, cardView);
+const templateZoom = new TemplateZoom();
 
-let currentModel = null;  // {name, buffer, mesh: three.js-decoded {object, positions, indices} or null}
+// A model: {name, buffer, mesh: three.js-decoded {object, positions, indices} or null, object:
+// what the model view shows}.
+let currentModel = null;  // the model being designed, or the one on show
+let shownModel = null;    // the model whose card is on show
+let shownOptions = null;  // the options its card was designed with
 let currentMaps = null;
 let templateUrl = null;
 let designRun = 0;
+let loadRun = 0;
 
 // What to tell a visitor for each engine error code: what is wrong and what to try.
 const ADVICE = {
@@ -48,7 +58,10 @@ const ADVICE = {
   InvalidArgument: 'An option is out of range. Reset the options and try again.',
 };
 
-/** Shows what went wrong with `fileName`; `failed` says what could not be done with it. */
+/**
+ * Shows what went wrong with `fileName` over the card view, where the visitor is looking, and
+ * says which card is still on show; `failed` says what could not be done with it.
+ */
 function showError(fileName, error, failed = 'make a card from') {
   if (error?.code === 'Cancelled') return;  // a newer run replaced this one
   const box = $('error');
@@ -61,8 +74,32 @@ function showError(fileName, error, failed = 'make a card from') {
   const advice = document.createElement('p');
   advice.textContent = error.advice ?? ADVICE[error.code] ?? 'Try another file.';
   box.append(title, what, advice);
+  if (shownModel) {
+    const kept = document.createElement('p');
+    kept.className = 'kept';
+    kept.textContent = `The card on show is still the one of ${shownModel.name}; its downloads work.`;
+    box.append(kept);
+  }
+  const dismiss = document.createElement('button');
+  dismiss.type = 'button';
+  dismiss.textContent = 'Dismiss';
+  dismiss.addEventListener('click', () => { box.hidden = true; $('card-view').focus(); });
+  box.append(dismiss);
   progress.hide();
   document.body.dataset.status = 'error';
+  // The card may be out of sight (a phone, or the views scrolled): bring the message to the visitor.
+  box.closest('.card-panel').scrollIntoView({ block: 'nearest' });
+  box.scrollIntoView({ block: 'nearest' });
+}
+
+function hideError() {
+  $('error').hidden = true;
+}
+
+/** A short notice under the model's name (e.g. that the placement went back to the defaults). */
+function showNotice(text) {
+  $('placement-notice').hidden = !text;
+  $('placement-notice').textContent = text ?? '';
 }
 
 function showStats(stats) {
@@ -101,12 +138,7 @@ function partsShown(report) {
 }
 
 function showReport(report) {
-  const good = report.foldable && report.stable;
-  const verdict = $('verdict');
-  verdict.className = `verdict ${good ? 'good' : 'bad'}`;
-  verdict.textContent = good
-    ? 'Folds flat and stands up by itself (checked by the engine).'
-    : `Not valid: ${report.foldable ? '' : 'does not fold'} ${report.stable ? '' : 'is not stable'}`;
+  renderVerdict($('verdict'), report);
   const supports = report.legCount + report.beamCount;
   fillList($('report'), [
     ['Foldable', report.foldable ? 'yes' : 'no'],
@@ -126,16 +158,33 @@ function currentOptions() {
   return engineOptions(readOptions());
 }
 
-// Templates carry the model's file name, as the CLI's do, so both give the same files.
+// Templates carry the model's file name, as the CLI's do, so both give the same files: the
+// model of the card on show, which a design in progress does not change.
 function templateTitle() {
-  return currentModel.name.replace(/ \(sample\)$/, '');
+  return shownModel.name.replace(/ \(sample\)$/, '');
+}
+
+// The print SVG as it prints; a card larger than the paper has none (the PDF and print SVG
+// refuse it, naming the sizes), so the preview shows its cutting SVG, at full size, instead.
+async function templateSvg() {
+  try {
+    $('template-heading').textContent = 'Template (as it prints)';
+    return await engine.call('exportFile', ['svg', { title: templateTitle() }]);
+  } catch (error) {
+    if (error?.code !== 'TooLarge') throw error;
+    $('template-heading').textContent = 'Template (larger than the paper: the cutting lines)';
+    return engine.call('exportFile', ['cut-svg']);
+  }
 }
 
 async function showTemplate() {
-  const svg = await engine.call('exportFile', ['svg', { title: templateTitle() }]);
+  const svg = await templateSvg();
   if (templateUrl) URL.revokeObjectURL(templateUrl);
   templateUrl = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
   $('template').src = templateUrl;
+  $('template').hidden = false;
+  $('template-placeholder').hidden = true;
+  $('template-open').disabled = false;
 }
 
 function setDownloadsEnabled(enabled) {
@@ -144,11 +193,11 @@ function setDownloadsEnabled(enabled) {
 
 // glTF goes to the engine as it is; what the engine cannot read (Draco, meshopt) is decoded
 // with three.js once and designed from arrays, like OBJ, STL and PLY.
-async function designModel(model, run) {
+async function designModel(engine, model, options, run) {
   const onProgress = (report) => { if (run === designRun) progress.show(report); };
   if (!model.mesh) {
     try {
-      return await engine.call('design', [model.buffer.slice(0), currentOptions()], [], onProgress);
+      return await engine.call('design', [model.buffer.slice(0), options], [], onProgress);
     } catch (error) {
       if (!needsThreeDecoding(error)) throw error;
     }
@@ -157,69 +206,137 @@ async function designModel(model, run) {
     // A newer run started while three.js decoded: its design must stay the engine's last one.
     if (run !== designRun) throw { code: 'Cancelled', message: 'a newer run replaced this one' };
   }
-  return engine.call('designArrays', [model.mesh.positions, model.mesh.indices, currentOptions()], [], onProgress);
+  return engine.call('designArrays', [model.mesh.positions, model.mesh.indices, options], [], onProgress);
 }
 
 /**
- * Designs the current model with the current options; a newer run cancels older ones (the
- * engine cannot stop part-way, so its worker is replaced). True when this run's card is shown.
+ * Designs the current model with the current options on a fresh engine; a newer run cancels
+ * older ones (the engine cannot stop part-way, so its worker is ended). True when this run's
+ * card is shown.
  */
 async function design() {
   const run = ++designRun;
-  engine.cancel();
+  const model = currentModel;
+  const state = readOptions();
   document.body.dataset.status = 'designing';
+  hideError();
   progress.show({ stage: 'load', fraction: 0 });
-  setDownloadsEnabled(false);
   try {
-    const result = await designModel(currentModel, run);
+    const result = await engine.design((fresh) => designModel(fresh, model, engineOptions(state), run));
     if (run !== designRun) return false;
+    shownModel = model;
+    shownOptions = state;
     cardView.show(result.plan);
     showReport(result.report);
+    $('card-name').textContent = `Card of ${model.name}`;
     findings.show(result);
     showStats(result.stats);
     await showTemplate();
     if (run !== designRun) return false;
-    setDownloadsEnabled(true);
+    // A blank card is an error, not a template: there is nothing to cut out.
+    setDownloadsEnabled(result.report.grade.level !== 'blank');
     progress.hide();
-    $('error').hidden = true;
     document.body.dataset.status = 'ready';
     return true;
   } catch (error) {
-    if (run === designRun) showError(currentModel.name, error);
+    if (run === designRun) showError(model.name, error);
     return false;
   }
 }
 
-async function loadModel(fileName, buffer) {
+/** Shows `model` in the model view and names it (the card may still be another model's). */
+function presentModel(model) {
+  $('model-name').textContent = model.name;
+  if (model.object && viewer.object !== model.object) viewer.showObject(model.object);
+}
+
+/** Back to the model and options of the card on show, after a new design failed or was cancelled. */
+function backToShownCard() {
+  if (shownModel && currentModel !== shownModel) {
+    currentModel = shownModel;
+    currentMaps = null;
+    presentModel(shownModel);
+  }
+  if (shownOptions) revertOptions(shownOptions);
+  viewer.setTurn(Number($('yaw').value));
+}
+
+/** Stops the design in flight (Cancel, Esc); the card on show stays. False when none runs. */
+function cancelDesign() {
+  if (document.body.dataset.status !== 'designing') return false;
+  designRun++;  // whatever the stopped run still resolves to is ignored
+  loadRun++;    // and a model still being read is dropped
+  engine.cancel();
+  progress.hide();
+  const stopped = currentModel;
+  backToShownCard();
+  document.body.dataset.status = shownModel ? 'ready' : 'cancelled';
+  showNotice(shownModel
+    ? `Stopped${stopped !== shownModel ? ` designing ${stopped.name}` : ''}: the card on show is still the one of ${shownModel.name}.`
+    : 'Stopped. Choose a model or a sample to design a card.');
+  return true;
+}
+
+/**
+ * Loads a model: its name shows at once, and its card replaces the one on show when designed.
+ * `restored` (the saved work) keeps the saved placement; any other new model starts from the
+ * default placement.
+ */
+async function loadModel(fileName, buffer, { restored = false } = {}) {
+  if (buffer.byteLength === 0) {
+    showError(fileName, { code: 'Empty', message: 'The file is empty (0 bytes).',
+      advice: 'Choose the model file itself; if it was downloaded or exported, do that again.' });
+    return;
+  }
   if (buffer.byteLength > MAX_FILE_BYTES) {
     showError(fileName, { code: 'TooLarge', message: `The file has ${(buffer.byteLength / 2 ** 20).toFixed(0)} MiB; the limit is 512 MiB.` });
     return;
   }
+  const loading = ++loadRun;
+  $('model-name').textContent = fileName;
+  showNotice(null);
+  hideError();
   const format = formatOfName(fileName);
   let mesh = null;
   if (format !== 'gltf') {
+    document.body.dataset.status = 'designing';
     progress.show({ stage: 'decode', fraction: 0 });
     try {
       mesh = await decodeWithThree(format, buffer);
     } catch (error) {
+      if (loading !== loadRun) return;
+      if (shownModel) $('model-name').textContent = shownModel.name;
       showError(fileName, error);
       return;
     }
+    if (loading !== loadRun) return;  // a newer model came while this one was read
   }
-  const previous = currentModel;
-  const model = { name: fileName, buffer, mesh };
+  const model = { name: fileName, buffer, mesh, object: mesh?.object ?? null };
   currentModel = model;
   currentMaps = null;
+  if (!restored && resetPlacement())
+    showNotice('New model: turned back to 0° and fitted to the card. Card size and paper stay as you set them.');
+  viewer.setTurn(Number($('yaw').value));
+  // The model view shows the new model while its card is designed (glTF is parsed alongside).
+  if (model.object) presentModel(model);
+  else viewer.parse(buffer.slice(0)).then((object) => {
+    model.object = object;
+    if (currentModel === model) presentModel(model);
+  }, () => {});  // the engine's error says what is wrong with the file
   const designed = await design();
-  if (currentModel !== model) return;  // a newer model replaced this one
-  if (!designed && document.body.dataset.status === 'error') {
-    currentModel = previous;  // keep the last good model for option changes
+  if (currentModel !== model) return;  // a newer model replaced this one, or it was cancelled
+  if (!designed) {
+    if (document.body.dataset.status === 'error') {
+      backToShownCard();  // keep the last good model (and its placement) for option changes
+      showNotice(null);
+    }
     return;
   }
   rememberModel(fileName, buffer);
-  if (model.mesh) viewer.showObject(model.mesh.object);
-  else await viewer.show(buffer);
-  $('model-name').textContent = fileName;
+  if (!model.object) {
+    model.object = await viewer.parse(buffer.slice(0)).catch(() => null);
+    if (model.object && currentModel === model) presentModel(model);
+  }
   if ($('maps-debug').open) await showMaps();
 }
 
@@ -260,27 +377,59 @@ function setAngle(value) {
 angle.addEventListener('input', () => setAngle(Number(angle.value)));
 
 let playing = null;
+function showPlaying(on) {
+  $('play').textContent = on ? '❚❚ Pause' : '▶ Fold';
+  $('play').setAttribute('aria-label', on ? 'Pause the folding animation' : 'Play the folding animation');
+}
 $('play').addEventListener('click', () => {
   if (playing) {
     cancelAnimationFrame(playing);
     playing = null;
+    showPlaying(false);
     return;
   }
-  const start = performance.now();
+  // Closed -> open -> flat -> open -> closed over 6 s, then stop at 90; from a pause it goes on
+  // where it stopped.
+  const angleNow = Number(angle.value);
+  const start = performance.now() - (angleNow === 90 ? 0 : (angleNow / 180 / 2) * 6000);
   const step = (now) => {
-    // Closed -> open -> flat -> open -> closed over 6 s, then stop at 90.
     const t = ((now - start) / 6000) % 1;
     setAngle(180 * (1 - Math.abs(1 - 2 * t)));
     if (now - start < 6000) playing = requestAnimationFrame(step);
-    else { playing = null; setAngle(90); }
+    else { playing = null; setAngle(90); showPlaying(false); }
   };
   playing = requestAnimationFrame(step);
+  showPlaying(true);
 });
 
-watchOptionState(() => { currentMaps = null; if (currentModel) design(); });
+$('view-45').addEventListener('click', () => {
+  const at45 = $('view-45').getAttribute('aria-pressed') !== 'true';
+  $('view-45').setAttribute('aria-pressed', String(at45));
+  viewer.viewFrom45(at45);
+  cardView.viewFrom45(at45);
+});
+$('view-45').setAttribute('aria-pressed', 'false');
+$('yaw').addEventListener('input', () => viewer.setTurn(Number($('yaw').value)));
+
+$('cancel').addEventListener('click', () => cancelDesign());
+window.addEventListener('keydown', (event) => {
+  if (event.key !== 'Escape' || templateZoom.isOpen) return;
+  if (cancelDesign()) event.preventDefault();
+});
+
+const openTemplate = () => { if (templateUrl) templateZoom.open(templateUrl, `Template of ${templateTitle()}`); };
+$('template-open').addEventListener('click', openTemplate);
+$('template').addEventListener('click', openTemplate);
+
+watchOptionState(() => {
+  currentMaps = null;
+  showNotice(null);
+  viewer.setTurn(Number($('yaw').value));
+  if (currentModel) design();
+});
 $('downloads').addEventListener('click', (event) => {
   const format = event.target.closest('button')?.dataset.format;
-  if (format) download(format).catch((error) => showError(currentModel.name, error, 'export'));
+  if (format) download(format).catch((error) => showError(shownModel?.name ?? 'the card', error, 'export'));
 });
 
 $('file-input').addEventListener('change', async () => {
@@ -332,5 +481,5 @@ if (requestedModel) {
   fetchSameOrigin(requestedModel)
     .then(({ name, buffer }) => loadModel(name, buffer))
     .catch((error) => showError(requestedModel, error));
-} else if (savedModel) loadModel(savedModel.name, savedModel.bytes);
+} else if (savedModel) loadModel(savedModel.name, savedModel.bytes, { restored: true });
 else loadSample(FIRST_SAMPLE);

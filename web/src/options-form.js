@@ -96,8 +96,9 @@ export function engineOptions(state) {
 }
 
 /**
- * Calls onCommit(state) whenever the visitor finishes changing an option and the result is
- * valid; an invalid one shows its message (and marks the control) instead.
+ * Calls onCommit(state, control) whenever the visitor finishes changing an option (`control` is
+ * the one changed, or null) and the result is valid; an invalid one shows its message (and
+ * marks the control) instead.
  */
 export function watchOptions(onCommit) {
   const message = $('options-error');
@@ -112,7 +113,7 @@ export function watchOptions(onCommit) {
       control?.setAttribute('aria-invalid', 'true');
       return;
     }
-    onCommit(state);
+    onCommit(state, control);
   };
   $('options-form').addEventListener('change', (event) => check(event.target));
   $('yaw').addEventListener('input', syncDependents);

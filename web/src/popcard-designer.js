@@ -6,6 +6,7 @@
 import { CardView } from './card-view.js';
 import { CARD_SIZES } from './card-sizes.js';
 import { EngineClient } from './engine-client.js';
+import { renderVerdict } from './verdict.js';
 
 // The option fields the engine reads, by section; anything else is named as an error rather
 // than silently ignored (the engine skips unknown fields).
@@ -83,9 +84,11 @@ styles.replaceSync(`
          flex-wrap: wrap; }
   .bar input { flex: 1; min-width: 80px; }
   output { min-width: 3.5em; font-variant-numeric: tabular-nums; }
-  .verdict { margin: 0; flex-basis: 100%; }
-  .verdict.good { color: #1f6b35; }
-  .verdict.bad { color: #9b2016; }
+  .verdict { margin: 0; flex-basis: 100%; display: flex; flex-direction: column; }
+  .verdict-headline { font-weight: 600; }
+  .verdict.good .verdict-headline { color: #1f6b35; }
+  .verdict.fair .verdict-headline { color: #8a5300; }
+  .verdict.poor .verdict-headline, .verdict.blank .verdict-headline { color: #9b2016; }
 `);
 
 const TEMPLATE = `
@@ -248,13 +251,7 @@ export class PopcardDesigner extends HTMLElement {
   }
 
   #showVerdict(report) {
-    const verdict = this.shadowRoot.querySelector('.verdict');
-    const good = report.foldable && report.stable;
-    verdict.className = `verdict ${good ? 'good' : 'bad'}`;
-    const problems = [report.foldable ? null : 'does not fold flat', report.stable ? null : 'is not stable'];
-    verdict.textContent = good
-      ? `Foldable and stable (checked by the engine): ${report.cutCount} cuts, ${report.foldCount} folds.`
-      : `Not valid: the card ${problems.filter(Boolean).join(' and ')}.`;
+    renderVerdict(this.shadowRoot.querySelector('.verdict'), report);
   }
 }
 
