@@ -272,3 +272,20 @@ test('the progress bar names the stages, and an option change mid-run cancels th
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('a .gltf chosen with its .bin and texture is read from those files, with no request to the server', async () => {
+  const { page, errors } = await freshPage();
+  const folder = path.join(ASSIMP, 'glTF2', 'BoxTextured-glTF');
+  const asked = [];
+  page.on('request', (request) => asked.push(new URL(request.url()).pathname));
+  // The .gltf alone: the message names the file it needs.
+  await page.setInputFiles('#file-input', path.join(folder, 'BoxTextured.gltf'));
+  await page.waitForFunction(() => !document.getElementById('error').hidden, null, { timeout: 30000 });
+  assert.match(await page.locator('#error').textContent(), /BoxTextured\.gltf keeps its geometry in BoxTextured0\.bin, which was not chosen with it/);
+  // With its .bin and texture: a card.
+  await page.setInputFiles('#file-input', ['BoxTextured.gltf', 'BoxTextured0.bin', 'CesiumLogoFlat.png'].map((f) => path.join(folder, f)));
+  await expectGoodCard(page, 'BoxTextured.gltf', 12);
+  assert.deepEqual(asked.filter((p) => /\.(bin|png)$/.test(p)), [], 'nothing fetched for the model');
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -8,7 +8,7 @@ import { DesignProgress } from './design-progress.js';
 import { DesignEngines } from './engine-client.js';
 import { fillList, Findings } from './findings.js';
 import { drawMaps } from './maps-view.js';
-import { decodeWithThree, fetchSameOrigin, formatOfName, needsThreeDecoding } from './model-input.js';
+import { decodeWithThree, fetchSameOrigin, formatOfName, modelFromFiles, needsThreeDecoding } from './model-input.js';
 import { engineOptions, readOptions } from './options-form.js';
 import { TemplateZoom } from './template-zoom.js';
 import { renderVerdict } from './verdict.js';
@@ -432,10 +432,23 @@ $('downloads').addEventListener('click', (event) => {
   if (format) download(format).catch((error) => showError(shownModel?.name ?? 'the card', error, 'export'));
 });
 
+// Several files may come together: a .gltf with its .bin and textures.
+async function loadFiles(files) {
+  if (!files || files.length === 0) return;
+  let model;
+  try {
+    model = await modelFromFiles(files);
+  } catch (error) {
+    showError(files[0].name, error);
+    return;
+  }
+  await loadModel(model.name, model.buffer);
+}
+
 $('file-input').addEventListener('change', async () => {
-  const file = $('file-input').files?.[0];
+  const files = [...($('file-input').files ?? [])];
   $('file-input').value = '';
-  if (file) await loadModel(file.name, await file.arrayBuffer());
+  await loadFiles(files);
 });
 
 let dragDepth = 0;
@@ -453,8 +466,7 @@ window.addEventListener('drop', async (event) => {
   event.preventDefault();
   dragDepth = 0;
   $('drop-hint').hidden = true;
-  const file = event.dataTransfer?.files?.[0];
-  if (file) await loadModel(file.name, await file.arrayBuffer());
+  await loadFiles([...(event.dataTransfer?.files ?? [])]);
 });
 
 $('maps-debug').addEventListener('toggle', () => {

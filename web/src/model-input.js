@@ -158,3 +158,62 @@ export async function fetchSameOrigin(address) {
   }
   return { name: decodeURIComponent(url.pathname.split('/').pop() || 'model'), buffer: await response.arrayBuffer() };
 }
+
+const MODEL_EXTENSIONS = ['glb', 'gltf', 'obj', 'stl', 'ply'];
+const IMAGE_TYPES = { png: 'image/png', jpg: 'image/jpeg', jpeg: 'image/jpeg', webp: 'image/webp', ktx2: 'image/ktx2' };
+// A 1 x 1 transparent PNG: stands in for a texture that was not chosen, so that nothing is fetched.
+const BLANK_PNG = 'data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAQAAAC1HAwCAAAAC0lEQVR42mNkYAAAAAYAAjCB0C8AAAAASUVORK5CYII=';
+
+const extensionOf = (name) => /\.([a-z0-9]+)$/i.exec(name)?.[1]?.toLowerCase() ?? '';
+const baseName = (uri) => decodeURIComponent(uri.split(/[?#]/)[0]).split(/[\\/]/).pop();
+
+function base64(bytes) {
+  let text = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) text += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(text);
+}
+
+/**
+ * The model among files chosen or dropped together: {name, buffer}. A .gltf gets its external
+ * buffers and images (its .bin and textures, chosen with it) embedded as data URIs, so neither
+ * the engine nor the model view asks the server for them; a texture not chosen is left blank.
+ * Rejects with {code, message, advice} when no file is a model or a buffer is missing.
+ */
+export async function modelFromFiles(files) {
+  const list = [...files];
+  const model = list.find((file) => extensionOf(file.name) === 'gltf') ??
+    list.find((file) => MODEL_EXTENSIONS.includes(extensionOf(file.name))) ?? list[0];
+  if (!model) throw { code: 'InvalidArgument', message: 'No file was chosen.', advice: 'Choose a model file.' };
+  const buffer = await model.arrayBuffer();
+  if (extensionOf(model.name) !== 'gltf' || buffer.byteLength === 0) return { name: model.name, buffer };
+  let json;
+  try {
+    json = JSON.parse(new TextDecoder().decode(buffer));
+  } catch {
+    return { name: model.name, buffer };  // the engine's glTF loader names what is wrong
+  }
+  const byName = new Map(list.map((file) => [file.name, file]));
+  const find = (uri) => byName.get(baseName(uri)) ?? list.find((file) => file.name.toLowerCase() === baseName(uri).toLowerCase());
+  const external = (entry) => typeof entry?.uri === 'string' && !entry.uri.startsWith('data:');
+  const missing = [];
+  for (const entry of json.buffers ?? []) {
+    if (!external(entry)) continue;
+    const file = find(entry.uri);
+    if (!file) missing.push(baseName(entry.uri));
+    else entry.uri = `data:application/octet-stream;base64,${base64(new Uint8Array(await file.arrayBuffer()))}`;
+  }
+  if (missing.length > 0) {
+    throw {
+      code: 'MissingBuffer',
+      message: `${model.name} keeps its geometry in ${missing.join(', ')}, which ${missing.length > 1 ? 'were' : 'was'} not chosen with it.`,
+      advice: 'Choose the .gltf together with its .bin and texture files (select them all, or drop them together), or export a single .glb.',
+    };
+  }
+  for (const entry of json.images ?? []) {
+    if (!external(entry)) continue;
+    const file = find(entry.uri);
+    entry.uri = file ? `data:${IMAGE_TYPES[extensionOf(file.name)] ?? 'application/octet-stream'};base64,${base64(new Uint8Array(await file.arrayBuffer()))}`
+      : BLANK_PNG;
+  }
+  return { name: model.name, buffer: new TextEncoder().encode(JSON.stringify(json)).buffer };
+}
