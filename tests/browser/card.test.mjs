@@ -96,7 +96,7 @@ test('an option change re-designs the card', async () => {
   await page.close();
 });
 
-test('the verdict grades the card: good for the stairs, a blank card at a huge scale with no downloads', async () => {
+test('the verdict grades the card: good for the stairs, poor for a model it cannot show, blank when it does not fit', async () => {
   const stairs = path.join(repoRoot, 'tests', 'data', 'models', 'stairs.glb');
   const { page, errors } = await openWithModel(stairs);
   const verdict = page.locator('#verdict');
@@ -112,6 +112,18 @@ test('the verdict grades the card: good for the stairs, a blank card at a huge s
   assert.match(await verdict.textContent(), /A blank card.*The model does not fit the card.*Try: /s);
   assert.equal(await page.locator('#verdict details').evaluate((details) => details.open), true, 'the reasons show');
   assert.equal(await page.locator('#downloads button[data-format="pdf"]').isDisabled(), true);
+  // The spider turned side-on: its legs are too thin to cut and its body becomes steps.
+  await page.setInputFiles('#file-input', path.join(repoRoot, 'tests', 'data', 'models', 'assimp', 'spider.glb'));
+  await page.waitForFunction(() => document.getElementById('model-name').textContent === 'spider.glb' &&
+    document.body.dataset.status === 'ready', null, { timeout: 60000 });
+  await page.locator('#yaw').focus();
+  for (let k = 0; k < 18; k++) await page.keyboard.press('ArrowRight');  // 90 degrees
+  await page.waitForFunction(() => document.getElementById('verdict').dataset.verdict === 'poor', null, { timeout: 60000 });
+  const poor = await verdict.textContent();
+  assert.match(poor, /^✗ Looks little like the model: likeness \d+\/100/);
+  assert.match(poor, /parts of the model were left out/);
+  assert.equal(await page.locator('#verdict details').evaluate((details) => details.open), true, 'the reasons show');
+  assert.equal(await page.locator('#downloads button[data-format="pdf"]').isDisabled(), false);
   assert.deepEqual(errors, []);
   await page.close();
 });

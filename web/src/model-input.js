@@ -36,13 +36,27 @@ export function needsThreeDecoding(error) {
      /Draco-compressed|meshopt-compressed/.test(error.message ?? ''));
 }
 
+// A 1 x 1 transparent PNG for a texture the model names but the visitor did not give.
+const BLANK_PNG = 'data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAQAAAC1HAwCAAAAC0lEQVR42mNkYAAAAAYAAjCB0C8AAAAASUVORK5CYII=';
+
+/**
+ * A GLTFLoader for models the visitor gives: the files a model refers to come with it (embedded,
+ * or chosen with it: modelFromFiles), never from the server, so any other address is a blank
+ * texture rather than a request that can only fail.
+ */
+export function localGltfLoader() {
+  const manager = new THREE.LoadingManager();
+  manager.setURLModifier((url) => (/^(data|blob):/.test(url) ? url : BLANK_PNG));
+  return new GLTFLoader(manager);
+}
+
 let gltfLoader = null;
 /** A GLTFLoader that also reads Draco (decoder served from draco/ beside the page) and meshopt. */
 export function compressedGltfLoader() {
   if (!gltfLoader) {
     const draco = new DRACOLoader();
     draco.setDecoderPath(new URL('draco/', document.baseURI).href);
-    gltfLoader = new GLTFLoader();
+    gltfLoader = localGltfLoader();
     gltfLoader.setDRACOLoader(draco);
     gltfLoader.setMeshoptDecoder(MeshoptDecoder);
   }
@@ -161,8 +175,6 @@ export async function fetchSameOrigin(address) {
 
 const MODEL_EXTENSIONS = ['glb', 'gltf', 'obj', 'stl', 'ply'];
 const IMAGE_TYPES = { png: 'image/png', jpg: 'image/jpeg', jpeg: 'image/jpeg', webp: 'image/webp', ktx2: 'image/ktx2' };
-// A 1 x 1 transparent PNG: stands in for a texture that was not chosen, so that nothing is fetched.
-const BLANK_PNG = 'data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAQAAAC1HAwCAAAAC0lEQVR42mNkYAAAAAYAAjCB0C8AAAAASUVORK5CYII=';
 
 const extensionOf = (name) => /\.([a-z0-9]+)$/i.exec(name)?.[1]?.toLowerCase() ?? '';
 const baseName = (uri) => decodeURIComponent(uri.split(/[?#]/)[0]).split(/[\\/]/).pop();
@@ -176,7 +188,8 @@ function base64(bytes) {
 /**
  * The model among files chosen or dropped together: {name, buffer}. A .gltf gets its external
  * buffers and images (its .bin and textures, chosen with it) embedded as data URIs, so neither
- * the engine nor the model view asks the server for them; a texture not chosen is left blank.
+ * the engine nor the model view asks the server for them (localGltfLoader leaves a texture that
+ * was not chosen blank).
  * Rejects with {code, message, advice} when no file is a model or a buffer is missing.
  */
 export async function modelFromFiles(files) {
@@ -210,10 +223,8 @@ export async function modelFromFiles(files) {
     };
   }
   for (const entry of json.images ?? []) {
-    if (!external(entry)) continue;
-    const file = find(entry.uri);
-    entry.uri = file ? `data:${IMAGE_TYPES[extensionOf(file.name)] ?? 'application/octet-stream'};base64,${base64(new Uint8Array(await file.arrayBuffer()))}`
-      : BLANK_PNG;
+    const file = external(entry) && find(entry.uri);
+    if (file) entry.uri = `data:${IMAGE_TYPES[extensionOf(file.name)] ?? 'application/octet-stream'};base64,${base64(new Uint8Array(await file.arrayBuffer()))}`;
   }
   return { name: model.name, buffer: new TextEncoder().encode(JSON.stringify(json)).buffer };
 }

@@ -1,7 +1,7 @@
 // The three.js view of the loaded model, seen from the side the card view shows (and turned as
 // the card's placement turns it), so the two views compare at a glance.
 import * as THREE from 'three';
-import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { localGltfLoader } from './model-input.js';
 import { DESIGN_DIRECTION, FIRST_DIRECTION, OrbitScene } from './orbit-scene.js';
 
 export class ModelViewer {
@@ -11,7 +11,7 @@ export class ModelViewer {
   #turnDeg = 0;
   #distance = 1;
   #direction = FIRST_DIRECTION;
-  #loader = new GLTFLoader();
+  #loader = localGltfLoader();
 
   constructor(canvas) {
     this.#view = new OrbitScene(canvas, 0xf7f4ee,
