@@ -124,3 +124,17 @@ test('an empty file is told it is empty, and the card stays', async () => {
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('on a phone, a chosen sample brings the card, its progress and Cancel into sight', async () => {
+  const { page, errors } = await openPage(app.browser, app.server.url, { width: 390, height: 844 });
+  await waitReady(page);
+  assert.equal(await page.evaluate(() => scrollY), 0, 'the first screen stays at the top');
+  await page.click('[data-sample="torus.glb"]');
+  await page.waitForFunction(() => document.getElementById('model-name').textContent === 'torus.glb (sample)');
+  assert.ok(await page.evaluate(() => scrollY) > 0, 'the page scrolled to the card');
+  await waitReady(page);
+  const box = await page.locator('#card-view').boundingBox();
+  assert.ok(box.y < 844 && box.y + box.height > 0, `the card view is in sight (${JSON.stringify(box)})`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});

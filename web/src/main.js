@@ -280,9 +280,9 @@ function cancelDesign() {
 /**
  * Loads a model: its name shows at once, and its card replaces the one on show when designed.
  * `restored` (the saved work) keeps the saved placement; any other new model starts from the
- * default placement.
+ * default placement. `chosen`: the visitor just picked it (file, drop, sample button).
  */
-async function loadModel(fileName, buffer, { restored = false } = {}) {
+async function loadModel(fileName, buffer, { restored = false, chosen = false } = {}) {
   if (buffer.byteLength === 0) {
     showError(fileName, { code: 'Empty', message: 'The file is empty (0 bytes).',
       advice: 'Choose the model file itself; if it was downloaded or exported, do that again.' });
@@ -314,6 +314,9 @@ async function loadModel(fileName, buffer, { restored = false } = {}) {
   const model = { name: fileName, buffer, mesh, object: mesh?.object ?? null };
   currentModel = model;
   currentMaps = null;
+  // Stacked (tablet, phone), the card panel is below the model choice: bring its progress and
+  // Cancel into sight. Side by side (style.css, from 1101 px) both are on the first screen.
+  if (chosen && !matchMedia('(min-width: 1101px)').matches) $('card-view').scrollIntoView({ block: 'center' });
   if (!restored && resetPlacement())
     showNotice('New model: turned back to 0° and fitted to the card. Card size and paper stay as you set them.');
   viewer.setTurn(Number($('yaw').value));
@@ -442,7 +445,7 @@ async function loadFiles(files) {
     showError(files[0].name, error);
     return;
   }
-  await loadModel(model.name, model.buffer);
+  await loadModel(model.name, model.buffer, { chosen: true });
 }
 
 $('file-input').addEventListener('change', async () => {
@@ -474,17 +477,17 @@ $('maps-debug').addEventListener('toggle', () => {
 });
 $('maps-mode').addEventListener('change', () => showMaps());
 
-function loadSample(file) {
+function loadSample(file, { chosen = false } = {}) {
   return fetch(`samples/${file}`)
     .then((response) => {
       if (!response.ok) throw { code: 'MissingBuffer', message: `the sample is missing (${response.status})` };
       return response.arrayBuffer();
     })
-    .then((buffer) => loadModel(`${file} (sample)`, buffer))
+    .then((buffer) => loadModel(`${file} (sample)`, buffer, { chosen }))
     .catch((error) => showError(`the sample ${file}`, error));
 }
 for (const button of document.querySelectorAll('[data-sample]'))
-  button.addEventListener('click', () => loadSample(button.dataset.sample));
+  button.addEventListener('click', () => loadSample(button.dataset.sample, { chosen: true }));
 
 // ?model=URL (same site only) comes first, then the saved work, then the first sample.
 const requestedModel = new URLSearchParams(location.search).get('model');
