@@ -435,8 +435,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
 // cut (work for the maker, and a line the eye reads on the card).
 double mismatchScore(const DesignReport& r) {
   const FidelityReport& f = r.fidelity;
-  return f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent +
-         f.contourDifference45Percent + 2 * (100 - r.featuresShownPercent) + detail::kScorePerCut * double(f.cutCount);
+  return detail::weightedMismatch(f.volumeDifferencePercent, f, r.featuresShownPercent) + detail::kScorePerCut * double(f.cutCount);
 }
 
 // The columns of the model segments the report says were dropped whole, of at least

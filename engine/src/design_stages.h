@@ -31,6 +31,16 @@ constexpr int32_t kHoleKey = -1;  ///< a cell cut out of the sheet (spec 3.5)
 /// mismatchScore, in percent points of the fidelity metrics), and the cuts an opening takes.
 constexpr double kScorePerCut = 0.5;
 constexpr double kOpeningCuts = 4;
+
+/// How unlike its model a card is, in percent points of the fidelity metrics: volume + surface
+/// + 2 x front contour + 45-degree contour + 2 x the parts not shown (the contours and the parts
+/// weigh double: they are what a visitor sees first). Auto keeps the card with the least (plus
+/// kScorePerCut a cut), and the grade's likeness is 100 minus its mean (kMismatchWeights).
+inline double weightedMismatch(double volumePercent, const FidelityReport& f, double featuresShownPercent) {
+  return volumePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent + f.contourDifference45Percent +
+         2 * (100 - featuresShownPercent);
+}
+constexpr double kMismatchWeights = 7;
 inline int32_t vKey(int32_t level) { return 2 * level; }
 inline int32_t hKey(int32_t level) { return 2 * level + 1; }
 inline bool isV(int32_t key) { return key % 2 == 0; }

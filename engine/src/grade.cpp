@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "design_stages.h"
 #include "popcard/design.h"
 
 namespace popcard {
@@ -227,10 +228,9 @@ Grade gradeDesign(const DesignReport& r, const std::optional<PlacementFit>& fit)
                                        percent(f.volumeDifferencePercent) + " of its volume");
     verdict.tip("turnModel");
   }
-  const double mismatch = (std::min(f.volumeDifferencePercent, 100.0) + f.surfaceDifferencePercent +
-                           2 * f.contourDifferenceFrontPercent + f.contourDifference45Percent +
-                           2 * (100 - r.featuresShownPercent)) /
-                          7;
+  // The volume term is capped: a card can add more paper than the model has volume.
+  const double mismatch =
+      detail::weightedMismatch(std::min(f.volumeDifferencePercent, 100.0), f, r.featuresShownPercent) / detail::kMismatchWeights;
   const double onCard = fit ? fit->onCardPercent : 100;
   const double score = std::round(std::clamp((100 - mismatch) * onCard / 100, 0.0, 100.0));
   return verdict.finish(std::isfinite(score) ? score : 0);
