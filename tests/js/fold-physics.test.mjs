@@ -1,9 +1,10 @@
 // The check a physics consumer such as Origami Simulator makes of the designs of the shared
 // models: a bar-and-hinge relaxation (bar-hinge.mjs) folds each FOLD file's flat crease pattern
 // towards its fold angles and must come to rest within 1 mm of the file's own 90-degree folded
-// frame without diverging. The exporter's former ear-clipped triangulation of the bunny must
-// not: its sliver triangles' hinges, stiff as 1 / width beyond what the bars' time step resolves,
-// keep the sheet jittering about 0.8 mm from its frame, never at rest.
+// frame without diverging, with its cuts as C edges and split into B edges alike. The
+// exporter's former ear-clipped triangulation of the bunny must not: its sliver triangles'
+// hinges, stiff as 1 / width beyond what the bars' time step resolves, keep the sheet jittering
+// about 0.8 mm from its frame, never at rest.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -26,6 +27,14 @@ function design(model) {
   const run = popcard('design', path.join(modelDir, `${model}.glb`), '--fold', fold);
   assert.equal(run.status, 0, `design ${model}: ${run.stderr}`);
   return fold;
+}
+
+/** The same FOLD file with its cuts split into pairs of B edges (popcard export --fold-cuts split). */
+function splitCuts(fold) {
+  const split = fold.replace(/\.fold$/, '-split.fold');
+  const run = popcard('export', fold, '--fold', split, '--fold-cuts', 'split');
+  assert.equal(run.status, 0, `export ${fold}: ${run.stderr}`);
+  return split;
 }
 
 // A relaxation can keep a core busy for many seconds, so they run in worker threads, one per
@@ -80,6 +89,8 @@ function start(name, fold) {
 }
 start('ear-clipped bunny', Promise.resolve(earClippedBunny));
 for (const model of models) start(model, Promise.resolve().then(() => design(model)));
+// The files for consumers that do not read C edges fold the same way.
+for (const model of models) start(`${model} (split cuts)`, folds.get(model).then(splitCuts));
 
 const summary = (r) => `worst triangle ratio ${r.worstTriangleRatio.toFixed(0)}, ${r.steps} steps in `
   + `${r.seconds.toFixed(1)} s: converged ${r.converged}, diverged ${r.diverged}, max distance `
@@ -100,7 +111,7 @@ for (const name of [...models, 'ear-clipped bunny']) {
   });
 }
 
-for (const model of models) {
+for (const model of models.flatMap((m) => [m, `${m} (split cuts)`])) {
   test(`${model}: a bar-and-hinge relaxation folds its crease pattern into its folded frame`, async (t) => {
     const result = await relaxations.get(model);
     t.diagnostic(summary(result));
