@@ -300,11 +300,11 @@ double lengthOverWidth(PlanPoint a, PlanPoint b, PlanPoint c) {
 //   diagonal of its quadrilateral when that is strictly convex. Any triangulation of a polygon
 //   reaches the constrained Delaunay one this way (the ring edges are the constraints), which
 //   maximises the smallest angle over all triangulations of the same vertices.
-// - Interior refinement: a triangle thinner than kMaxInteriorRatio whose longest side is a
-//   diagonal gets that diagonal split at its midpoint (a new vertex inside the patch), then
-//   flips again. Thinness across the middle of a patch is never forced by its shape, so only a
-//   triangle whose longest side lies on the patch's outline stays thin; the outline is shared
-//   with the neighbouring patches and the drawn lines, and is left as the designer made it.
+// - Interior refinement: a triangle more than kMaxInteriorRatio times longer than wide whose
+//   longest side is a diagonal gets that diagonal split at its midpoint (a new vertex inside
+//   the patch), then flips again; the split is undone where it does not help. The outline is
+//   shared with the neighbouring patches and the drawn lines and is left as the designer made
+//   it, so a narrow strip keeps its thin triangles.
 // Ear clipping alone leaves slivers that physics consumers of the FOLD file (bar-and-hinge
 // solvers, which stiffen as 1 / width) cannot integrate.
 class PatchTriangulation {

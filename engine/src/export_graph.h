@@ -87,10 +87,11 @@ struct Triangle {
 
 /// Counter-clockwise triangles covering every patch exactly, patches in plan order: each patch's
 /// constrained Delaunay triangulation (its rings are the constraints; no vertex is left inside
-/// an edge), with vertices added inside the patch (appended to graph.vertices) where a diagonal
-/// across it would otherwise leave a triangle more than 4 times longer than wide; the rings keep
-/// their vertices, so a triangle stays thinner only along a patch's own outline (a narrow strip).
-/// Appends a Flat edge per diagonal to graph.edges. Internal naming the patch when its rings cannot be triangulated.
+/// an edge), with a vertex added inside the patch (appended to graph.vertices) at the middle of
+/// a diagonal that leaves a triangle more than 4 times longer than wide, where that makes the
+/// triangles around it clearly less thin. The rings keep their vertices, so a narrow strip keeps
+/// its thin triangles. Appends a Flat edge per diagonal to graph.edges. Internal naming the
+/// patch when its rings cannot be triangulated.
 Result<std::vector<Triangle>> triangulatePatches(const Plan& plan, PlanGraph& graph);
 
 /// A drawn line: maximal chain of graph edges of one layer.

@@ -59,10 +59,10 @@ struct FoldOptions {
 /// crease-pattern vertex on a cut becomes one folded vertex per side of the cut (cut paper
 /// separates), so it has its own vertices_coords [x, y, z], edges (C edges become B) and faces.
 /// With FoldCuts::Split frame 0 has those vertices too, so both frames share every index.
-/// The triangles are each patch's constrained Delaunay triangulation, with vertices added inside
-/// a patch where a triangle across it would be more than 4 times longer than wide, so that no
-/// face is thinner than the patch's outline forces (bar-and-hinge solvers such as Origami
-/// Simulator's stiffen as 1 / width). Frame 0 also has vertices_vertices (the neighbours of each vertex,
+/// The triangles are each patch's constrained Delaunay triangulation (the largest smallest angle
+/// any triangulation of its vertices has), with a vertex added inside a patch where that makes a
+/// triangle more than 4 times longer than wide clearly less thin: bar-and-hinge solvers such as
+/// Origami Simulator's stiffen as 1 / width. Frame 0 also has vertices_vertices (the neighbours of each vertex,
 /// counter-clockwise from the +x direction) and vertices_edges (the edges to them, in the same
 /// order), which consumers need to split cuts.
 /// Where a misplaced fold makes two hinged patches disagree, the first patch in plan order wins.
