@@ -76,19 +76,21 @@ DesignChange dropped() {
 
 }  // namespace
 
-TEST_CASE("the stairs grade good, a model scaled past the card blank, a ramp poor", "[grade]") {
+TEST_CASE("the stairs grade good, a model scaled past the card poor and blank, a ramp poor", "[grade]") {
   const Design stairs = designedOk(test::loadSharedModel("stairs.glb"));
   INFO(codes(stairs.report.grade));
   CHECK(stairs.report.grade.level == GradeLevel::Good);
   CHECK(stairs.report.grade.score >= kGradeGoodScore);
   CHECK(stairs.report.grade.tips.empty());
+  CHECK_FALSE(stairs.report.grade.blank);
 
   // The 1.65 m duck at true size (1000 mm per metre): a sliver of it on the card, no cuts.
   PlacementOptions trueSize;
   trueSize.scale = 1000;
   const Design duck = designedOk(assimpModel("duck.glb"), trueSize);
   INFO(codes(duck.report.grade));
-  CHECK(duck.report.grade.level == GradeLevel::Blank);
+  CHECK(duck.report.grade.level == GradeLevel::Poor);
+  CHECK(duck.report.grade.blank);
   CHECK(duck.report.grade.score == 0);
   CHECK(duck.report.grade.reasons.front().code == "blankCard");
   CHECK(hasReason(duck.report.grade, "modelDoesNotFit"));
@@ -99,7 +101,8 @@ TEST_CASE("the stairs grade good, a model scaled past the card blank, a ramp poo
   tiny.scale = 50;
   const Design small = designedOk(test::loadSharedModel("stairs.glb"), tiny);
   INFO(codes(small.report.grade));
-  CHECK(small.report.grade.level == GradeLevel::Blank);
+  CHECK(small.report.grade.level == GradeLevel::Poor);
+  CHECK(small.report.grade.blank);
   CHECK(hasReason(small.report.grade, "modelTooSmall"));
   CHECK(hasTip(small.report.grade, "largerScale"));
 
@@ -206,11 +209,14 @@ TEST_CASE("a perfect report is good; each reason fires exactly at its threshold"
   // No structure or no cut is blank whatever the metrics say.
   DesignReport bare = perfectReport();
   bare.patchCount = 2;
-  CHECK(gradeDesign(bare).level == GradeLevel::Blank);
+  CHECK(gradeDesign(bare).level == GradeLevel::Poor);
+  CHECK(gradeDesign(bare).blank);
   bare = perfectReport();
   bare.cutCount = 0;
-  CHECK(gradeDesign(bare).level == GradeLevel::Blank);
+  CHECK(gradeDesign(bare).level == GradeLevel::Poor);
+  CHECK(gradeDesign(bare).blank);
   CHECK(gradeDesign(bare).score == 0);
+  CHECK_FALSE(gradeDesign(perfectReport()).blank);
 }
 
 TEST_CASE("the levels follow the likeness score, capped by the checks and the fit", "[grade]") {
@@ -248,5 +254,5 @@ TEST_CASE("the levels follow the likeness score, capped by the checks and the fi
   CHECK(offCard.score == 40);  // the metrics' 100, times the share on the card
   CHECK(offCard.reasons.front().code == "modelDoesNotFit");
   CHECK(offCard.reasons.front().text == "The model does not fit the card: 40 % of it is on the card");
-  CHECK(std::string(gradeLevelName(GradeLevel::Blank)) == "blank");
+  CHECK(std::string(gradeLevelName(GradeLevel::Poor)) == "poor");
 }

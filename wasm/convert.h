@@ -254,11 +254,12 @@ inline val notesValue(const std::vector<GradeNote>& notes) {
   return list;
 }
 
-/// {level: 'good' | 'fair' | 'poor' | 'blank', score, reasons: [{code, text}], tips: [{code, text}]},
+/// {level: 'good' | 'fair' | 'poor', blank, score, reasons: [{code, text}], tips: [{code, text}]},
 /// as the CLI's --report JSON.
 inline val gradeValue(const Grade& grade) {
   val out = val::object();
   out.set("level", std::string(gradeLevelName(grade.level)));
+  out.set("blank", grade.blank);
   out.set("score", grade.score);
   out.set("reasons", notesValue(grade.reasons));
   out.set("tips", notesValue(grade.tips));

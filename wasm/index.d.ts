@@ -75,11 +75,12 @@ export interface GradeNote {
 
 /**
  * The engine's verdict on how much the card looks like its model (engine grade.h; the CLI's
- * --report JSON has the same object). level 'blank': nothing or almost nothing of the model
- * pops up (an error-like verdict, score 0); a card that fails a check is never 'good'.
+ * --report JSON has the same object). A card that fails a check is never 'good'.
  */
 export interface Grade {
-  level: 'good' | 'fair' | 'poor' | 'blank';
+  level: 'good' | 'fair' | 'poor';
+  /** nothing or almost nothing of the model pops up: a 'poor' card that is an error, not a template (score 0) */
+  blank: boolean;
   /** likeness, a whole number 0..100 (100 minus the weighted fidelity mismatch, times the share of the model on the card) */
   score: number;
   /**

@@ -388,8 +388,8 @@ const char* kDesignUsage =
     "only reported (--weak warn). Strips are staircases or boxes, or both are designed, each also\n"
     "fitted surface first, and the card closest to the model is kept (--construction auto,\n"
     "default). Prints a summary, with the card's fidelity metrics against the model (percent,\n"
-    "0 = exact) and its grade: good, fair, poor or blank, a likeness score (0..100), the reasons\n"
-    "and what to try.\n"
+    "0 = exact) and its grade: good, fair or poor (\"blank\" when nothing of the model pops up),\n"
+    "a likeness score (0..100), the reasons and what to try.\n"
     "Exit status 2 for bad input or a failed design or export.\n";
 
 std::string jsonString(const std::string& text) {
@@ -424,14 +424,16 @@ std::string notesJson(const std::vector<popcard::GradeNote>& notes) {
 }
 
 std::string gradeJson(const popcard::Grade& grade) {
-  char head[96];
-  std::snprintf(head, sizeof head, "{\"level\": \"%s\", \"score\": %.0f", popcard::gradeLevelName(grade.level), grade.score);
+  char head[128];
+  std::snprintf(head, sizeof head, "{\"level\": \"%s\", \"blank\": %s, \"score\": %.0f", popcard::gradeLevelName(grade.level),
+                grade.blank ? "true" : "false", grade.score);
   return std::string(head) + ", \"reasons\": " + notesJson(grade.reasons) + ", \"tips\": " + notesJson(grade.tips) + "}";
 }
 
-// "grade fair (likeness 46): reason; reason", then the tips, for the design summary.
+// "grade fair (likeness 46): reason; reason" ("grade poor, blank (...)" for a blank card), then
+// the tips, for the design summary.
 void printGrade(const popcard::Grade& grade) {
-  std::printf("grade %s (likeness %.0f)", popcard::gradeLevelName(grade.level), grade.score);
+  std::printf("grade %s%s (likeness %.0f)", popcard::gradeLevelName(grade.level), grade.blank ? ", blank" : "", grade.score);
   for (size_t i = 0; i < grade.reasons.size(); ++i) std::printf("%s%s", i ? "; " : ": ", grade.reasons[i].text.c_str());
   std::printf("\n");
   if (grade.tips.empty()) return;

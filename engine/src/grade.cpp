@@ -69,8 +69,9 @@ class Verdict {
     grade_.tips.push_back({code, tipText(code)});
   }
   void atBest(GradeLevel level) { worst_ = std::max(worst_, level); }
-  Grade finish(double score) {
+  Grade finish(double score, bool blank = false) {
     grade_.score = score;
+    grade_.blank = blank;
     const GradeLevel byScore = score >= kGradeGoodScore   ? GradeLevel::Good
                                : score >= kGradeFairScore ? GradeLevel::Fair
                                                           : GradeLevel::Poor;
@@ -131,7 +132,6 @@ const char* gradeLevelName(GradeLevel level) {
     case GradeLevel::Good: return "good";
     case GradeLevel::Fair: return "fair";
     case GradeLevel::Poor: return "poor";
-    case GradeLevel::Blank: return "blank";
   }
   return "unknown";
 }
@@ -176,12 +176,12 @@ Grade gradeDesign(const DesignReport& r, const std::optional<PlacementFit>& fit)
   const std::string blank = blankText(r);
   if (!blank.empty()) {
     verdict.reason("blankCard", blank);
-    verdict.atBest(GradeLevel::Blank);
+    verdict.atBest(GradeLevel::Poor);
     if (fit) placementReasons(*fit, verdict);
     // A model wholly on the card and of a fair size shows nothing from where it faces.
     if (!fit || (fit->onCardPercent > kGradeClippedOnCardPercent && fit->sizePercent > kGradeSmallSizePercent))
       verdict.tip("turnModel");
-    return verdict.finish(0);
+    return verdict.finish(0, true);
   }
   if (!r.foldable) {
     verdict.reason("notFoldable", "The card does not fold flat");

@@ -96,7 +96,7 @@ test('an option change re-designs the card', async () => {
   await page.close();
 });
 
-test('the verdict grades the card: good for the stairs, poor for a model it cannot show, blank when it does not fit', async () => {
+test('the verdict grades the card: good for the stairs, poor for a model it cannot show, poor and blank when it does not fit', async () => {
   const stairs = path.join(repoRoot, 'tests', 'data', 'models', 'stairs.glb');
   const { page, errors } = await openWithModel(stairs);
   const verdict = page.locator('#verdict');
@@ -108,7 +108,8 @@ test('the verdict grades the card: good for the stairs, poor for a model it cann
   await page.waitForFunction(() => document.body.dataset.status === 'ready');
   await page.fill('#scale', '5000');
   await page.locator('#scale').dispatchEvent('change');
-  await page.waitForFunction(() => document.getElementById('verdict').dataset.verdict === 'blank', null, { timeout: 60000 });
+  await page.waitForFunction(() => document.getElementById('verdict').classList.contains('blank'), null, { timeout: 60000 });
+  assert.equal(await verdict.getAttribute('data-verdict'), 'poor');
   assert.match(await verdict.textContent(), /A blank card.*The model does not fit the card.*Try: /s);
   assert.equal(await page.locator('#verdict details').evaluate((details) => details.open), true, 'the reasons show');
   assert.equal(await page.locator('#downloads button[data-format="pdf"]').isDisabled(), true);

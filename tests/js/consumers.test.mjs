@@ -202,21 +202,23 @@ function designWith(model, name, ...options) {
 /** The summary's grade line as the report's grade would print it. */
 function gradeLine(grade) {
   const reasons = grade.reasons.map((r) => r.text).join('; ');
-  return `grade ${grade.level} (likeness ${grade.score})${reasons ? `: ${reasons}` : ''}`;
+  return `grade ${grade.level}${grade.blank ? ', blank' : ''} (likeness ${grade.score})${reasons ? `: ${reasons}` : ''}`;
 }
 
-test('the grade: the stairs good, the duck at true size on a blank card, in the report and the summary', () => {
+test('the grade: the stairs good, the duck at true size poor on a blank card, in the report and the summary', () => {
   const stairs = designWith('stairs', 'stairs-graded');
   const { grade } = stairs.report;
   assert.equal(grade.level, 'good');
   assert.ok(grade.score >= 70 && grade.score <= 100, `score ${grade.score}`);
   assert.deepEqual(grade.tips, []);
+  assert.equal(grade.blank, false);
   assert.ok(stairs.stdout.split('\n').includes(gradeLine(grade)), stairs.stdout);
 
   // The 1.65 m duck at 1000 mm per metre: a sliver of it on the card, no cuts.
   const duck = designWith('assimp/duck', 'duck-true-size', '--scale', '1000');
   const blank = duck.report.grade;
-  assert.equal(blank.level, 'blank');
+  assert.equal(blank.level, 'poor');
+  assert.equal(blank.blank, true);
   assert.equal(blank.score, 0);
   assert.equal(blank.reasons[0].code, 'blankCard');
   assert.ok(blank.reasons.some((r) => r.code === 'modelDoesNotFit'), JSON.stringify(blank.reasons));
@@ -225,7 +227,7 @@ test('the grade: the stairs good, the duck at true size on a blank card, in the 
     assert.ok(note.text.length > 0);
   }
   assert.ok(blank.tips.some((t) => t.code === 'fitCard'), JSON.stringify(blank.tips));
-  assert.match(duck.stdout, /^grade blank \(likeness 0\): The card is blank/m);
+  assert.match(duck.stdout, /^grade poor, blank \(likeness 0\): The card is blank/m);
   assert.ok(duck.stdout.split('\n').includes(gradeLine(blank)), duck.stdout);
   assert.match(duck.stdout, new RegExp(`^tips: ${blank.tips[0].text.replace(/[()]/g, '\\$&')}`, 'm'));
 });

@@ -234,7 +234,7 @@ async function design() {
     await showTemplate();
     if (run !== designRun) return false;
     // A blank card is an error, not a template: there is nothing to cut out.
-    setDownloadsEnabled(result.report.grade.level !== 'blank');
+    setDownloadsEnabled(!result.report.grade.blank);
     progress.hide();
     document.body.dataset.status = 'ready';
     return true;

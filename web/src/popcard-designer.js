@@ -88,7 +88,7 @@ styles.replaceSync(`
   .verdict-headline { font-weight: 600; }
   .verdict.good .verdict-headline { color: #1f6b35; }
   .verdict.fair .verdict-headline { color: #8a5300; }
-  .verdict.poor .verdict-headline, .verdict.blank .verdict-headline { color: #9b2016; }
+  .verdict.poor .verdict-headline { color: #9b2016; }
 `);
 
 const TEMPLATE = `

@@ -26,11 +26,10 @@ struct DesignReport;
 enum class GradeLevel : uint8_t {
   Good,   ///< likeness >= kGradeGoodScore; foldable, stable, the model wholly on the card
   Fair,   ///< likeness >= kGradeFairScore, or a Good card that loses part of the model, sags or is small
-  Poor,   ///< below that, or the card fails a check, or most of the model is off the card
-  Blank,  ///< nothing or almost nothing of the model pops up: an error-like verdict (likeness 0)
+  Poor,   ///< below that, or the card fails a check, or most of the model is off the card, or blank
 };
 
-/// "good", "fair", "poor", "blank": the names the CLI and the wasm API give the levels.
+/// "good", "fair", "poor": the names the CLI and the wasm API give the levels.
 const char* gradeLevelName(GradeLevel level);
 
 /// One line of the verdict: a stable machine code (lowerCamelCase, listed at gradeDesign) and
@@ -41,9 +40,12 @@ struct GradeNote {
 };
 
 struct Grade {
-  GradeLevel level = GradeLevel::Blank;
+  GradeLevel level = GradeLevel::Poor;
+  /// Nothing or almost nothing of the model pops up (the "blankCard" reason): a Poor card that
+  /// is an error rather than a template; the page offers no downloads for it.
+  bool blank = true;
   /// Likeness, a whole number in [0, 100]: 100 minus the design's weighted mismatch (see
-  /// gradeDesign), times the share of the model on the card; 0 for a Blank card.
+  /// gradeDesign), times the share of the model on the card; 0 for a blank card.
   double score = 0;
   /// Why the card is not a perfect likeness: the reasons that set the level first, then the
   /// ones that explain the score; empty for a card with nothing to say against it.
@@ -106,11 +108,11 @@ inline constexpr size_t kGradeDroppedParts = 1;
 /// Likeness = (100 - m) x onCardPercent / 100, rounded, where m is the mean mismatch of
 /// (min(volume, 100) + surface + 2 x front contour + 45-degree contour + 2 x (100 -
 /// featuresShownPercent)) / 7: the weights by which the designer picks the closest card
-/// (Construction::Auto), without its price per cut. A Blank card scores 0.
+/// (Construction::Auto), without its price per cut. A blank card scores 0.
 ///
 /// Reasons, in this order (those up to weakPieces set the level; the others explain the score):
 /// - "blankCard": no structure patch, no cut, or featuresShownPercent <= kGradeBlankFeaturesPercent
-///   -> Blank (only the placement reasons are listed with it);
+///   -> Poor, blank, likeness 0 (only the placement reasons are listed with it);
 /// - "notFoldable", "notStable": the checks' verdicts -> at best Poor;
 /// - "modelDoesNotFit" (onCardPercent <= kGradeDoesNotFitOnCardPercent) -> at best Poor, or
 ///   "modelClipped" (<= kGradeClippedOnCardPercent) -> at best Fair;
