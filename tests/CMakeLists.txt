@@ -12,7 +12,7 @@ set(POPCARD_TEST_SUITES
   placement
   maps
   segment
-  plan checks
+  plan checks motion
   exports
   design
   progress

@@ -10,6 +10,7 @@
 
 #include "popcard/checks.h"
 #include "popcard/design.h"
+#include "popcard/motion.h"
 #include "plan_geometry.h"
 #include "popcard/segment.h"
 #include "support/card_models.h"

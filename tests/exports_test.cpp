@@ -481,9 +481,18 @@ TEST_CASE("planFromFold: unreadable input is a ParseError naming the problem", "
   doc = json::parse(good);
   doc["edges_vertices"][0][1] = 100000;
   CHECK(code(doc.dump()).message().find("out of range") != std::string::npos);
+  // Without its folded form the box stands up from its creases alone, as the same card.
   doc = json::parse(good);
   doc.erase("file_frames");
-  CHECK(code(doc.dump()).message().find("foldedForm") != std::string::npos);
+  const auto creaseOnly = planFromFold(doc.dump());
+  REQUIRE(creaseOnly.isOk());
+  const Plan withFrames = planFromFold(good).value();
+  REQUIRE(creaseOnly.value().patches.size() == withFrames.patches.size());
+  for (size_t i = 0; i < withFrames.patches.size(); ++i) {
+    const PlaneFrame &a = creaseOnly.value().patches[i].frame, &b = withFrames.patches[i].frame;
+    for (const auto& [p, q] : {std::pair{a.originMm, b.originMm}, {a.xAxis, b.xAxis}, {a.uAxis, b.uAxis}})
+      CHECK(std::hypot(p.x - q.x, p.y - q.y, p.z - q.z) < 1e-9);
+  }
   doc = json::parse(good);
   doc["edges_assignment"][0] = "Q";
   CHECK(code(doc.dump()).code() == ErrorCode::ParseError);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "popcard/checks.h"
+#include "popcard/motion.h"
 #include "popcard/plan.h"
 #include "support/oa_plans.h"
 
@@ -322,7 +323,12 @@ TEST_CASE("poses in closed form: identity at 90, the plan at 180, the back plane
   CHECK(pointAt(plan, 42, {0, 0}, 90).status().code() == ErrorCode::InvalidArgument);
   Plan tilted = plan;
   tilted.patches[2].frame.uAxis = {0, 0.6, -0.8};
-  CHECK(poseAt(tilted, 90).status().code() == ErrorCode::UnsupportedFeature);
+  // A patch off the V/H planes is placed by its hinges (motion.h, a fit), not by its frame.
+  auto refitted = poseAt(tilted, 90);
+  REQUIRE(refitted.isOk());
+  const PlaneFrame& roof = refitted.value().patches[2].frame;
+  const PlaneFrame ideal = plan.patches[2].frame;
+  CHECK(std::hypot(roof.uAxis.x - ideal.uAxis.x, roof.uAxis.y - ideal.uAxis.y, roof.uAxis.z - ideal.uAxis.z) < 1e-9);
 }
 
 TEST_CASE("fold test: random valid plans keep lengths, hinges and no crossings while opening", "[plan]") {

@@ -204,8 +204,12 @@ int runPlate(const std::vector<std::string>& args) {
 const char* kCheckUsage =
     "usage: popcard check FILE.fold\n"
     "\n"
-    "Reads a FOLD crease pattern with its 90-degree folded form (as 'popcard export --fold' or\n"
-    "'design --fold' write it) and runs the foldability (V1-V5) and stability checks. Prints the\n"
+    "Reads a FOLD crease pattern, with its 90-degree folded form (as 'popcard export --fold' or\n"
+    "'design --fold' write it) or without one (the engine then finds the standing card from the\n"
+    "creases and their mountain/valley), and runs the foldability and stability checks: the\n"
+    "parallel rules (V1-V5) for a card of V/H patches with folds along the central fold, the\n"
+    "general ones for any other card (its motion sampled from 1 to 179 degrees: no lock, folds\n"
+    "bending as assigned, no patch through another, inside the card; 3D rigidity). Prints the\n"
     "verdicts and every violation. Exit status 0 when foldable and stable, 1 when not, 2 when the\n"
     "file cannot be read.\n";
 
@@ -224,13 +228,24 @@ struct CheckOutcome {
   bool ok() const { return foldability.foldable() && stability.stable; }
 };
 
+// Every patch on a V/H plane and every fold along x: parallel OA.
+bool isParallel(const popcard::Plan& plan) {
+  for (const auto& p : plan.patches)
+    if (!popcard::parallelPlaneOf(p.frame)) return false;
+  for (const auto& f : plan.folds)
+    if (std::fabs(f.b.u - f.a.u) > 1e-3) return false;
+  return true;
+}
+
 popcard::Result<CheckOutcome> runChecks(const popcard::Plan& plan) {
-  auto foldability = popcard::checkFoldability(plan);
+  popcard::CheckOptions options;
+  options.allowNonParallel = !isParallel(plan);
+  auto foldability = popcard::checkFoldability(plan, options);
   if (!foldability.isOk()) return foldability.status();
   CheckOutcome outcome{foldability.value(), {}};
   // Stability needs one Back and one Floor on parallel planes; a plan that fails foldability
   // may not have them, and then it is simply not stable.
-  auto stability = popcard::checkStability(plan);
+  auto stability = popcard::checkStability(plan, options);
   if (stability.isOk()) outcome.stability = stability.value();
   return outcome;
 }

@@ -14,10 +14,12 @@
 #include <nlohmann/json.hpp>
 
 #include "export_graph.h"
+#include "motion_detail.h"
 #include "numbers.h"
 #include "plan_geometry.h"
 #include "union_find.h"
 #include "popcard/exports.h"
+#include "popcard/motion.h"
 
 namespace popcard {
 
@@ -98,6 +100,34 @@ std::vector<FrameEdge> paperEdges(const PaperVertices& paper, const std::vector<
 
 double foldAngleOf(EdgeKind kind) { return kind == EdgeKind::Valley ? 90 : kind == EdgeKind::Mountain ? -90 : 0; }
 
+// Every patch on a V/H plane and every fold along x: its folds stand at exactly +-90 degrees.
+bool parallelPlan(const Plan& plan) {
+  for (const Patch& p : plan.patches)
+    if (!parallelPlaneOf(p.frame)) return false;
+  for (const Fold& f : plan.folds)
+    if (std::fabs(f.b.u - f.a.u) > 1e-3) return false;
+  return true;
+}
+
+// The fold angles at 90 degrees of the crease-pattern edges (by graph vertex pair), from the
+// patch frames on their two sides (v-folds spec 7): the triangle with the directed side a -> b
+// is on its left.
+std::map<std::pair<size_t, size_t>, double> standingAngles(const Plan& plan, const detail::PlanGraph& graph,
+                                                           const std::vector<detail::Triangle>& triangles) {
+  std::map<std::pair<size_t, size_t>, size_t> sideOf;
+  for (const detail::Triangle& t : triangles)
+    for (size_t k = 0; k < 3; ++k) sideOf[{t.v[k], t.v[(k + 1) % 3]}] = t.patch;
+  std::map<std::pair<size_t, size_t>, double> out;
+  for (const detail::GraphEdge& e : graph.edges) {
+    if (e.kind != EdgeKind::Mountain && e.kind != EdgeKind::Valley) continue;
+    const auto left = sideOf.find({e.a, e.b}), right = sideOf.find({e.b, e.a});
+    if (left == sideOf.end() || right == sideOf.end()) continue;
+    out[{e.a, e.b}] = detail::foldAngleDeg(graph.vertices[e.a], graph.vertices[e.b], plan.patches[left->second].frame,
+                                           plan.patches[right->second].frame);
+  }
+  return out;
+}
+
 // Per vertex, its edges ordered counter-clockwise around it in the plane, starting from +x.
 // Copies of a split vertex make two edges leave in one direction (at the tip of a cut); the one
 // with paper on its clockwise side comes first, so the paper lies between consecutive edges.
@@ -121,17 +151,20 @@ std::vector<std::vector<size_t>> edgesAroundVertices(const std::vector<PlanPoint
   return out;
 }
 
+// angleOf: the fold angle of a frame edge (its index).
+template <typename AngleOf>
 nlohmann::ordered_json frameJson(const std::vector<std::vector<double>>& coords, const std::vector<FrameEdge>& edges,
-                                 const std::vector<std::array<size_t, 3>>& faces) {
+                                 const std::vector<std::array<size_t, 3>>& faces, const AngleOf& angleOf) {
   nlohmann::ordered_json frame;
   frame["vertices_coords"] = coords;
   nlohmann::ordered_json ends = nlohmann::ordered_json::array();
   nlohmann::ordered_json assignment = nlohmann::ordered_json::array();
   nlohmann::ordered_json angle = nlohmann::ordered_json::array();
-  for (const FrameEdge& e : edges) {
+  for (size_t k = 0; k < edges.size(); ++k) {
+    const FrameEdge& e = edges[k];
     ends.push_back({e.a, e.b});
     assignment.push_back(assignmentOf(e.kind));
-    angle.push_back(foldAngleOf(e.kind));
+    angle.push_back(angleOf(k));
   }
   frame["edges_vertices"] = std::move(ends);
   frame["edges_assignment"] = std::move(assignment);
@@ -218,7 +251,23 @@ Result<std::string> exportFold(const Plan& plan, const FoldOptions& options) {
     fold["frame_classes"] = {"creasePattern"};
     fold["frame_attributes"] = split ? nlohmann::ordered_json{"2D"} : nlohmann::ordered_json{"2D", "cuts"};
     fold["frame_unit"] = "mm";
-    fold.update(frameJson(flatCoords, flatEdges, flatFaces));
+    // Parallel OA folds stand at exactly +-90; any other fold at its angle in the frames.
+    const bool parallel = parallelPlan(plan);
+    const auto standing90 = parallel ? std::map<std::pair<size_t, size_t>, double>{} : standingAngles(plan, graph, triangles);
+    const auto angleBetween = [&](size_t a, size_t b, EdgeKind kind) {
+      if (parallel || (kind != EdgeKind::Mountain && kind != EdgeKind::Valley)) return foldAngleOf(kind);
+      const auto it = standing90.find(detail::orderedPair(a, b));
+      return it == standing90.end() ? foldAngleOf(kind) : it->second;
+    };
+    const auto foldedAngle = [&](size_t k) {
+      const FrameEdge& e = foldedEdges[k];
+      return angleBetween(paper.graphVertex[e.a], paper.graphVertex[e.b], e.kind);
+    };
+    const auto flatAngle = [&](size_t k) {
+      const FrameEdge& e = flatEdges[k];
+      return split ? foldedAngle(k) : angleBetween(e.a, e.b, e.kind);
+    };
+    fold.update(frameJson(flatCoords, flatEdges, flatFaces, flatAngle));
     addVertexAdjacency(fold, flatPoints, flatEdges, flatFaces);
 
     nlohmann::ordered_json standing;
@@ -228,7 +277,7 @@ Result<std::string> exportFold(const Plan& plan, const FoldOptions& options) {
     standing["frame_parent"] = 0;
     standing["frame_inherit"] = false;
     standing["frame_unit"] = "mm";
-    standing.update(frameJson(foldedCoords, foldedEdges, paperFaces));
+    standing.update(frameJson(foldedCoords, foldedEdges, paperFaces, foldedAngle));
     nlohmann::ordered_json frames = nlohmann::ordered_json::array();  // not {standing}: that is a copy for some compilers
     frames.push_back(std::move(standing));
     fold["file_frames"] = std::move(frames);
@@ -402,7 +451,9 @@ std::vector<std::pair<PlanPoint, PlanPoint>> straightRuns(const std::vector<Plan
   return result;
 }
 
-Plan readPlan(const Json& doc) {
+// The plan of a FOLD document; `creasePatternOnly` tells that it had no folded form, so its
+// patch frames are the flat sheet's.
+Plan readPlan(const Json& doc, bool& creasePatternOnly) {
   if (!doc.is_object()) fail("the top level is not a JSON object");
   const double scale = unitScale(doc, 1);
   // Copies of one point (a file whose cuts are split) are one vertex: `canonical` maps each
@@ -429,11 +480,19 @@ Plan readPlan(const Json& doc) {
       if (foldedFrame) break;
     }
   }
-  if (!foldedFrame) fail("no frame in \"file_frames\" with frame_classes [\"foldedForm\"] and vertices_coords (the 3D card at 90 degrees)");
-  const std::vector<Point3> folded = readCoords(*foldedFrame, unitScale(*foldedFrame, scale), "foldedForm");
+  // Without a folded form the faces stand in the flat sheet (x, y, 0) and the engine finds the
+  // card at 90 degrees (planFromFold).
+  creasePatternOnly = foldedFrame == nullptr;
+  std::vector<Point3> folded;
+  if (foldedFrame) {
+    folded = readCoords(*foldedFrame, unitScale(*foldedFrame, scale), "foldedForm");
+  } else {
+    for (const PlanPoint& p : V) folded.push_back({p.x, p.u, 0});
+  }
   // Its faces, when it lists them, correspond to frame 0's one by one, corner by corner (cuts
   // give it more vertices); otherwise it shares frame 0's vertex indices.
-  const Json* foldedFaces = foldedFrame->contains("faces_vertices") ? &arrayMember(*foldedFrame, "faces_vertices") : nullptr;
+  const Json* foldedFaces =
+      foldedFrame && foldedFrame->contains("faces_vertices") ? &arrayMember(*foldedFrame, "faces_vertices") : nullptr;
   if (!foldedFaces && folded.size() != nv)
     fail("the foldedForm frame has " + std::to_string(folded.size()) + " vertices and no faces_vertices, frame 0 has " + std::to_string(nv));
 
@@ -681,7 +740,13 @@ Result<Plan> planFromFold(const std::string& json) {
   try {
     const Json doc = Json::parse(json, nullptr, false);
     if (doc.is_discarded()) return Status(ErrorCode::ParseError, "FOLD: the text is not valid JSON");
-    return readPlan(doc);
+    bool creasePatternOnly = false;
+    Plan plan = readPlan(doc, creasePatternOnly);
+    if (!creasePatternOnly) return plan;
+    auto standing = placeCreasePattern(plan);
+    if (!standing.isOk())
+      return Status(standing.status().code(), "FOLD: the file has no folded form and " + standing.status().message());
+    return standing;
   } catch (const ParseFailure& failure) {
     return Status(ErrorCode::ParseError, "FOLD: " + failure.message);
   } catch (const std::exception& e) {

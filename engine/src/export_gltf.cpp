@@ -12,6 +12,7 @@
 
 #include "export_graph.h"
 #include "popcard/exports.h"
+#include "popcard/motion.h"
 
 namespace popcard {
 

@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "checks_detail.h"
 #include "plan_geometry.h"
 #include "popcard/checks.h"
 
@@ -40,7 +41,7 @@ struct Region {
 class Checker {
  public:
   Checker(const Plan& plan, const CheckOptions& options)
-      : plan_(plan), tol_(options.toleranceMm) {}
+      : plan_(plan), options_(options), tol_(options.toleranceMm), parallelRules_(!options.allowNonParallel || isParallelPlan()) {}
 
   FoldabilityReport run() {
     checkReferences();
@@ -54,10 +55,28 @@ class Checker {
       checkCuts();
     }
     checkBlock();
+    if (options_.allowNonParallel) {
+      bool sound = true;
+      for (const Violation& v : report_.violations)
+        sound = sound && !(v.kind == ViolationKind::BadReference || v.kind == ViolationKind::BadGeometry ||
+                           v.kind == ViolationKind::Overlap || v.kind == ViolationKind::Uncovered ||
+                           v.kind == ViolationKind::FoldNotOnBoundary || v.kind == ViolationKind::MisplacedFold);
+      // The motion stands on the plan geometry: judge it only where that is sound.
+      if (sound) detail::checkMotion(plan_, options_, report_);
+    }
     return std::move(report_);
   }
 
  private:
+  // Every patch on a V/H plane and every fold along x: the parallel rules apply.
+  bool isParallelPlan() const {
+    for (const Patch& p : plan_.patches)
+      if (!parallelPlaneOf(p.frame, options_.toleranceMm)) return false;
+    for (const Fold& f : plan_.folds)
+      if (std::fabs(f.b.u - f.a.u) > options_.toleranceMm) return false;
+    return true;
+  }
+
   void add(ViolationKind kind, std::vector<int32_t> patches, std::vector<int32_t> folds,
            std::string message) {
     report_.violations.push_back({kind, std::move(patches), std::move(folds), std::move(message)});
@@ -163,7 +182,9 @@ class Checker {
     for (const Patch& p : plan_.patches) {
       if (!regionOf_.count(p.id)) continue;
       const auto plane = parallelPlaneOf(p.frame, tol_);
-      if (!plane) {
+      if (!parallelRules_) {
+        // Any OA: only the wedge at 90 degrees here; the motion checks the rest.
+      } else if (!plane) {
         add(ViolationKind::NotParallel, {p.id}, {},
             patchName(p.id) + " is on neither a V plane (z = d) nor an H plane (y = h)");
       } else {
@@ -187,7 +208,7 @@ class Checker {
           const double below = -std::fmin(q.y, q.z);
           if (below > worstQuadrant) worstQuadrant = below, quadrantAt = v;
           const double over = q.y + q.z - closed;
-          if (p.role == PatchRole::Structure && over > worstPage) worstPage = over, pageAt = v;
+          if (parallelRules_ && p.role == PatchRole::Structure && over > worstPage) worstPage = over, pageAt = v;
         }
       if (worstQuadrant > tol_)
         add(ViolationKind::OutsideQuadrant, {p.id}, {},
@@ -314,18 +335,18 @@ class Checker {
       const std::string where = foldName(f.id) + " " + at(f.a) + "-" + at(f.b) + " between " +
                                 patchName(f.patchA) + " and " + patchName(f.patchB);
       // Parallel OA: every hinge runs along the central fold.
-      if (std::fabs(f.b.u - f.a.u) > tol_)
+      if (parallelRules_ && std::fabs(f.b.u - f.a.u) > tol_)
         add(ViolationKind::NonParallelFold, ids, {f.id}, where + " is not parallel to the central fold");
       const Point3 na = pa.frame.printedNormal(), nb = pb.frame.printedNormal();
       const double sinAngle = std::hypot(na.y * nb.z - na.z * nb.y, na.z * nb.x - na.x * nb.z,
                                          na.x * nb.y - na.y * nb.x);
       const bool sameOrientation = sinAngle < 1e-6;
-      if (sameOrientation)
+      if (sameOrientation && parallelRules_)
         add(ViolationKind::SameOrientationFold, ids, {f.id}, where + " joins two parallel planes");
       // Both patches must put the fold at the same place in 3D (V3: row u0 = h - d).
       const double gap = std::fmax(detail::distance3(pa.frame.map(f.a), pb.frame.map(f.a)),
                                    detail::distance3(pa.frame.map(f.b), pb.frame.map(f.b)));
-      if (!sameOrientation && gap > tol_) {
+      if ((!sameOrientation || !parallelRules_) && gap > tol_) {
         std::string detailText;
         const auto qa = parallelPlaneOf(pa.frame, tol_), qb = parallelPlaneOf(pb.frame, tol_);
         if (qa && qb && qa->orientation != qb->orientation) {
@@ -477,7 +498,9 @@ class Checker {
   }
 
   const Plan& plan_;
+  const CheckOptions& options_;
   const double tol_;
+  const bool parallelRules_;
   FoldabilityReport report_;
   std::map<int32_t, size_t> indexOf_;   // patch id -> index in plan.patches (first of duplicates)
   std::map<int32_t, size_t> regionOf_;  // patch id -> region, for patches with sound geometry
@@ -509,6 +532,9 @@ const char* violationKindName(ViolationKind kind) {
     case ViolationKind::WrongAssignment: return "WrongAssignment";
     case ViolationKind::MissingCut: return "MissingCut";
     case ViolationKind::NotOnBackFloorPath: return "NotOnBackFloorPath";
+    case ViolationKind::NoMotion: return "NoMotion";
+    case ViolationKind::Collision: return "Collision";
+    case ViolationKind::NotFlat: return "NotFlat";
   }
   return "Unknown";
 }
@@ -523,6 +549,7 @@ Result<FoldabilityReport> checkFoldability(const Plan& plan, const CheckOptions&
     return Status(ErrorCode::InvalidArgument, "toleranceMm must be in (0, 10]");
   if (!(options.minHingeLengthMm >= 0 && options.minHingeLengthMm <= 1000))
     return Status(ErrorCode::InvalidArgument, "minHingeLengthMm must be in [0, 1000]");
+  if (Status s = detail::validateAngles(options); !s.isOk()) return s;
   return Checker(plan, options).run();
 }
 

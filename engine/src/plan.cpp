@@ -3,7 +3,6 @@
 #include <cmath>
 #include <string>
 
-#include "numbers.h"
 
 namespace popcard {
 
@@ -12,13 +11,6 @@ namespace {
 Point3 add(Point3 a, Point3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 Point3 scale(Point3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 double distance(Point3 a, Point3 b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); }
-
-// The opening motion of spec 1.2, M(x, y, z) = (x, y + z cos, z sin); linear, so it maps a
-// frame's origin and axes directly.
-struct OpeningMap {
-  double c, s;
-  Point3 operator()(Point3 p) const { return {p.x, p.y + p.z * c, p.z * s}; }
-};
 
 }  // namespace
 
@@ -81,53 +73,6 @@ Point3 RigidMotion::apply(Point3 p) const {
   return {rotation[0][0] * p.x + rotation[0][1] * p.y + rotation[0][2] * p.z + translationMm.x,
           rotation[1][0] * p.x + rotation[1][1] * p.y + rotation[1][2] * p.z + translationMm.y,
           rotation[2][0] * p.x + rotation[2][1] * p.y + rotation[2][2] * p.z + translationMm.z};
-}
-
-Result<PlanPose> poseAt(const Plan& plan, double angleDeg) {
-  if (!std::isfinite(angleDeg) || angleDeg < 0 || angleDeg > 180)
-    return Status(ErrorCode::InvalidArgument,
-                  "opening angle " + std::to_string(angleDeg) + " deg is outside [0, 180]");
-  const double theta = angleDeg * kPi / 180;
-  const OpeningMap open{std::cos(theta), std::sin(theta)};
-  PlanPose pose;
-  pose.angleDeg = angleDeg;
-  pose.patches.reserve(plan.patches.size());
-  for (const Patch& patch : plan.patches) {
-    const auto plane = parallelPlaneOf(patch.frame);
-    if (!plane)
-      return Status(ErrorCode::UnsupportedFeature,
-                    "patch " + std::to_string(patch.id) +
-                        " is not on a V or H plane; the parallel opening motion is not rigid on it");
-    // Use the exact parallel frame so that rounding in a stored frame cannot bend the motion.
-    const PlaneFrame open90 = parallelFrame(*plane);
-    PatchPose patchPose;
-    patchPose.patchId = patch.id;
-    patchPose.frame = {open(open90.originMm), open(open90.xAxis), open(open90.uAxis)};
-    // The motion is translation for V; for H a rotation about x by (theta - 90 deg), sending the
-    // floor direction (0,0,1) to (0, cos, sin), plus a translation.
-    RigidMotion& motion = patchPose.fromOpen;
-    if (plane->orientation == Orientation::H) {
-      // Rotation R with R (0,0,1) = (0, c, s) and R (0,1,0) = (0, s, -c): a proper rotation.
-      motion.rotation[1][1] = open.s;
-      motion.rotation[1][2] = open.c;
-      motion.rotation[2][1] = -open.c;
-      motion.rotation[2][2] = open.s;
-    }
-    // translation = M(origin) - R(origin), since the origin is a point of the patch.
-    const Point3 moved = open(open90.originMm);
-    const Point3 rotated = motion.apply(open90.originMm);  // translation still zero here
-    motion.translationMm = {moved.x - rotated.x, moved.y - rotated.y, moved.z - rotated.z};
-    pose.patches.push_back(patchPose);
-  }
-  return pose;
-}
-
-Result<Point3> pointAt(const Plan& plan, int32_t patchId, PlanPoint p, double angleDeg) {
-  auto pose = poseAt(plan, angleDeg);
-  if (!pose.isOk()) return pose.status();
-  for (const PatchPose& patchPose : pose.value().patches)
-    if (patchPose.patchId == patchId) return patchPose.frame.map(p);
-  return Status(ErrorCode::InvalidArgument, "no patch with id " + std::to_string(patchId));
 }
 
 }  // namespace popcard

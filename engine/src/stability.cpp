@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "checks_detail.h"
 #include "plan_geometry.h"
 #include "popcard/checks.h"
 
@@ -44,6 +45,7 @@ Result<StabilityReport> checkStability(const Plan& plan, const CheckOptions& opt
   const double scaleMm = std::max(plan.backHeightMm, plan.floorDepthMm);
   if (!(plan.backHeightMm > 0 && plan.floorDepthMm > 0 && std::isfinite(scaleMm)))
     return Status(ErrorCode::InvalidArgument, "the plan's back height and floor depth must be positive");
+  if (options.allowNonParallel) return detail::checkRigidity(plan, options);
 
   const size_t n = plan.patches.size();
   std::map<int32_t, size_t> indexOf;

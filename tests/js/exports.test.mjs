@@ -95,6 +95,31 @@ test('check: verdicts of the golden FOLD files, exit 2 for unreadable input', ()
   assert.match(bad.stderr, /ParseError/);
 });
 
+test('check: hand-made v-fold crease patterns without a folded form get the general checks', () => {
+  const crease = (name) => path.join(repoRoot, 'tests', 'data', 'fold', `v-fold-${name}-crease.fold`);
+  // Classic 45/45 v on the central fold: the engine stands it up itself, and it folds and holds.
+  const classic = popcard('check', path.join(repoRoot, 'tests', 'data', 'fold', 'v-fold-crease.fold'));
+  assert.equal(classic.status, 0, classic.stdout + classic.stderr);
+  assert.match(classic.stdout, /^patches 4\nfolds 5\n/);
+  assert.match(classic.stdout, /foldable yes\nviolations 0\nstable yes\ndegrees_of_freedom 0\n/);
+  // Its ridge turned to 10 degrees: the card locks on the way closed (spec 2.5: at 28.43 degrees).
+  const broken = popcard('check', crease('angle-broken'));
+  assert.equal(broken.status, 1, broken.stdout + broken.stderr);
+  assert.match(broken.stdout, /foldable no\n/);
+  assert.match(broken.stdout, /NoMotion: no configuration: patch \d and patch \d lock: .* at 20\.000 deg/);
+  // Mountain and valley swapped: no way to stand it up that bends the folds as declared.
+  const swapped = popcard('check', crease('swapped'));
+  assert.equal(swapped.status, 1, swapped.stdout + swapped.stderr);
+  assert.equal((swapped.stdout.match(/WrongAssignment/g) || []).length, 3, swapped.stdout);
+  // Written back by export, it has a folded form with the true fold angles (spec 7).
+  const exported = path.join(out, 'v-fold.fold');
+  const run = popcard('export', path.join(repoRoot, 'tests', 'data', 'fold', 'v-fold-crease.fold'), '--fold', exported);
+  assert.equal(run.status, 0, run.stderr);
+  const angles = JSON.parse(fs.readFileSync(exported, 'utf8')).edges_foldAngle;
+  assert.ok(angles.some((a) => Math.abs(a - 109.4712) < 1e-3), JSON.stringify(angles));
+  assert.equal(popcard('check', exported).status, 0);
+});
+
 test('export: a FOLD file becomes a one-page A4 PDF and a valid GLB at any angle', async () => {
   const pdf = path.join(out, 'box.pdf');
   const glb = path.join(out, 'box.glb');

@@ -24,6 +24,26 @@ struct CheckOptions {
   /// Folds shorter than this act as no hinge in the stability test (spec 2.9 l_min, a physical
   /// caveat); 0 (default) keeps every fold. 0..1000.
   double minHingeLengthMm = 0;
+  /// false (default): parallel OA only, the rules of the parallel spec (a patch off the V/H
+  /// planes is NotParallel, a fold off the x direction NonParallelFold); the designer's mode.
+  /// true: any OA (v-folds spec 3.1, 3.8). The plan-geometry checks as before, then the general
+  /// layer on the plan's motion (motion.h): it exists at every sample angle (NoMotion), every
+  /// fold bends the way its mountain/valley says at every sample (WrongAssignment), all paper
+  /// stays in the card's wedge (OutsideQuadrant), no two patches pass through each other
+  /// (Collision), the closed card lies flat inside the sheet's width and below min(H_B, H_F)
+  /// (OutsidePage) and the open card is the flat sheet (NotFlat). A parallel plan (every patch
+  /// on a V/H plane, every fold along x) also gets all parallel rules; other plans skip the
+  /// parallel-only ones (NotParallel, NonParallelFold, SameOrientationFold, the 90-degree page
+  /// rule). checkStability becomes the 3D body-and-hinge rigidity test.
+  bool allowNonParallel = false;
+  /// Opening angles, degrees in (0, 180), where the general layer samples the motion (with 0 and
+  /// 180 for the closed and flat states). Default 1, 2, 5, 10, 20, ..., 170, 175, 178, 179: dense
+  /// near the ends, where a structure locks or passes through its base first (v-folds spec 3.6).
+  std::vector<double> sampleAnglesDeg = {1,  2,  5,  10, 20,  30,  40,  50,  60,  70,  80,  90,
+                                         100, 110, 120, 130, 140, 150, 160, 170, 175, 178, 179};
+  /// Angles at which the 3D rigidity test (allowNonParallel) holds B and F; a plan is stable
+  /// when it is rigid at all of them. Default 60, 90, 120 (v-folds spec 4.5). Each in (0, 180).
+  std::vector<double> stabilityAnglesDeg = {60, 90, 120};
 };
 
 enum class ViolationKind : uint8_t {
@@ -41,6 +61,9 @@ enum class ViolationKind : uint8_t {
   WrongAssignment,      ///< the declared mountain/valley disagrees with the arrangement (Lemma D2)
   MissingCut,           ///< V4: a patch boundary that is neither fold, cut nor sheet edge
   NotOnBackFloorPath,   ///< the patch is on no simple B-F path (outside the B-F block)
+  NoMotion,             ///< general layer: at some opening angle the plan has no configuration
+  Collision,            ///< general layer: two patches pass through each other at some angle
+  NotFlat,              ///< general layer: the card opened to 180 degrees is not the flat sheet
 };
 
 /// The stable name of a kind, e.g. "MisplacedFold".
@@ -81,7 +104,21 @@ struct StabilityReport {
   int degreesOfFreedom = 0;
 };
 
-/// Stability of a parallel plan with B and F held (spec 2.9): 1-/2-path propagation, then the
+/// Stability with B and F held. With options.allowNonParallel, for any plan: the 3D
+/// body-and-hinge test (v-folds spec 4.5): every fold whose two patches put it at the same place
+/// at 90 degrees (within toleranceMm) and that is at least minHingeLengthMm long is a hinge in
+/// its own direction; a patch is a twist (6 unknowns, coordinates normalised by
+/// max(H_B, H_F)); each hinge makes the relative velocity of its patches vanish at both
+/// endpoints. Propagation first (a patch with two distinct hinge lines to rigid patches is
+/// rigid; so is a pair whose three hinge lines are independent screws), then per connected
+/// group of the rest the null space of that matrix by SVD (BDCSVD; singular values below
+/// 1e-9 sigma_max are zero, as in the parallel test), at every options.stabilityAnglesDeg (the
+/// poses of motion.h; an angle without a configuration is skipped, 90 never is).
+/// degreesOfFreedom is the largest null space found, movablePatches every patch that moves at
+/// any of the angles. On a parallel plan it gives the parallel test's verdicts (out-of-plane
+/// motions are locked by every hinge). InvalidArgument for bad options or as below; no
+/// UnsupportedFeature.
+/// Without allowNonParallel: stability of a parallel plan (spec 2.9): 1-/2-path propagation, then the
 /// exact pin-body rigidity test (coordinates normalised by max(H_B, H_F), singular values below
 /// 1e-9 * sigma_max are zero) on what is left. Hinges are derived from geometry: a fold is a pin
 /// when it runs along x and both patches' images of it coincide within toleranceMm; other folds

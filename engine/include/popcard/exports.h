@@ -51,7 +51,10 @@ struct FoldOptions {
 /// (0..widthMm), y = u across it (back half y > 0, floor half y < 0, central fold y = 0).
 /// edges_assignment: B sheet and hole outlines, C cuts, M/V folds as seen from the printed side
 /// with the card open, F edges that only split a patch into faces, U see above;
-/// edges_foldAngle: +90 valley, -90 mountain (FOLD sign convention, the 90-degree card), 0 else.
+/// edges_foldAngle: the fold angle of the card at 90 degrees (FOLD sign convention: valley
+/// positive), exactly +90 valley and -90 mountain on a parallel plan (every patch on a V/H plane,
+/// every fold along x), from the two patch frames otherwise (v-folds spec 7: 109.4712 on the side
+/// folds of the classic v); 0 for other edges.
 /// faces_vertices: counter-clockwise triangles tiling each patch (so no face has a hole and every
 /// consumer, e.g. Origami Simulator, can mesh them). file_frames[0] (frame_classes
 /// ["foldedForm"], frame_parent 0, frame_inherit false) is the card at 90 degrees in mm of the
@@ -73,8 +76,12 @@ Result<std::string> exportFold(const Plan& plan, const FoldOptions& options = {}
 /// Reads a FOLD file back into a Plan that checkFoldability and checkStability can judge.
 /// Faces joined by F or J edges (or by a shared side with no edge) form one patch; its plane
 /// frame is the affine map from its frame-0 coordinates to the coordinates of the first frame in
-/// file_frames whose frame_classes contain "foldedForm" (required): corner by corner of its
-/// faces_vertices when it has them (same face count and sizes), else vertex by vertex. The
+/// file_frames whose frame_classes contain "foldedForm": corner by corner of its
+/// faces_vertices when it has them (same face count and sizes), else vertex by vertex. A file
+/// without a folded form (a crease pattern from another origami tool) gets the frames
+/// placeCreasePattern (motion.h) finds from its geometry and mountain/valley alone (v-folds spec
+/// 2.7, 3.8); UnsupportedFeature (message from placeCreasePattern) when only a folded form could
+/// say where a patch stands. The
 /// patch with the largest
 /// area touching the top sheet edge is the Back, the one touching the bottom edge the Floor;
 /// the others are Structure; ids are 0 (Back), 1 (Floor), then 2.. in order of first face.
@@ -87,7 +94,7 @@ Result<std::string> exportFold(const Plan& plan, const FoldOptions& options = {}
 /// frame_unit mm (default), cm, m, in or pt is converted to mm.
 /// Errors: ParseError with a message naming the key, index or problem for text that is not
 /// JSON, a missing or mistyped required key (vertices_coords, edges_vertices, edges_assignment,
-/// faces_vertices, the foldedForm frame), an index out of range, a non-finite coordinate, an
+/// faces_vertices), an index out of range, a non-finite coordinate, an
 /// unknown assignment or unit, a face with fewer than 3 vertices or no area, a patch that is
 /// not one connected region, or a sheet whose x does not start at 0 or y does not span 0.
 Result<Plan> planFromFold(const std::string& json);
@@ -168,11 +175,11 @@ struct GltfOptions {
 };
 
 /// A GLB (glTF 2.0, metres, +y up, +z towards the viewer: the card frame scaled by 1/1000) of
-/// every patch at opening angle angleDeg through poseAt: one mesh with two primitives, the
+/// every patch at opening angle angleDeg through poseAt (motion.h, any plan): one mesh with two primitives, the
 /// printed side (material "front", counter-clockwise towards the printed normal) and the back
 /// side (material "back", opposite winding and normals), so both sides render with back-face
 /// culling. Errors: the common ones; InvalidArgument for an angle outside [0, 180] or a colour
-/// channel outside [0, 1]; UnsupportedFeature for a patch that is not on a V or H plane (poseAt);
+/// channel outside [0, 1]; SolveFailed when the plan has no configuration at that angle (poseAt);
 /// Internal as exportFold.
 Result<std::vector<uint8_t>> exportGlb(const Plan& plan, const GltfOptions& options = {});
 

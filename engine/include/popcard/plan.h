@@ -1,5 +1,5 @@
-// The OA plan: the flat sheet as output data (spec 2.1, 3.11), and its closed-form poses while
-// the card opens (spec 1.2).
+// The OA plan: the flat sheet as output data (spec 2.1, 3.11), and the pose types of its motion
+// while the card opens (motion.h).
 //
 // Plan coordinates are mm: x along the central fold (0..widthMm), u = height - depth, so the back
 // half is u > 0, the floor half u < 0 and the central fold u = 0 (spec 1.3). 3D coordinates are
@@ -149,16 +149,7 @@ struct PlanPose {
   std::vector<PatchPose> patches;
 };
 
-/// The pose of every patch at opening angle angleDeg (0 closed, 90 standing, 180 flat), in
-/// closed form for parallel OA (spec 1.2): M(x, y, z) = (x, y + z cos, z sin) applied to each
-/// patch frame, which is rigid on V and H planes. The back stays fixed; at 180 degrees every
-/// patch lies in the plane z = 0 at its plan position (x, u, 0).
-/// InvalidArgument for an angle outside [0, 180] or non-finite; UnsupportedFeature naming the
-/// first patch whose frame is not a parallel plane (this motion is not rigid on it).
-Result<PlanPose> poseAt(const Plan& plan, double angleDeg);
+// poseAt, pointAt and the motion of any plan are in motion.h.
 
-/// The 3D point at opening angle angleDeg of plan point p on patch patchId. Same errors as
-/// poseAt, plus InvalidArgument for an unknown patch id.
-Result<Point3> pointAt(const Plan& plan, int32_t patchId, PlanPoint p, double angleDeg);
 
 }  // namespace popcard
