@@ -368,7 +368,10 @@ TEST_CASE("bad inputs to the metrics and the baseline are errors", "[fidelity]")
   CHECK(measureFidelity(plan, placed, other).status().code() == ErrorCode::InvalidArgument);
   Plan tilted = plan;
   tilted.patches[2].frame.uAxis = {0, 0.6, 0.8};
-  CHECK(measureFidelity(tilted, placed, card).status().code() == ErrorCode::UnsupportedFeature);
+  // A patch off the V/H planes is ray cast (v-folds spec 8): measured, and not as the box is.
+  const auto tiltedReport = measureFidelity(tilted, placed, card);
+  REQUIRE(tiltedReport.isOk());
+  CHECK(tiltedReport.value().volumeDifferencePercent != measureFidelity(plan, placed, card).value().volumeDifferencePercent);
   PlacedMesh broken = placed;
   broken.indices[0] = 1000;
   CHECK(measureFidelity(plan, broken, card).status().code() == ErrorCode::IndexOutOfRange);

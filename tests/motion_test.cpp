@@ -9,7 +9,10 @@
 
 #include "popcard/checks.h"
 #include "popcard/design.h"
+#include "fidelity_raster.h"
 #include "popcard/exports.h"
+#include "popcard/fidelity.h"
+#include "popcard/maps.h"
 #include "popcard/motion.h"
 #include "support/card_models.h"
 #include "support/oa_plans.h"
@@ -414,4 +417,38 @@ TEST_CASE("FOLD files of v-fold plans: true fold angles out, the same verdicts b
         if (std::hypot(v.x - p.polygon.outer[1].x, v.u - p.polygon.outer[1].u) < 1e-6) nearest = std::min(nearest, distance(q.frame.map(v), c));
     CHECK(nearest < 1e-6);
   }
+}
+
+TEST_CASE("fidelity of a slanted patch: the 45-degree ray hits the ridge, not the plan's owner", "[motion]") {
+  const Plan classic = placed(singleV(45, 45, 0));
+  // Spec 9.3: at 90 degrees the ridge point O + t r has y - z = 0, so the ray through plan pixel
+  // (x_O + 10, 0) hits it at t = 30, (x_O + 10, 20, 20): s = 20 mm, where the plan's owner of that
+  // cell (the ridge point at t = 10) would say 6.667 mm.
+  const double pitch = 0.5;
+  const int columns = 240, rows = 320;
+  const size_t cells = size_t(columns) * size_t(rows);
+  auto image = detail::rasteriseCard(classic, columns, rows, pitch, 80, true,
+                                     {std::vector<double>(cells, -1.0), std::vector<Point3>(cells, Point3{})});
+  REQUIRE(image.isOk());
+  // Column of x = 50.25, rows of u = +-0.25 on either side of the ridge.
+  for (int j : {159, 160}) {
+    const size_t c = size_t(j) * size_t(columns) + 100;
+    CHECK(image.value().depth[c] == Approx(20).margin(0.3));
+    const Point3 n = image.value().normal[c];
+    CHECK(n.y + n.z > 0);  // the printed side faces the 45-degree viewer
+  }
+  // Far from the structure the back (s = 0) and the floor (s = -u) show.
+  CHECK(image.value().depth[size_t(40) * size_t(columns) + 10] == Approx(0).margin(1e-9));
+  CHECK(image.value().depth[size_t(300) * size_t(columns) + 10] == Approx(300.5 * pitch - 80).margin(1e-9));
+
+  // The metrics accept the card now (they refused every patch off the V/H planes).
+  popcard::Card card;
+  card.widthMm = 120;
+  card.backHeightMm = card.floorDepthMm = 80;
+  FidelityOptions options;
+  const auto report = measureFidelity(classic, placeSharedModel("house.glb", card), card, options);
+  INFO(report.status().message());
+  REQUIRE(report.isOk());
+  CHECK(std::isfinite(report.value().volumeDifferencePercent));
+  CHECK(report.value().patchCount == 4);
 }

@@ -6,7 +6,8 @@
 // (even-odd over its rings, half-open spans so a centre on a boundary shared by two patches
 // goes to exactly one). In the 45-degree view this is exactly what a render of the standing OA
 // shows, because a valid plan has one owner per plan point (spec 1.3, Lemma D1a); in the front
-// view a V patch at depth d shows its plan polygon shifted up by d (y = u + d).
+// view a V patch at depth d shows its plan polygon shifted up by d (y = u + d). A plan with any
+// other patch is ray cast instead (fidelity_raster.h, v-folds spec 8).
 #include "popcard/fidelity.h"
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "contour_image.h"
+#include "fidelity_raster.h"
 #include "numbers.h"
 #include "plan_geometry.h"
 #include "popcard/maps.h"
@@ -151,30 +153,38 @@ double contourDifferencePercent(const std::vector<uint8_t>& model, const std::ve
 
 // The 45-degree metrics: volume, surface, mean depth error and contours. The OA's image of each
 // view lives only while its metric is computed, so a fine grid holds one at a time.
-Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, const Maps45& maps,
-                 const FidelityOptions& options, const std::vector<uint8_t>& modelContour, FidelityReport& report) {
+// The OA in the 45-degree view: s and the printed normal per cell. With V/H patches only
+// (planes given) a cell shows the patch owning it in the plan, else the base; otherwise the
+// patches are ray cast (v-folds spec 8).
+Result<detail::OaImage> oaImage45(const Plan& plan, const std::vector<ParallelPlane>* planes, const Maps45& maps) {
   const size_t cells = size_t(maps.columns) * size_t(maps.rows);
   const Grid g45{maps.columns, maps.rows, maps.pitchMm, maps.uTopMm};
-
-  // The OA in the 45-degree view: the base where no patch owns the cell, else its owner.
-  std::vector<double> sOA(cells);
-  std::vector<uint8_t> onV(cells);
+  detail::OaImage image{std::vector<double>(cells), std::vector<Point3>(cells)};
+  const Point3 vertical{0, 0, 1}, horizontal{0, 1, 0};
   for (int j = 0; j < maps.rows; ++j) {
     const double u = maps.cellU(j);
     for (int i = 0; i < maps.columns; ++i) {
       const size_t c = size_t(j) * size_t(maps.columns) + size_t(i);
-      sOA[c] = maps.baseDepthMm(j);
-      onV[c] = u > 0;
+      image.depth[c] = maps.baseDepthMm(j);
+      image.normal[c] = u > 0 ? vertical : horizontal;
     }
   }
+  if (!planes) return detail::rasteriseCard(plan, maps.columns, maps.rows, maps.pitchMm, maps.uTopMm, true, std::move(image));
   for (size_t p = 0; p < plan.patches.size(); ++p) {
-    const ParallelPlane plane = planes[p];
+    const ParallelPlane plane = (*planes)[p];
     scanFill(plan.patches[p].polygon, 0, g45, [&](size_t c) {
-      const bool vertical = plane.orientation == Orientation::V;
-      sOA[c] = vertical ? plane.offsetMm : plane.offsetMm - maps.cellU(int(c / size_t(maps.columns)));
-      onV[c] = vertical;
+      const bool isV = plane.orientation == Orientation::V;
+      image.depth[c] = isV ? plane.offsetMm : plane.offsetMm - maps.cellU(int(c / size_t(maps.columns)));
+      image.normal[c] = isV ? vertical : horizontal;
     });
   }
+  return image;
+}
+
+Status measure45(const detail::OaImage& image, const Maps45& maps, const FidelityOptions& options,
+                 const std::vector<uint8_t>& modelContour, FidelityReport& report) {
+  const size_t cells = size_t(maps.columns) * size_t(maps.rows);
+  const std::vector<double>& sOA = image.depth;
 
   double volumeDiff = 0, modelVolume = 0, depthErrorSum = 0;
   size_t surfaceMisses = 0;
@@ -191,11 +201,12 @@ Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, con
     if (maps.triangle[c] >= 0) {
       ++report.visibleModelCells;
       depthErrorSum += error;
-      const double cosine = onV[c] ? double(n[2]) : double(n[1]);
+      const Point3 o = image.normal[c];
+      const double cosine = double(n[0]) * o.x + double(n[1]) * o.y + double(n[2]) * o.z;
       if (error > options.surfaceToleranceMm || cosine < normalCos) ++surfaceMisses;
     }
     // Depth toward the viewer along (0, 1, 1) / sqrt 2 of the point (x, u + s, s).
-    oa45.set(c, (u + 2 * sOA[c]) / std::sqrt(2.0), 0, onV[c] ? 0 : 1, onV[c] ? 1 : 0);
+    oa45.set(c, (u + 2 * sOA[c]) / std::sqrt(2.0), image.normal[c].x, image.normal[c].y, image.normal[c].z);
   }
   // validateMaps made sure some model cell stands out of the base; only rounding could undo that.
   if (!(modelVolume > 0))
@@ -210,14 +221,26 @@ Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, con
 }
 
 // The contour metric of the front view.
-double frontContourPercent(const Plan& plan, const std::vector<ParallelPlane>& planes, const Maps45& maps,
-                           const Card& card, const FidelityOptions& options, const std::vector<uint8_t>& modelContour) {
+// With V/H patches only (planes given) the front view shows each V patch's polygon shifted up by
+// its depth; otherwise every patch is z-buffered (v-folds spec 8).
+Result<double> frontContourPercent(const Plan& plan, const std::vector<ParallelPlane>* planes, const Maps45& maps,
+                                   const Card& card, const FidelityOptions& options, const std::vector<uint8_t>& modelContour) {
   const Grid front{maps.columns, maps.frontRows, options.pitchMm, card.backHeightMm};
   View oaFront(front.columns, front.rows);
   for (size_t c = 0; c < oaFront.depth.size(); ++c) oaFront.set(c, 0, 0, 0, 1);
-  for (size_t p = 0; p < plan.patches.size(); ++p) {
-    if (planes[p].orientation != Orientation::V) continue;
-    const double d = planes[p].offsetMm;
+  if (!planes) {
+    const size_t cells = oaFront.depth.size();
+    auto image = detail::rasteriseCard(plan, front.columns, front.rows, front.pitch, front.vTop, false,
+                                       {std::vector<double>(cells, 0.0), std::vector<Point3>(cells, Point3{0, 0, 1})});
+    if (!image.isOk()) return image.status();
+    for (size_t c = 0; c < cells; ++c) {
+      const Point3 n = image.value().normal[c];
+      oaFront.set(c, image.value().depth[c], n.x, n.y, n.z);
+    }
+  }
+  for (size_t p = 0; planes && p < plan.patches.size(); ++p) {
+    if ((*planes)[p].orientation != Orientation::V) continue;
+    const double d = (*planes)[p].offsetMm;
     scanFill(plan.patches[p].polygon, d, front, [&](size_t c) {
       if (d > oaFront.depth[c]) oaFront.depth[c] = d;
     });
@@ -233,14 +256,20 @@ Result<FidelityReport> measureChecked(const Plan& plan, const Maps45& maps, cons
   std::vector<ParallelPlane> planes;
   for (const Patch& patch : plan.patches) {
     const std::optional<ParallelPlane> plane = parallelPlaneOf(patch.frame);
-    if (!plane)
-      return Status(ErrorCode::UnsupportedFeature,
-                    "patch " + std::to_string(patch.id) + " is not on a V or H plane: the metrics need parallel OA");
+    if (!plane) break;
     planes.push_back(*plane);
   }
+  // Parallel OA reads its images off the plan; any other card is ray cast.
+  const std::vector<ParallelPlane>* parallel = planes.size() == plan.patches.size() ? &planes : nullptr;
   FidelityReport report;
-  if (Status s = measure45(plan, planes, maps, options, model.view45, report); !s.isOk()) return s;
-  report.contourDifferenceFrontPercent = frontContourPercent(plan, planes, maps, card, options, model.front);
+  {
+    auto image = oaImage45(plan, parallel, maps);
+    if (!image.isOk()) return image.status();
+    if (Status s = measure45(image.value(), maps, options, model.view45, report); !s.isOk()) return s;
+  }
+  auto front = frontContourPercent(plan, parallel, maps, card, options, model.front);
+  if (!front.isOk()) return front.status();
+  report.contourDifferenceFrontPercent = front.value();
 
   report.patchCount = plan.patches.size();
   report.foldCount = plan.folds.size();

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "popcard/baseline.h"
+#include "popcard/checks.h"
 #include "popcard/design.h"
 #include "popcard/fidelity.h"
 #include "popcard/maps.h"
@@ -145,6 +146,20 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
       (void)popcard::analyseStrength(design.value().plan, card.paper);
     });
     row(name, triangles, pitch, "strength", cells, strengthMs);
+    // The checks of the designed card: the parallel rules the designer runs, and the general
+    // layer (checks.h allowNonParallel: motion sampled at 23 angles, collisions, 3D rigidity
+    // at 60/90/120 degrees) that popcard check runs on any other card.
+    popcard::CheckOptions parallel;
+    parallel.minHingeLengthMm = popcard::DesignOptions{}.minFoldLengthMm;
+    popcard::CheckOptions any = parallel;
+    any.allowNonParallel = true;
+    const popcard::Plan& plan = design.value().plan;
+    row(name, triangles, pitch, "checks", cells, medianMs(runs, [&] {
+          (void)popcard::checkFoldability(plan, parallel);
+          (void)popcard::checkStability(plan, parallel);
+        }));
+    row(name, triangles, pitch, "fold-any", cells, medianMs(runs, [&] { (void)popcard::checkFoldability(plan, any); }));
+    row(name, triangles, pitch, "rigid-any", cells, medianMs(runs, [&] { (void)popcard::checkStability(plan, any); }));
     popcard::FidelityOptions fidelity;
     fidelity.pitchMm = pitch;  // as fine as the design
     popcard::Result<popcard::FidelityReport> ours = popcard::Status(popcard::ErrorCode::Internal, "not run");

@@ -28,7 +28,7 @@ struct FidelityOptions {
   /// tau_s: a visible model cell counts as a surface difference when the OA's s differs by more
   /// than this, mm; 0..100. Default 1 (spec 5).
   double surfaceToleranceMm = 1;
-  /// ... or when the OA's normal (exactly (0,0,1) on V, (0,1,0) on H) is further than this
+  /// ... or when the OA's printed normal at 90 degrees ((0,0,1) on V, (0,1,0) on H) is further than this
   /// from the model's, degrees; 0..180. Default 20 (spec 5).
   double surfaceNormalDeg = 20;
   /// tau_p: neighbouring pixels whose depths along the view differ by more than this make a
@@ -74,7 +74,8 @@ struct FidelityReport {
 /// InvalidArgument for a bad card or option (the message names it), a plan whose sheet size
 /// differs from the card by more than options.pitchMm (a grid plan rounds the card up to whole
 /// cells), or an evaluation grid over 50 million cells;
-/// UnsupportedFeature naming the first patch that is not on a V or H plane; NoTriangles as
+/// Internal if a patch cannot be triangulated (only plans with a patch off the V/H planes are
+/// triangulated: their 45-degree and front images are ray cast, v-folds spec 8); NoTriangles as
 /// checkModelStandsOut (maps.h) when nothing of the model stands out of the base (there is no
 /// volume to compare with); and
 /// render45's errors for a malformed PlacedMesh.
