@@ -95,7 +95,7 @@ test('check: verdicts of the golden FOLD files, exit 2 for unreadable input', ()
   assert.match(bad.stderr, /ParseError/);
 });
 
-test('check: hand-made v-fold crease patterns without a folded form get the general checks', () => {
+test('check: hand-made v-fold crease patterns without a folded form get the general checks', async () => {
   const crease = (name) => path.join(repoRoot, 'tests', 'data', 'fold', `v-fold-${name}-crease.fold`);
   // Classic 45/45 v on the central fold: the engine stands it up itself, and it folds and holds.
   const classic = popcard('check', path.join(repoRoot, 'tests', 'data', 'fold', 'v-fold-crease.fold'));
@@ -118,6 +118,12 @@ test('check: hand-made v-fold crease patterns without a folded form get the gene
   const angles = JSON.parse(fs.readFileSync(exported, 'utf8')).edges_foldAngle;
   assert.ok(angles.some((a) => Math.abs(a - 109.4712) < 1e-3), JSON.stringify(angles));
   assert.equal(popcard('check', exported).status, 0);
+  // The GLB of the v-fold half open, from the motion of its patches.
+  const glb = path.join(out, 'v-fold-45.glb');
+  const half = popcard('export', path.join(repoRoot, 'tests', 'data', 'fold', 'v-fold-crease.fold'), '--gltf', glb, '--angle', '45');
+  assert.equal(half.status, 0, half.stderr);
+  const report = await validator.validateBytes(new Uint8Array(fs.readFileSync(glb)));
+  assert.equal(report.issues.numErrors, 0, JSON.stringify(report.issues.messages));
 });
 
 test('export: a FOLD file becomes a one-page A4 PDF and a valid GLB at any angle', async () => {
