@@ -1,5 +1,8 @@
 // Exact checks of a parallel OA plan: foldability (spec 2.3 V1-V5 and the back-floor block test
-// of 2.8) and stability (the 1-/2-path propagation and rigidity null-space test of 2.9, 4.7).
+// of 2.8) and stability (the 1-/2-path propagation and rigidity null-space test of 2.9, 4.7);
+// with CheckOptions::allowNonParallel, of any plan (v-folds spec 3.8, 4.5): a general layer on
+// the plan's motion (motion.h) and the 3D body-and-hinge rigidity test, the parallel rules on
+// top for parallel plans.
 //
 // Both take any Plan, including one read back from a file: they trust nothing but the declared
 // patch planes and the plan geometry. Fold rows, pins and mountain/valley are re-derived from
