@@ -452,3 +452,59 @@ TEST_CASE("fidelity of a slanted patch: the 45-degree ray hits the ridge, not th
   CHECK(std::isfinite(report.value().volumeDifferencePercent));
   CHECK(report.value().patchCount == 4);
 }
+
+// Spec 9.1: a 70/40 v at x_O = 70 (ridge at 30 deg, 40 mm) beside a box (roof H(30), front
+// V(12)) at x = x0..x1. The v's ridge closes behind its vertex (at x_O - 13.68 mm).
+Plan vBesideBox(double x0, double x1) {
+  Fan fan{{70, 0}, {{40, {70, 30, 0, -40}}}};
+  Plan plan = fanCard(fan, 70, -40, 40);
+  PlanRing& back = plan.patches[0].polygon.outer;
+  back.insert(back.begin() + 1, {{x0, 0}, {x0, 30}, {x1, 30}, {x1, 0}});
+  PlanRing& floor = plan.patches[1].polygon.outer;
+  floor.insert(floor.end() - 1, {{x1, 0}, {x1, -12}, {x0, -12}, {x0, 0}});
+  plan.folds[0] = {0, {0, 0}, {x0, 0}, 0, 1, FoldKind::Valley};
+  addFold(plan, {x1, 0}, fan.o, 0, 1, FoldKind::Valley);
+  addPatch(plan, 2, ring(fan, {{0, 0}, {30, 40}, {70, 40}}));
+  addPatch(plan, 3, ring(fan, {{0, 0}, {-40, 40}, {30, 40}}));
+  addFold(plan, fan.o, fan.at(70, 40), 0, 2, FoldKind::Valley);
+  addFold(plan, fan.o, fan.at(-40, 40), 1, 3, FoldKind::Valley);
+  addFold(plan, fan.o, fan.at(30, 40), 2, 3, FoldKind::Mountain);
+  addPatch(plan, 4, {{x0, 18}, {x1, 18}, {x1, 30}, {x0, 30}});   // roof H(30)
+  addPatch(plan, 5, {{x0, -12}, {x1, -12}, {x1, 18}, {x0, 18}});  // front V(12)
+  addFold(plan, {x0, 30}, {x1, 30}, 0, 4, FoldKind::Valley);
+  addFold(plan, {x0, 18}, {x1, 18}, 4, 5, FoldKind::Mountain);
+  addFold(plan, {x0, -12}, {x1, -12}, 5, 1, FoldKind::Valley);
+  for (double x : {x0, x1}) plan.cuts.push_back({{{x, -12}, {x, 30}}});
+  return plan;
+}
+
+TEST_CASE("a v-structure closing into its neighbour collides; moved clear, it folds", "[motion]") {
+  const Plan clash = placed(vBesideBox(56, 66));
+  auto motion = planMotion(clash);
+  REQUIRE(motion.isOk());
+  CHECK(motion.value().steps() == std::vector<PoseStep>{PoseStep::Held, PoseStep::Held, PoseStep::ConcurrentPair,
+                                                        PoseStep::ConcurrentPair, PoseStep::Parallel, PoseStep::Parallel});
+  const auto report = foldability(clash);
+  INFO(describe(report));
+  CHECK(!report.foldable());
+  REQUIRE(report.count(ViolationKind::Collision) > 0);
+  for (const Violation& v : report.violations) {
+    if (v.kind != ViolationKind::Collision) continue;
+    // A v patch meets a box patch, from about 70 degrees down (spec 9.1).
+    CHECK((v.patchIds[0] == 2 || v.patchIds[0] == 3 || v.patchIds[1] == 2 || v.patchIds[1] == 3));
+    CHECK((v.patchIds[0] >= 4 || v.patchIds[1] >= 4));
+  }
+  CHECK(report.violations.size() == report.count(ViolationKind::Collision));
+  // The first sample of a collision, walking down from 90, is at 70 or below.
+  CheckOptions above = general();
+  above.sampleAnglesDeg = {80, 90, 100, 120, 150, 170};
+  CHECK(foldability(clash, above).count(ViolationKind::Collision) == 0);
+  above.sampleAnglesDeg = {60};
+  CHECK(foldability(clash, above).count(ViolationKind::Collision) > 0);
+
+  const Plan clear = placed(vBesideBox(40, 50));
+  const auto fine = foldability(clear);
+  INFO(describe(fine));
+  CHECK(fine.foldable());
+  CHECK(stability(clear).stable);
+}
