@@ -509,6 +509,42 @@ TEST_CASE("openings: a frame's and a floating slab's are cut, the torus' flanks'
     }
 }
 
+// Issue 27: a colonnade of six free columns, 5 mm square, on a step under a slab roof. Between
+// the columns the 45-degree view sees the back (above the step) and the step's top (below): each
+// gap must be open on the card, the back showing through an opening from the roof's underside
+// down to the step, and the step's top shown in the gap by the step's own H, not hidden behind a
+// wall in the columns' plane.
+TEST_CASE("a colonnade shows every gap between its columns open down to the step", "[design]") {
+  std::vector<std::array<float, 6>> boxes{{100, 174, 0, 4, 0, 36}, {100, 174, 52, 58, 0, 30}};
+  for (float x = 102; x < 170; x += 13) boxes.push_back({x, x + 5, 4, 52, 25, 30});
+  const Design d = designAsIs(boxesMesh(boxes));
+  requireValid(d);
+  const auto near = [](const std::optional<Point3>& p, double y, double z) {
+    return p && std::fabs(p->y - y) < 0.6 && std::fabs(p->z - z) < 0.6;
+  };
+  for (int k = 0; k < 6; ++k) {
+    const double column = 104.5 + 13 * k;
+    INFO("column at x = " << column);
+    CHECK(near(shownAt(d.plan, {column, 0}), 30, 30));  // its front, 30 mm up
+    if (k == 5) continue;
+    const double gap = column + 6.5;
+    INFO("gap at x = " << gap);
+    // Through the gap the model shows the back for u in (4, 22) (under the roof, whose front
+    // bottom edge is at u = 52 - 30) and the step's top (y = 4, z = 4 - u) below.
+    for (double u = 5; u <= 21; u += 2) {
+      INFO("u = " << u);
+      CHECK(!shownAt(d.plan, {gap, u}));
+    }
+    for (double u = -20; u <= 2; u += 2) {
+      INFO("u = " << u);
+      CHECK(near(shownAt(d.plan, {gap, u}), 4, 4 - u));
+    }
+    CHECK(near(shownAt(d.plan, {gap, 25}), 55, 30));  // the roof's front over the gap
+  }
+  CHECK(d.report.fidelity.contourDifference45Percent < 5);
+  CHECK(d.report.fidelity.contourDifferenceFrontPercent < 5);
+}
+
 // A slab 5 mm thick floating 50 mm up, beside a box on the floor: the fit alone dropped it (the
 // wall down to the floor cost more than leaving it out), so its strips are tried again carrying
 // it, and that card scores better. The same slab jutting out of the back 70 mm up.

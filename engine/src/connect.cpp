@@ -98,6 +98,63 @@ OpeningGuides openingGuides(const Maps45& maps) {
   return guides;
 }
 
+namespace {
+
+// Below an opening, the model often shows a surface facing up (the step or floor seen between a
+// colonnade's columns, a ring's inner bottom) that the V framing the opening hides down to its
+// fold onto the H below. Where that H's plane shows every one of those cells within gapMm, in
+// every column of the opening, the cells join the H: the opening then shows what the model
+// shows through it, down to that surface, and the V keeps its folds beside the opening. Undone
+// if the V would fall apart.
+void openDown(PlaneGrid& grid, const Maps45& maps, const std::vector<size_t>& opening, double gapMm) {
+  const GridShape& g = grid.shape;
+  std::vector<int> lowest(size_t(g.columns), -1);
+  int first = g.columns, last = -1;
+  for (size_t c : opening) {
+    const int i = int(c % size_t(g.columns)), j = int(c / size_t(g.columns));
+    lowest[size_t(i)] = std::max(lowest[size_t(i)], j);
+    first = std::min(first, i), last = std::max(last, i);
+  }
+  std::vector<std::pair<size_t, int32_t>> taken;
+  int32_t frame = -1;
+  for (int i = first; i <= last; ++i) {
+    if (lowest[size_t(i)] < 0 || lowest[size_t(i)] + 1 >= g.rows) return;
+    const int top = lowest[size_t(i)] + 1;
+    const int32_t v = grid.keys[g.cell(i, top)];
+    if (v == kHoleKey || v == kBackKey || !isV(v) || (frame >= 0 && v != frame)) return;
+    frame = v;
+    int end = top;
+    while (end + 1 < g.rows && grid.keys[g.cell(i, end + 1)] == v) ++end;
+    if (end + 1 >= g.rows) return;
+    const int32_t below = grid.keys[g.cell(i, end + 1)];
+    if (below == kHoleKey || isV(below) || levelOf(below) - levelOf(v) != g.topRows - (end + 1)) return;
+    for (int j = top; j <= end; ++j) {
+      const size_t c = g.cell(i, j);
+      if (std::fabs(cellDepthMm(g, below, j) - double(maps.depthMm[c])) > gapMm ||
+          (below != kFloorKey && !structurePlaneFits(g, false, levelOf(below), j)))
+        return;
+      taken.emplace_back(c, below);
+    }
+  }
+  if (taken.empty()) return;
+  const Patches before = connectPatches(grid);
+  const int32_t frameLabel = before.labels.labels[taken.front().first];
+  for (const auto& [c, key] : taken) grid.keys[c] = key;
+  const Patches after = connectPatches(grid);
+  int32_t piece = -1;
+  for (size_t c = 0; c < grid.keys.size(); ++c) {
+    if (before.labels.labels[c] != frameLabel || grid.keys[c] != frame) continue;
+    const int32_t now = after.labels.labels[c];
+    if (piece >= 0 && now != piece) {
+      for (const auto& [cell, key] : taken) grid.keys[cell] = frame;
+      return;
+    }
+    piece = now;
+  }
+}
+
+}  // namespace
+
 std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGuides& guides, double gapMm) {
   const GridShape& g = grid.shape;
   const int w = g.minWidthCells;
@@ -198,6 +255,7 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGui
       continue;
     }
     made.push_back(holes[h]);
+    openDown(grid, maps, cellsOf[h], gapMm);
   }
   return made;
 }

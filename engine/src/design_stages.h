@@ -149,6 +149,11 @@ struct SliceGuides {
   std::vector<uint8_t> nearContour45, nearContourFront;
   /// Front cells that see the back through an opening the model encloses in the front view.
   std::vector<bool> enclosedFront;
+  /// Plan cells from which the 45-degree view sees the back or the floor through an opening the
+  /// model encloses in that view (not linked to the card's edge past the model), and the
+  /// model cells facing up right below such cells in their column (a step or floor seen
+  /// through a colonnade's gaps, a ring's inner bottom), which cutHoles opens down to.
+  std::vector<bool> enclosed45;
 };
 SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model);
 
@@ -216,6 +221,9 @@ OpeningGuides openingGuides(const Maps45& maps);
 /// overhang, in the wall down to the floor that carries it) is cut only if the volume metric it
 /// gives back exceeds kOpeningCuts * kScorePerCut points. Not cut either: an opening that would
 /// split a patch anyway (a ring-shaped opening), or of fewer cells than two 2 w_min squares.
+/// Below an opening cut, the V framing it gives its cells down to its fold onto the H below to
+/// that H where the H's plane shows the model there within gapMm in every column of the
+/// opening (the step seen between a colonnade's columns), unless the V would fall apart.
 /// `guides` is openingGuides of the maps.
 using Hole = CellRegion;
 std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGuides& guides, double gapMm);

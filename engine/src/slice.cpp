@@ -37,6 +37,10 @@ constexpr double kSeeThroughWeight = 0.25;
 // at 0.25, slabs 5 mm thick floating 40-80 mm up, or jutting out of the back that high, still
 // got no patch; at 0.05 all of them stand on legs.
 constexpr double kCarryWeight = 0.05;
+// The same where most of the strip's columns see the base through an opening the model
+// encloses in the 45-degree view (between a colonnade's columns, a ring's hole): cutHoles cuts
+// that out, so the plane there is hardly seen.
+constexpr double kEnclosedWeight = 0.05;
 
 // Columns stay in one strip while they differ by more than the gap on at most this many
 // minimum widths of rows; a contour crossing the profile obliquely differs on a few rows only.
@@ -435,10 +439,14 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
     pr.target[size_t(j)] = *mid;
   }
   const double below = carry ? kCarryWeight : kSeeThroughWeight;
-  for (int j = 0; j < shape.rows; ++j)
+  for (int j = 0; j < shape.rows; ++j) {
+    int enclosed = 0;
+    for (int i = strip.first; i <= strip.last; ++i) enclosed += guides.enclosed45[shape.cell(i, j)];
     pr.seeThrough[size_t(j)] = float(j > lastModel && lastModel >= 0 ? below
+                                     : 2 * enclosed > pr.width ? kEnclosedWeight
                                      : j > firstModel && 2 * pr.modelCells[size_t(j)] < pr.width ? kSeeThroughWeight
                                                                                                  : 1);
+  }
   pr.front.resize(size_t(maps.frontRows));
   pr.frontAbove.assign(size_t(maps.frontRows) + 1, 0.0);
   for (int k = 0; k < maps.frontRows; ++k) {
@@ -481,8 +489,21 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
 }  // namespace
 
 SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model) {
+  GridShape view;
+  view.columns = maps.columns;
+  view.rows = maps.rows;
+  std::vector<bool> enclosed(maps.triangle.size());
+  for (size_t c = 0; c < enclosed.size(); ++c) enclosed[c] = maps.triangle[c] < 0;
+  const std::vector<bool> outside = reachedFromBorder(view, enclosed);
+  for (size_t c = 0; c < enclosed.size(); ++c) enclosed[c] = enclosed[c] && !outside[c];
+  const float up = float(std::cos(kMetrics.surfaceNormalDeg * kPi / 180));
+  for (int i = 0; i < maps.columns; ++i)
+    for (int j = 1; j < maps.rows; ++j) {
+      const size_t c = view.cell(i, j);
+      if (maps.triangle[c] >= 0 && maps.normals[3 * c + 1] >= up && enclosed[view.cell(i, j - 1)]) enclosed[c] = true;
+    }
   return {nearContour(model.view45, maps.columns, maps.rows), nearContour(model.front, maps.columns, maps.frontRows),
-          enclosedFrontOpenings(maps)};
+          enclosedFrontOpenings(maps), std::move(enclosed)};
 }
 
 PlaneGrid sliceStrips(const Maps45& maps, const SliceGuides& guides, const GridShape& shape,

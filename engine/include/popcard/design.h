@@ -13,7 +13,7 @@
 // that floats or juts out of the back stands on a wall down to the floor; openings through
 // which the model shows the back or floor are cut out where that leaves every fold in place
 // (under an overhang, in such a wall, only where the volume they give back pays for their
-// cuts). Strips that still fail fall back to boxes B - H - V - F (always stable).
+// cuts), and open down to a surface facing up that the H below them shows (a colonnade's step). Strips that still fail fall back to boxes B - H - V - F (always stable).
 // By default the designer also builds the card from boxes alone, fits both constructions a
 // second time with the surface metric first, measures the four cards against the model
 // (fidelity.h) and keeps the one that gets least wrong (DesignOptions::construction).
