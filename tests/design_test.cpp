@@ -545,6 +545,37 @@ TEST_CASE("a colonnade shows every gap between its columns open down to the step
   CHECK(d.report.fidelity.contourDifferenceFrontPercent < 5);
 }
 
+// Issue 27: posts thinner than the minimum patch width (1 and 0.5 mm square, 30 mm high,
+// standing on the floor 14 mm in front of the back) beside a block. Each is drawn w_min (2 mm)
+// wide, centred on it to within half a pitch, since it collides with nothing there, and the
+// report does not list it as dropped. (Without widening, the 0.5 mm post is left out.)
+TEST_CASE("thin posts beside a block are widened to the minimum patch width and kept", "[design]") {
+  const Design d = designAsIs(boxesMesh({{110, 130, 0, 20, 0, 20}, {150, 151, 0, 30, 14, 15}, {160, 160.5f, 0, 30, 14, 14.5f}}));
+  requireValid(d);
+  const auto onPost = [&](double x, double y) {
+    const std::optional<Point3> shown = shownAt(d.plan, {x, y - 15});
+    return shown && std::fabs(shown->y - y) < 0.6 && std::fabs(shown->z - 15) < 0.6;
+  };
+  // Per post: its middle, the cells within its widened 2 mm, and beyond them.
+  struct Post {
+    double middle, from, to;
+  };
+  for (const Post post : {Post{150.5, 149.5, 151.5}, Post{160.25, 159.5, 161.5}}) {
+    INFO("post at x = " << post.middle);
+    for (const double y : {3.0, 15.0, 27.0}) {
+      INFO("y = " << y);
+      CHECK(onPost(post.middle, y));
+      CHECK(onPost(post.from + 0.1, y));
+      CHECK(onPost(post.to - 0.1, y));
+      CHECK(!onPost(post.from - 0.6, y));
+      CHECK(!onPost(post.to + 0.6, y));
+    }
+    CHECK(std::none_of(d.report.changes.begin(), d.report.changes.end(), [&](const DesignChange& c) {
+      return c.kind == DesignChange::Kind::Dropped && c.xMinMm < post.to && c.xMaxMm > post.from;
+    }));
+  }
+}
+
 // A slab 5 mm thick floating 50 mm up, beside a box on the floor: the fit alone dropped it (the
 // wall down to the floor cost more than leaving it out), so its strips are tried again carrying
 // it, and that card scores better. The same slab jutting out of the back 70 mm up.

@@ -234,14 +234,24 @@ Result<Built> buildChecked(const PlaneGrid& grid, const CheckOptions& checks) {
 
 namespace {
 
+// The maps and segmentation a card is fitted to (the model's, its thin parts widened), and the
+// model's own, which the report's losses are counted on.
+struct FitInputs {
+  const Maps45& maps;
+  const Segmentation& segmentation;
+  const Maps45& modelMaps;
+  const Segmentation& modelSegmentation;
+};
+
 // One construction, start to finish (validated options): its stages go to `reached` with
 // fractions of its own run. The strips over any of carryColumns (empty: none) carry floating
 // parts (sliceStrips). withSills adds sills (detail::addSills) to the openings.
-Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides& guides,
-                                  const detail::OpeningGuides& openingGuides, const Segmentation& segmentation,
-                                  const Card& card, const DesignOptions& options, Construction construction,
+Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGuides& guides,
+                                  const detail::OpeningGuides& openingGuides, const Card& card, const DesignOptions& options, Construction construction,
                                   bool withSills, const DesignProgress& reached,
                                   const std::vector<bool>& carryColumns = {}) {
+  const Maps45& maps = inputs.maps;
+  const Segmentation& segmentation = inputs.segmentation;
   reached("slice", 0);
   const double p = maps.pitchMm;
   GridShape shape;
@@ -365,7 +375,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
     r.stable = true;
     r.stripCount = strips.size();
     describe(plan, grid, patches, r);
-    segmentLosses(maps, segmentation, grid, options.gapMm, size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r);
+    segmentLosses(inputs.modelMaps, inputs.modelSegmentation, grid, options.gapMm, size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r);
     for (const detail::CellRegion& t : thin)
       r.changes.push_back(changeOverColumns(
           DesignChange::Kind::Dropped, t.first, t.last, p,
@@ -537,17 +547,30 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     return [&reached, from, to](std::string_view stage, double fraction) { reached(stage, from + (to - from) * fraction); };
   };
   // The report's metrics: the default tolerances at the maps' pitch. The model's contours at
-  // those serve the fit and the metrics of every card built here.
+  // those serve the fit and the metrics of every card built here; where thin parts were
+  // widened, the fit reads the widened maps' contours.
   FidelityOptions metrics;
   metrics.pitchMm = maps.pitchMm;
   const detail::ModelContours model = detail::modelContours(maps, metrics.contourDepthJumpMm, metrics.contourCreaseDeg);
+  const detail::Widened widened = detail::widenThinParts(
+      maps, segmentation, cellsFor(std::max(options.minPatchWidthMm, options.minFoldLengthMm), maps.pitchMm));
+  const bool widen = widened.cells > 0;
+  const FitInputs own{maps, segmentation, maps, segmentation};
+  const FitInputs thick{widened.maps, widened.segmentation, maps, segmentation};
   const detail::SliceGuides guides = detail::sliceGuides(maps, model);
   const detail::OpeningGuides openingGuides = detail::openingGuides(maps);
+  const detail::SliceGuides thickGuides =
+      widen ? detail::sliceGuides(widened.maps, detail::modelContours(widened.maps, metrics.contourDepthJumpMm,
+                                                                      metrics.contourCreaseDeg))
+            : detail::SliceGuides{};
+  const detail::OpeningGuides thickOpeningGuides = widen ? detail::openingGuides(widened.maps) : detail::OpeningGuides{};
   const DesignProgress silent = [](std::string_view, double) {};
-  const auto measured = [&](const DesignOptions& fit, Construction construction, const DesignProgress& progress,
-                            bool withSills = false) -> Result<Design> {
-    auto design =
-        designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, withSills, progress);
+  const auto fitted = [&](const FitInputs& inputs, const DesignOptions& fit, Construction construction,
+                          const DesignProgress& progress, bool withSills) -> Result<Design> {
+    const bool thin = &inputs == &thick;
+    const detail::SliceGuides& sliceGuides = thin ? thickGuides : guides;
+    const detail::OpeningGuides& holeGuides = thin ? thickOpeningGuides : openingGuides;
+    auto design = designConstruction(inputs, sliceGuides, holeGuides, card, fit, construction, withSills, progress);
     if (!design.isOk()) return design;
     if (Status s = measure(design.value(), maps, model, card, metrics); !s.isOk()) return s;
     // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
@@ -555,15 +578,26 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     // carrying it, and the card that gets less wrong is kept.
     const std::vector<bool> carried = droppedColumns(design.value().report, segmentation, maps);
     if (carried.empty()) return design;
-    auto again = designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, withSills, silent,
-                                    carried);
+    auto again = designConstruction(inputs, sliceGuides, holeGuides, card, fit, construction, withSills, silent, carried);
     if (!again.isOk()) return again.status();
     if (Status s = measure(again.value(), maps, model, card, metrics); !s.isOk()) return s;
     if (mismatchScore(again.value().report) < mismatchScore(design.value().report)) return again;
     return design;
   };
+  const auto measured = [&](const DesignOptions& fit, Construction construction, const DesignProgress& progress,
+                            bool withSills = false) { return fitted(own, fit, construction, progress, withSills); };
+  // Widening thin parts shows them, and costs what the widened cells and their cuts add (the
+  // spider's many legs become more paper than spider): the widened fit is one more candidate,
+  // kept only when it gets less wrong.
+  const auto thicker = [&](Result<Design> design, Construction construction) -> Result<Design> {
+    if (!widen || !design.isOk()) return design;
+    auto other = fitted(thick, options, construction, silent, false);
+    if (!other.isOk()) return other.status();
+    if (mismatchScore(other.value().report) < mismatchScore(design.value().report)) return other;
+    return design;
+  };
   if (options.construction != Construction::Auto) {
-    auto one = measured(options, options.construction, share(0, 1));
+    auto one = thicker(measured(options, options.construction, share(0, 1)), options.construction);
     if (!one.isOk()) return one;
     one.value().report.grade = gradeDesign(one.value().report);
     reached("done", 1);
@@ -587,11 +621,11 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   auto others = std::async(kOtherThread, [&] {
     std::vector<Result<Design>> made;
     if (refit) made.push_back(measured(surfaceFirst, Construction::Staircase, silent));
-    made.push_back(measured(options, Construction::Box, silent));
+    made.push_back(thicker(measured(options, Construction::Box, silent), Construction::Box));
     return made;
   });
   std::vector<Result<Design>> mine;
-  mine.push_back(measured(options, Construction::Staircase, share(0, stairsShare)));
+  mine.push_back(thicker(measured(options, Construction::Staircase, share(0, stairsShare)), Construction::Staircase));
   if (refit) mine.push_back(measured(surfaceFirst, Construction::Box, refitStarts));
   reached("compare", refit ? 0.5 : kStaircaseShare);
   std::vector<Result<Design>> theirs = others.get();

@@ -9,7 +9,10 @@
 // beams (an H extended back to the back) until 1-/2-path propagation proves every patch rigid;
 // features no column's staircase reaches but that lie in the plane of a patch beside them (the
 // arms of a cross on a roof, a fence's bar between its posts) join that patch, cut free around
-// them, when at least minPatchWidthMm thick (thinner ones are reported as Dropped); a part
+// them, when at least minPatchWidthMm thick (thinner ones are reported as Dropped); parts
+// narrower than minPatchWidthMm with only the back or floor beside them are drawn that wide,
+// centred on them, in a second fit of the default staircase and box cards, kept when it gets
+// less wrong (so a thin post is kept, not dropped); a part
 // that floats or juts out of the back stands on a wall down to the floor; openings through
 // which the model shows the back or floor are cut out where that leaves every fold in place
 // (under an overhang, in such a wall, only where the volume they give back pays for their

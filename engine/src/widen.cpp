@@ -1,0 +1,84 @@
+// Thin parts widened (issue 27): a paper artist draws a leg, a post or a minaret thinner than
+// the narrowest piece that can be cut at that narrowest width instead of leaving it out. The
+// strips are at least w_min wide and fit their median profile, so a part narrower than half a
+// strip vanishes from the fit; in the maps the fit reads, such a part is drawn w_min wide,
+// centred on it, wherever the cells it then covers see only the back or the floor. The metrics
+// and the report still measure against the model's own maps.
+#include <algorithm>
+
+#include "design_stages.h"
+
+namespace popcard::detail {
+
+namespace {
+
+// Along each row of a columns-wide view, runs of `solid` cells narrower than w with `open` cells
+// (and no solid cell right beyond them) on both sides: each is widened to w cells, centred, by
+// copy(from, to) from its nearer end. Returns the rows x columns mask of cells added.
+template <typename Solid, typename Open, typename Copy>
+std::vector<bool> widenRuns(int columns, int rows, int w, Solid&& solid, Open&& open, Copy&& copy) {
+  std::vector<bool> added(size_t(columns) * size_t(rows), false);
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns;) {
+      if (!solid(i, j)) {
+        ++i;
+        continue;
+      }
+      int last = i;
+      while (last + 1 < columns && solid(last + 1, j)) ++last;
+      const int first = i;
+      i = last + 1;
+      const int width = last - first + 1;
+      if (width >= w) continue;
+      const int left = (w - width) / 2, right = w - width - left;
+      const int from = first - left, to = last + right;
+      if (from < 0 || to >= columns) continue;
+      bool free = (from == 0 || !solid(from - 1, j)) && (to + 1 == columns || !solid(to + 1, j));
+      for (int k = from; k <= to && free; ++k) free = (k >= first && k <= last) || open(k, j);
+      if (!free) continue;
+      for (int k = from; k < first; ++k) copy(first, k, j), added[size_t(j) * size_t(columns) + size_t(k)] = true;
+      for (int k = last + 1; k <= to; ++k) copy(last, k, j), added[size_t(j) * size_t(columns) + size_t(k)] = true;
+    }
+  return added;
+}
+
+}  // namespace
+
+Widened widenThinParts(const Maps45& maps, const Segmentation& segmentation, int minWidthCells) {
+  Widened out{maps, segmentation, 0};
+  Maps45& m = out.maps;
+  const int columns = maps.columns;
+  const auto cell = [columns](int i, int j) { return size_t(j) * size_t(columns) + size_t(i); };
+  const auto solid45 = [&](int i, int j) { return maps.triangle[cell(i, j)] >= 0; };
+  const auto open45 = [&](int i, int j) { return maps.triangle[cell(i, j)] < 0; };
+  const auto copy45 = [&](int from, int to, int j) {
+    const size_t a = cell(from, j), b = cell(to, j);
+    m.depthMm[b] = maps.depthMm[a];
+    for (int k = 0; k < 3; ++k) m.normals[3 * b + size_t(k)] = maps.normals[3 * a + size_t(k)];
+    m.triangle[b] = maps.triangle[a];
+    m.part[b] = maps.part[a];
+    out.segmentation.segmentOfCell[b] = segmentation.segmentOfCell[a];
+  };
+  const std::vector<bool> added = widenRuns(columns, maps.rows, minWidthCells, solid45, open45, copy45);
+  // The front view sees the back where its depth is 0.
+  const auto solidFront = [&](int i, int k) { return maps.frontDepthMm[cell(i, k)] > 0; };
+  const auto openFront = [&](int i, int k) { return maps.frontDepthMm[cell(i, k)] <= 0; };
+  const auto copyFront = [&](int from, int to, int k) {
+    const size_t a = cell(from, k), b = cell(to, k);
+    m.frontDepthMm[b] = maps.frontDepthMm[a];
+    for (int n = 0; n < 3; ++n) m.frontNormals[3 * b + size_t(n)] = maps.frontNormals[3 * a + size_t(n)];
+  };
+  widenRuns(columns, maps.frontRows, minWidthCells, solidFront, openFront, copyFront);
+  // The segments' extents follow, since strips break at them (chooseStrips).
+  for (int j = 0; j < maps.rows; ++j)
+    for (int i = 0; i < columns; ++i) {
+      if (!added[cell(i, j)]) continue;
+      ++out.cells;
+      Segment& s = out.segmentation.segments[size_t(out.segmentation.segmentOfCell[cell(i, j)])];
+      ++s.cellCount;
+      s.minColumn = std::min(s.minColumn, i), s.maxColumn = std::max(s.maxColumn, i);
+    }
+  return out;
+}
+
+}  // namespace popcard::detail
