@@ -852,3 +852,50 @@ TEST_CASE("bad options and mismatched inputs are InvalidArgument", "[design]") {
   auto r = designParallel(house.maps, broken, card);
   CHECK(r.status().code() == ErrorCode::InvalidArgument);
 }
+
+// Issue 26, item 11: a model that is its own mirror image across the card's centre gets a card
+// that is too. On the Small card (150 x 75 + 75 mm) at the default pitch, every fold and every
+// cut corner of the sphere's plan has a mirror image within 1 mm (a cut's corner, on a cut).
+// The torus' is not there yet: its mirrored card (a sill with its post in the middle) needs 31
+// cuts to the naive card's 30, so Auto keeps the one-sided card that clears the naive bar.
+TEST_CASE("mirror-symmetric models give mirror-symmetric cards", "[design]") {
+  Card small;
+  small.widthMm = 150;
+  small.backHeightMm = small.floorDepthMm = 75;
+  for (const char* file : {"sphere.glb"}) {
+    INFO(file);
+    auto designed = designFromMesh(test::loadSharedModel(file), small);
+    REQUIRE(designed.isOk());
+    const Plan& plan = designed.value().plan;
+    requireValid(designed.value());
+    constexpr double kToleranceMm = 1;
+    const auto mirrored = [&](double x) { return small.widthMm - x; };
+    size_t unmatchedFolds = 0, unmatchedCorners = 0, corners = 0;
+    for (const Fold& f : plan.folds) {
+      const double lo = std::min(f.a.x, f.b.x), hi = std::max(f.a.x, f.b.x);
+      unmatchedFolds += std::none_of(plan.folds.begin(), plan.folds.end(), [&](const Fold& g) {
+        return std::fabs(g.a.u - f.a.u) <= kToleranceMm &&
+               std::fabs(std::min(g.a.x, g.b.x) - mirrored(hi)) <= kToleranceMm &&
+               std::fabs(std::max(g.a.x, g.b.x) - mirrored(lo)) <= kToleranceMm;
+      });
+    }
+    // A cut corner's mirror image lies on a cut: the hole outlines, simplified to the fewest
+    // edges within 2 pitches of their cells (smooth_holes.cpp), need not have mirrored corners.
+    const auto onCut = [&](PlanPoint p) {
+      for (const Cut& c : plan.cuts)
+        for (size_t k = 1; k < c.points.size(); ++k) {
+          const PlanPoint a = c.points[k - 1], b = c.points[k];
+          const double dx = b.x - a.x, du = b.u - a.u, len2 = dx * dx + du * du;
+          const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.u - a.u) * du) / len2, 0.0, 1.0) : 0;
+          if (std::hypot(p.x - a.x - t * dx, p.u - a.u - t * du) <= kToleranceMm) return true;
+        }
+      return false;
+    };
+    for (const Cut& c : plan.cuts)
+      for (const PlanPoint& p : c.points) ++corners, unmatchedCorners += !onCut({mirrored(p.x), p.u});
+    INFO(unmatchedFolds << " of " << plan.folds.size() << " folds and " << unmatchedCorners << " of " << corners
+                        << " cut corners have no mirror image");
+    CHECK(unmatchedFolds == 0);
+    CHECK(unmatchedCorners == 0);
+  }
+}

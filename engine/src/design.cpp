@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -241,6 +242,7 @@ struct FitInputs {
   const Segmentation& segmentation;
   const Maps45& modelMaps;
   const Segmentation& modelSegmentation;
+  bool mirror = false;  ///< mirror the left half's strips onto the right (mirrorSymmetric maps)
 };
 
 // One construction, start to finish (validated options): its stages go to `reached` with
@@ -268,7 +270,9 @@ Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGu
   detail::SupportSettings support{cellsFor(options.supportWidthMm, p),
                                   options.minFoldLengthMm > 0 ? cellsFor(options.minFoldLengthMm, p) : 0,
                                   options.maxSupportRounds};
-  const std::vector<Strip> strips = detail::chooseStrips(maps, segmentation, shape, slice);
+  const bool mirror = inputs.mirror;
+  const std::vector<Strip> strips = mirror ? detail::mirroredStrips(detail::chooseStrips(maps, segmentation, shape, slice), shape.columns)
+                                           : detail::chooseStrips(maps, segmentation, shape, slice);
   const bool boxesChosen = construction == Construction::Box;
   std::vector<bool> box(strips.size(), boxesChosen);
   std::vector<bool> carry;
@@ -281,8 +285,21 @@ Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGu
 
   for (int attempt = 0; attempt < 3; ++attempt) {
     PlaneGrid grid = detail::sliceStrips(maps, guides, shape, strips, box, slice, carry);
+    // A mirror-symmetric model's right half is its left half mirrored, supports included while
+    // they still prove every patch rigid.
+    if (mirror) detail::mirrorLeftHalf(grid);
     reached("stabilise", kSlicedShare);
-    const detail::StabiliseOutcome outcome = detail::stabilise(grid, strips, support);
+    detail::StabiliseOutcome outcome = detail::stabilise(grid, strips, support);
+    if (mirror && outcome.proven && !outcome.supports.empty()) {
+      PlaneGrid mirrored = grid;
+      detail::mirrorLeftHalf(mirrored);
+      detail::StabiliseOutcome again = detail::stabilise(mirrored, strips, support);
+      if (again.proven) {
+        grid = std::move(mirrored);
+        again.supports.insert(again.supports.begin(), outcome.supports.begin(), outcome.supports.end());
+        outcome = std::move(again);
+      }
+    }
     if (!outcome.proven && attempt < 2) {
       bool more = false;
       for (size_t s = 0; s < strips.size(); ++s)
@@ -332,7 +349,7 @@ Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGu
     std::vector<detail::Sill> sills;
     if (withSills && !holes.empty()) {
       PlaneGrid withFlaps = grid;
-      std::vector<detail::Sill> added = detail::addSills(withFlaps, maps);
+      std::vector<detail::Sill> added = detail::addSills(withFlaps, maps, mirror);
       if (!added.empty()) {
         auto rebuilt = detail::buildChecked(withFlaps, checks);
         if (!rebuilt.isOk()) return rebuilt.status();
@@ -514,6 +531,9 @@ constexpr double kStaircaseShare = 0.55;
 // Where Auto's two extra cards start when none of the others beats the naive card: they take
 // about a third of a run that makes them.
 constexpr double kRescueShare = 2.0 / 3;
+// How much more wrong (mismatchScore points) a mirror-symmetric card may be than the card it
+// replaces: four cuts' worth.
+constexpr double kMirrorAllowance = 4 * detail::kScorePerCut;
 
 // No card depends on another: natively half of them are made on a second thread meanwhile;
 // without threads (wasm) those are made when their results are asked for.
@@ -556,6 +576,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       maps, segmentation, cellsFor(std::max(options.minPatchWidthMm, options.minFoldLengthMm), maps.pitchMm));
   const bool widen = widened.cells > 0;
   const FitInputs own{maps, segmentation, maps, segmentation};
+  const FitInputs mirroredOwn{maps, segmentation, maps, segmentation, true};
   const FitInputs thick{widened.maps, widened.segmentation, maps, segmentation};
   const detail::SliceGuides guides = detail::sliceGuides(maps, model);
   const detail::OpeningGuides openingGuides = detail::openingGuides(maps);
@@ -638,6 +659,8 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   if (refit) cards.push_back(std::move(mine.back()));
   for (const Result<Design>& candidate : cards)
     if (!candidate.isOk()) return candidate.status();
+  const size_t rescueFrom = cards.size();
+  std::optional<NaiveBar> bar;
   if (options.beatBaselineStripGapMm > 0) {
     // When no card clears the naive card's bar, two more are fitted with coarser strips (fewer
     // cuts) and sills (more surface).
@@ -645,9 +668,9 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     if (!naive.isOk()) return naive.status();
     auto naiveFidelity = detail::measureFidelity(naive.value(), maps, card, metrics, model);
     if (!naiveFidelity.isOk()) return naiveFidelity.status();
-    const NaiveBar bar{naiveFidelity.value()};
-    const auto clears = [&bar](const Result<Design>& candidate) { return bar.clearedBy(candidate.value().report); };
-    const auto mendable = [&bar](const Result<Design>& candidate) { return bar.mendable(candidate.value().report); };
+    bar = NaiveBar{naiveFidelity.value()};
+    const auto clears = [&bar](const Result<Design>& candidate) { return bar->clearedBy(candidate.value().report); };
+    const auto mendable = [&bar](const Result<Design>& candidate) { return bar->mendable(candidate.value().report); };
     if (std::none_of(cards.begin(), cards.end(), clears) && std::any_of(cards.begin(), cards.end(), mendable)) {
       reached("rescue", kRescueShare);
       DesignOptions coarse = options;
@@ -669,6 +692,23 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     const DesignReport& r = cards[k].value().report;
     const DesignReport& b = cards[best].value().report;
     if (r.beatsBaseline != b.beatsBaseline ? r.beatsBaseline : mismatchScore(r) < mismatchScore(b)) best = k;
+  }
+  // A model that is its own mirror image gets the card kept, fitted again with its right half
+  // the left's mirror image (issue 26), unless that gets more than kMirrorAllowance points more
+  // wrong or loses the naive card's bar: the sweep from the left places the right half's cuts
+  // and folds unlike the left's, which a visitor sees at once on a symmetric model.
+  if (detail::mirrorSymmetric(maps)) {
+    const DesignReport& b = cards[best].value().report;
+    DesignOptions fit = options;
+    fit.surfaceMissCostMm = b.surfaceMissCostMm;
+    fit.frontWeight = b.frontWeight;
+    fit.stripGapMm = b.stripGapMm;
+    auto symmetric = fitted(mirroredOwn, fit, b.construction, silent, best >= rescueFrom);
+    if (!symmetric.isOk()) return symmetric.status();
+    DesignReport& r = symmetric.value().report;
+    r.beatsBaseline = bar && bar->clearedBy(r);
+    if ((r.beatsBaseline || !b.beatsBaseline) && mismatchScore(r) <= mismatchScore(b) + kMirrorAllowance)
+      cards[best] = std::move(symmetric);
   }
   cards[best].value().report.grade = gradeDesign(cards[best].value().report);
   return std::move(cards[best]);

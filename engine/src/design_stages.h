@@ -141,6 +141,20 @@ struct SliceSettings {
 std::vector<Strip> chooseStrips(const Maps45& maps, const Segmentation& segmentation, const GridShape& shape,
                                 const SliceSettings& settings);
 
+/// Whether the maps are their own mirror image across the card's centre (column i against
+/// columns - 1 - i): the cells where one of the pair shows the model and the other does not,
+/// or their depths differ by more than two pitches, are at most 1 % of the model's cells.
+bool mirrorSymmetric(const Maps45& maps);
+
+/// Strips made mirror-symmetric: those of `strips` left of the one holding the left centre
+/// column, one middle strip from that one's first column to its mirror image, and the left
+/// ones mirrored. For a model whose maps are mirrorSymmetric, a sweep from the left alone
+/// would place the right half's strips, and so its cuts and folds, unlike the left's.
+std::vector<Strip> mirroredStrips(const std::vector<Strip>& strips, int columns);
+
+/// Gives every column right of the centre the keys of its mirror image on the left.
+void mirrorLeftHalf(PlaneGrid& grid);
+
 /// What the fit reads of the maps besides their depths and normals. It depends on the maps
 /// alone, so a design computes it once for all its slicings.
 struct SliceGuides {
@@ -250,8 +264,9 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGui
 /// opening is cut out with the opening. The post is a V minWidthCells wide at one end of the
 /// flap, at the depth of its back edge, rising through the opening to the H above, which it
 /// meets where that H is exactly that deep; of the two ends, the one whose post hides fewer
-/// well-shown cells. A sill is made only where it shows more cells well than it hides, at most
-/// one per opening. Only the exact checks can tell whether the card still stands.
+/// well-shown cells; with centredPost, in the middle of the flap instead (a mirror-symmetric
+/// card). A sill is made only where it shows more cells well than it hides, at most one per
+/// opening. Only the exact checks can tell whether the card still stands.
 struct Sill {
   int first = 0, last = 0;          ///< the flap's columns
   int postFirst = 0, postLast = 0;  ///< the post's columns
@@ -259,7 +274,7 @@ struct Sill {
   double backDepthMm = 0;           ///< depth of the flap's back edge, the post's plane
   size_t cells = 0;                 ///< cells whose plane changed
 };
-std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps);
+std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps, bool centredPost);
 
 /// Spec 3.5, the vector part (smooth_holes.cpp): each hole's cell-staircase outline moves onto
 /// the model's vector contours where they run within 0.75 pitch of it, then becomes the polygon

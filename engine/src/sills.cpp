@@ -10,6 +10,7 @@
 #include <cmath>
 #include <map>
 #include <utility>
+#include <vector>
 
 #include "design_stages.h"
 #include "numbers.h"
@@ -38,7 +39,7 @@ struct SillLayout {
 
 }  // namespace
 
-std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps) {
+std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps, bool centredPost) {
   const GridShape& g = grid.shape;
   const int w = g.minWidthCells, t = g.topRows;
   const double p = g.pitchMm, tolerance = kMetrics.surfaceToleranceMm;
@@ -139,7 +140,10 @@ std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps) {
     // flap up to the H above, which it meets where that H is exactly that deep.
     long bestLoss = 0;
     bool placed = false;
-    for (const int postFirst : {sill.first, sill.last - w + 1}) {
+    // A mirror-symmetric card's post stands in the flap's middle, where its mirror image is.
+    const int middle = (sill.first + sill.last + 1 - w) / 2;
+    const std::vector<int> ends = centredPost ? std::vector<int>{middle} : std::vector<int>{sill.first, sill.last - w + 1};
+    for (const int postFirst : ends) {
       long loss = 0;
       int32_t top = kHoleKey;
       int topRow = -1;

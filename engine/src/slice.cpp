@@ -79,6 +79,40 @@ std::vector<Strip> chooseStrips(const Maps45& maps, const Segmentation& segmenta
   return strips;
 }
 
+bool mirrorSymmetric(const Maps45& maps) {
+  const size_t columns = size_t(maps.columns);
+  size_t model = 0, differing = 0;
+  for (size_t j = 0; j < size_t(maps.rows); ++j)
+    for (size_t i = 0; i < columns; ++i) {
+      const size_t a = j * columns + i, b = j * columns + columns - 1 - i;
+      model += maps.triangle[a] >= 0;
+      differing += (maps.triangle[a] >= 0) != (maps.triangle[b] >= 0) ||
+                   std::fabs(maps.depthMm[a] - maps.depthMm[b]) > 2 * maps.pitchMm;
+    }
+  return model > 0 && 100 * differing <= model;
+}
+
+std::vector<Strip> mirroredStrips(const std::vector<Strip>& strips, int columns) {
+  const int centre = (columns - 1) / 2;
+  std::vector<Strip> out;
+  for (const Strip& s : strips) {
+    if (s.last < centre) {
+      out.push_back(s);
+      continue;
+    }
+    out.push_back({s.first, columns - 1 - s.first});
+    break;
+  }
+  for (size_t k = out.size() - 1; k-- > 0;) out.push_back({columns - 1 - out[k].last, columns - 1 - out[k].first});
+  return out;
+}
+
+void mirrorLeftHalf(PlaneGrid& grid) {
+  const GridShape& g = grid.shape;
+  for (int j = 0; j < g.rows; ++j)
+    for (int i = g.columns - g.columns / 2; i < g.columns; ++i) grid.keys[g.cell(i, j)] = grid.keys[g.cell(g.columns - 1 - i, j)];
+}
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
