@@ -216,7 +216,8 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm);
 
 /// Thin parts widened (widen.cpp): along every row of the 45-degree maps and of the front map,
 /// a run of model cells narrower than minWidthCells, with only the base (back or floor) around
-/// it, is drawn minWidthCells wide, centred on it, each added cell a copy of the run's nearer
+/// it, of a part that stays that thin over at least 2 minWidthCells rows, is drawn
+/// minWidthCells wide, centred on it, each added cell a copy of the run's nearer
 /// end (depth, normal, triangle, part, segment), wherever every cell it covers sees the base and
 /// the cell beyond each end does too (the widened part touches nothing). The segments' cell
 /// counts and column extents grow with their cells. The designer fits and cuts these maps and

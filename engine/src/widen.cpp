@@ -13,11 +13,20 @@ namespace popcard::detail {
 namespace {
 
 // Along each row of a columns-wide view, runs of `solid` cells narrower than w with `open` cells
-// (and no solid cell right beyond them) on both sides: each is widened to w cells, centred, by
-// copy(from, to) from its nearer end. Returns the rows x columns mask of cells added.
+// (and no solid cell right beyond them) on both sides. Of those, the runs of a part thin over a
+// length (their cells, 4-connected, span at least 2 w rows: a post, a leg, not the rounded top
+// of a silhouette, whose narrow rows are only its first one or two) are widened to w cells,
+// centred, by copy(from, to) from the nearer end. Returns the rows x columns mask of cells added.
 template <typename Solid, typename Open, typename Copy>
 std::vector<bool> widenRuns(int columns, int rows, int w, Solid&& solid, Open&& open, Copy&& copy) {
-  std::vector<bool> added(size_t(columns) * size_t(rows), false);
+  struct Run {
+    int j, first, last, from, to;
+  };
+  std::vector<Run> runs;
+  GridShape view;
+  view.columns = columns;
+  view.rows = rows;
+  std::vector<bool> thin(size_t(columns) * size_t(rows), false);
   for (int j = 0; j < rows; ++j)
     for (int i = 0; i < columns;) {
       if (!solid(i, j)) {
@@ -36,9 +45,32 @@ std::vector<bool> widenRuns(int columns, int rows, int w, Solid&& solid, Open&& 
       bool free = (from == 0 || !solid(from - 1, j)) && (to + 1 == columns || !solid(to + 1, j));
       for (int k = from; k <= to && free; ++k) free = (k >= first && k <= last) || open(k, j);
       if (!free) continue;
-      for (int k = from; k < first; ++k) copy(first, k, j), added[size_t(j) * size_t(columns) + size_t(k)] = true;
-      for (int k = last + 1; k <= to; ++k) copy(last, k, j), added[size_t(j) * size_t(columns) + size_t(k)] = true;
+      runs.push_back({j, first, last, from, to});
+      for (int k = first; k <= last; ++k) thin[view.cell(k, j)] = true;
     }
+  // The row span of each thin run's part.
+  std::vector<int32_t> part(thin.size(), -1);
+  std::vector<int> top, bottom;
+  for (const Run& r : runs) {
+    const size_t seed = view.cell(r.first, r.j);
+    if (part[seed] >= 0) continue;
+    const auto id = int32_t(top.size());
+    top.push_back(r.j), bottom.push_back(r.j);
+    part[seed] = id;
+    floodCells(view, {seed}, [&](size_t n, int, int j) {
+      if (!thin[n] || part[n] >= 0) return false;
+      part[n] = id;
+      top.back() = std::min(top.back(), j), bottom.back() = std::max(bottom.back(), j);
+      return true;
+    });
+  }
+  std::vector<bool> added(thin.size(), false);
+  for (const Run& r : runs) {
+    const auto id = size_t(part[view.cell(r.first, r.j)]);
+    if (bottom[id] - top[id] + 1 < 2 * w) continue;
+    for (int k = r.from; k < r.first; ++k) copy(r.first, k, r.j), added[view.cell(k, r.j)] = true;
+    for (int k = r.last + 1; k <= r.to; ++k) copy(r.last, k, r.j), added[view.cell(k, r.j)] = true;
+  }
   return added;
 }
 
