@@ -223,9 +223,9 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm);
 /// counts and column extents grow with their cells. The designer fits and cuts these maps and
 /// measures the card against the model's own.
 struct Widened {
-  Maps45 maps;
-  Segmentation segmentation;
-  size_t cells = 0;  ///< 45-degree cells added
+  Maps45 maps;                ///< empty when no 45-degree cell was added
+  Segmentation segmentation;  ///< likewise
+  size_t cells = 0;           ///< 45-degree cells added
 };
 Widened widenThinParts(const Maps45& maps, const Segmentation& segmentation, int minWidthCells);
 

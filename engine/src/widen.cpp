@@ -16,12 +16,12 @@ namespace {
 // (and no solid cell right beyond them) on both sides. Of those, the runs of a part thin over a
 // length (their cells, 4-connected, span at least 2 w rows: a post, a leg, not the rounded top
 // of a silhouette, whose narrow rows are only its first one or two) are widened to w cells,
-// centred, by copy(from, to) from the nearer end. Returns the rows x columns mask of cells added.
-template <typename Solid, typename Open, typename Copy>
-std::vector<bool> widenRuns(int columns, int rows, int w, Solid&& solid, Open&& open, Copy&& copy) {
-  struct Run {
-    int j, first, last, from, to;
-  };
+// centred: cells [from, first) and (last, to] of row j are to copy the run's nearer end.
+struct Run {
+  int j, first, last, from, to;
+};
+template <typename Solid, typename Open>
+std::vector<Run> thinRuns(int columns, int rows, int w, Solid&& solid, Open&& open) {
   std::vector<Run> runs;
   GridShape view;
   view.columns = columns;
@@ -64,52 +64,57 @@ std::vector<bool> widenRuns(int columns, int rows, int w, Solid&& solid, Open&& 
       return true;
     });
   }
-  std::vector<bool> added(thin.size(), false);
+  std::vector<Run> kept;
   for (const Run& r : runs) {
     const auto id = size_t(part[view.cell(r.first, r.j)]);
-    if (bottom[id] - top[id] + 1 < 2 * w) continue;
-    for (int k = r.from; k < r.first; ++k) copy(r.first, k, r.j), added[view.cell(k, r.j)] = true;
-    for (int k = r.last + 1; k <= r.to; ++k) copy(r.last, k, r.j), added[view.cell(k, r.j)] = true;
+    if (bottom[id] - top[id] + 1 >= 2 * w) kept.push_back(r);
   }
-  return added;
+  return kept;
+}
+
+template <typename Copy>
+void widen(const std::vector<Run>& runs, Copy&& copy) {
+  for (const Run& r : runs) {
+    for (int k = r.from; k < r.first; ++k) copy(r.first, k, r.j);
+    for (int k = r.last + 1; k <= r.to; ++k) copy(r.last, k, r.j);
+  }
 }
 
 }  // namespace
 
 Widened widenThinParts(const Maps45& maps, const Segmentation& segmentation, int minWidthCells) {
-  Widened out{maps, segmentation, 0};
-  Maps45& m = out.maps;
   const int columns = maps.columns;
   const auto cell = [columns](int i, int j) { return size_t(j) * size_t(columns) + size_t(i); };
-  const auto solid45 = [&](int i, int j) { return maps.triangle[cell(i, j)] >= 0; };
-  const auto open45 = [&](int i, int j) { return maps.triangle[cell(i, j)] < 0; };
-  const auto copy45 = [&](int from, int to, int j) {
+  const std::vector<Run> runs45 = thinRuns(
+      columns, maps.rows, minWidthCells, [&](int i, int j) { return maps.triangle[cell(i, j)] >= 0; },
+      [&](int i, int j) { return maps.triangle[cell(i, j)] < 0; });
+  // The front view sees the back where its depth is 0.
+  const std::vector<Run> runsFront = thinRuns(
+      columns, maps.frontRows, minWidthCells, [&](int i, int k) { return maps.frontDepthMm[cell(i, k)] > 0; },
+      [&](int i, int k) { return maps.frontDepthMm[cell(i, k)] <= 0; });
+  Widened out;
+  if (runs45.empty()) return out;  // most models: nothing to copy
+  out.maps = maps;
+  out.segmentation = segmentation;
+  Maps45& m = out.maps;
+  // The segments' extents follow, since strips break at them (chooseStrips).
+  widen(runs45, [&](int from, int to, int j) {
     const size_t a = cell(from, j), b = cell(to, j);
     m.depthMm[b] = maps.depthMm[a];
     for (int k = 0; k < 3; ++k) m.normals[3 * b + size_t(k)] = maps.normals[3 * a + size_t(k)];
     m.triangle[b] = maps.triangle[a];
     m.part[b] = maps.part[a];
-    out.segmentation.segmentOfCell[b] = segmentation.segmentOfCell[a];
-  };
-  const std::vector<bool> added = widenRuns(columns, maps.rows, minWidthCells, solid45, open45, copy45);
-  // The front view sees the back where its depth is 0.
-  const auto solidFront = [&](int i, int k) { return maps.frontDepthMm[cell(i, k)] > 0; };
-  const auto openFront = [&](int i, int k) { return maps.frontDepthMm[cell(i, k)] <= 0; };
-  const auto copyFront = [&](int from, int to, int k) {
+    const int32_t id = segmentation.segmentOfCell[a];
+    out.segmentation.segmentOfCell[b] = id;
+    Segment& s = out.segmentation.segments[size_t(id)];
+    ++s.cellCount, ++out.cells;
+    s.minColumn = std::min(s.minColumn, to), s.maxColumn = std::max(s.maxColumn, to);
+  });
+  widen(runsFront, [&](int from, int to, int k) {
     const size_t a = cell(from, k), b = cell(to, k);
     m.frontDepthMm[b] = maps.frontDepthMm[a];
     for (int n = 0; n < 3; ++n) m.frontNormals[3 * b + size_t(n)] = maps.frontNormals[3 * a + size_t(n)];
-  };
-  widenRuns(columns, maps.frontRows, minWidthCells, solidFront, openFront, copyFront);
-  // The segments' extents follow, since strips break at them (chooseStrips).
-  for (int j = 0; j < maps.rows; ++j)
-    for (int i = 0; i < columns; ++i) {
-      if (!added[cell(i, j)]) continue;
-      ++out.cells;
-      Segment& s = out.segmentation.segments[size_t(out.segmentation.segmentOfCell[cell(i, j)])];
-      ++s.cellCount;
-      s.minColumn = std::min(s.minColumn, i), s.maxColumn = std::max(s.maxColumn, i);
-    }
+  });
   return out;
 }
 
