@@ -510,6 +510,73 @@ TEST_CASE("openings: a frame's and a floating slab's are cut, the torus' flanks'
     }
 }
 
+// Issue 27: a colonnade of six free columns, 5 mm square, on a step under a slab roof. Between
+// the columns the 45-degree view sees the back (above the step) and the step's top (below): each
+// gap must be open on the card, the back showing through an opening from the roof's underside
+// down to the step, and the step's top shown in the gap by the step's own H, not hidden behind a
+// wall in the columns' plane.
+TEST_CASE("a colonnade shows every gap between its columns open down to the step", "[design]") {
+  std::vector<std::array<float, 6>> boxes{{100, 174, 0, 4, 0, 36}, {100, 174, 52, 58, 0, 30}};
+  for (float x = 102; x < 170; x += 13) boxes.push_back({x, x + 5, 4, 52, 25, 30});
+  const Design d = designAsIs(boxesMesh(boxes));
+  requireValid(d);
+  const auto near = [](const std::optional<Point3>& p, double y, double z) {
+    return p && std::fabs(p->y - y) < 0.6 && std::fabs(p->z - z) < 0.6;
+  };
+  for (int k = 0; k < 6; ++k) {
+    const double column = 104.5 + 13 * k;
+    INFO("column at x = " << column);
+    CHECK(near(shownAt(d.plan, {column, 0}), 30, 30));  // its front, 30 mm up
+    if (k == 5) continue;
+    const double gap = column + 6.5;
+    INFO("gap at x = " << gap);
+    // Through the gap the model shows the back for u in (4, 22) (under the roof, whose front
+    // bottom edge is at u = 52 - 30) and the step's top (y = 4, z = 4 - u) below.
+    for (double u = 5; u <= 21; u += 2) {
+      INFO("u = " << u);
+      CHECK(!shownAt(d.plan, {gap, u}));
+    }
+    for (double u = -20; u <= 2; u += 2) {
+      INFO("u = " << u);
+      CHECK(near(shownAt(d.plan, {gap, u}), 4, 4 - u));
+    }
+    CHECK(near(shownAt(d.plan, {gap, 25}), 55, 30));  // the roof's front over the gap
+  }
+  CHECK(d.report.fidelity.contourDifference45Percent < 5);
+  CHECK(d.report.fidelity.contourDifferenceFrontPercent < 5);
+}
+
+// Issue 27: posts thinner than the minimum patch width (1 and 0.5 mm square, 30 mm high,
+// standing on the floor 14 mm in front of the back) beside a block. Each is drawn w_min (2 mm)
+// wide, centred on it to within half a pitch, since it collides with nothing there, and the
+// report does not list it as dropped. (Without widening, the 0.5 mm post is left out.)
+TEST_CASE("thin posts beside a block are widened to the minimum patch width and kept", "[design]") {
+  const Design d = designAsIs(boxesMesh({{110, 130, 0, 20, 0, 20}, {150, 151, 0, 30, 14, 15}, {160, 160.5f, 0, 30, 14, 14.5f}}));
+  requireValid(d);
+  const auto onPost = [&](double x, double y) {
+    const std::optional<Point3> shown = shownAt(d.plan, {x, y - 15});
+    return shown && std::fabs(shown->y - y) < 0.6 && std::fabs(shown->z - 15) < 0.6;
+  };
+  // Per post: its middle, the cells within its widened 2 mm, and beyond them.
+  struct Post {
+    double middle, from, to;
+  };
+  for (const Post post : {Post{150.5, 149.5, 151.5}, Post{160.25, 159.5, 161.5}}) {
+    INFO("post at x = " << post.middle);
+    for (const double y : {3.0, 15.0, 27.0}) {
+      INFO("y = " << y);
+      CHECK(onPost(post.middle, y));
+      CHECK(onPost(post.from + 0.1, y));
+      CHECK(onPost(post.to - 0.1, y));
+      CHECK(!onPost(post.from - 0.6, y));
+      CHECK(!onPost(post.to + 0.6, y));
+    }
+    CHECK(std::none_of(d.report.changes.begin(), d.report.changes.end(), [&](const DesignChange& c) {
+      return c.kind == DesignChange::Kind::Dropped && c.xMinMm < post.to && c.xMaxMm > post.from;
+    }));
+  }
+}
+
 // A slab 5 mm thick floating 50 mm up, beside a box on the floor: the fit alone dropped it (the
 // wall down to the floor cost more than leaving it out), so its strips are tried again carrying
 // it, and that card scores better. The same slab jutting out of the back 70 mm up.
@@ -785,4 +852,51 @@ TEST_CASE("bad options and mismatched inputs are InvalidArgument", "[design]") {
   broken.segmentOfCell.pop_back();
   auto r = designParallel(house.maps, broken, card);
   CHECK(r.status().code() == ErrorCode::InvalidArgument);
+}
+
+// Issue 26, item 11: a model that is its own mirror image across the card's centre gets a card
+// that is too. On the Small card (150 x 75 + 75 mm) at the default pitch, every fold and every
+// cut corner of the sphere's plan has a mirror image within 1 mm (a cut's corner, on a cut).
+// The torus' is not there yet: its mirrored card (a sill with its post in the middle) needs 31
+// cuts to the naive card's 30, so Auto keeps the one-sided card that clears the naive bar.
+TEST_CASE("mirror-symmetric models give mirror-symmetric cards", "[design]") {
+  Card small;
+  small.widthMm = 150;
+  small.backHeightMm = small.floorDepthMm = 75;
+  for (const char* file : {"sphere.glb"}) {
+    INFO(file);
+    auto designed = designFromMesh(test::loadSharedModel(file), small);
+    REQUIRE(designed.isOk());
+    const Plan& plan = designed.value().plan;
+    requireValid(designed.value());
+    constexpr double kToleranceMm = 1;
+    const auto mirrored = [&](double x) { return small.widthMm - x; };
+    size_t unmatchedFolds = 0, unmatchedCorners = 0, corners = 0;
+    for (const Fold& f : plan.folds) {
+      const double lo = std::min(f.a.x, f.b.x), hi = std::max(f.a.x, f.b.x);
+      unmatchedFolds += std::none_of(plan.folds.begin(), plan.folds.end(), [&](const Fold& g) {
+        return std::fabs(g.a.u - f.a.u) <= kToleranceMm &&
+               std::fabs(std::min(g.a.x, g.b.x) - mirrored(hi)) <= kToleranceMm &&
+               std::fabs(std::max(g.a.x, g.b.x) - mirrored(lo)) <= kToleranceMm;
+      });
+    }
+    // A cut corner's mirror image lies on a cut: the hole outlines, simplified to the fewest
+    // edges within 2 pitches of their cells (smooth_holes.cpp), need not have mirrored corners.
+    const auto onCut = [&](PlanPoint p) {
+      for (const Cut& c : plan.cuts)
+        for (size_t k = 1; k < c.points.size(); ++k) {
+          const PlanPoint a = c.points[k - 1], b = c.points[k];
+          const double dx = b.x - a.x, du = b.u - a.u, len2 = dx * dx + du * du;
+          const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.u - a.u) * du) / len2, 0.0, 1.0) : 0;
+          if (std::hypot(p.x - a.x - t * dx, p.u - a.u - t * du) <= kToleranceMm) return true;
+        }
+      return false;
+    };
+    for (const Cut& c : plan.cuts)
+      for (const PlanPoint& p : c.points) ++corners, unmatchedCorners += !onCut({mirrored(p.x), p.u});
+    INFO(unmatchedFolds << " of " << plan.folds.size() << " folds and " << unmatchedCorners << " of " << corners
+                        << " cut corners have no mirror image");
+    CHECK(unmatchedFolds == 0);
+    CHECK(unmatchedCorners == 0);
+  }
 }

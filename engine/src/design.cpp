@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -234,14 +235,25 @@ Result<Built> buildChecked(const PlaneGrid& grid, const CheckOptions& checks) {
 
 namespace {
 
+// The maps and segmentation a card is fitted to (the model's, its thin parts widened), and the
+// model's own, which the report's losses are counted on.
+struct FitInputs {
+  const Maps45& maps;
+  const Segmentation& segmentation;
+  const Maps45& modelMaps;
+  const Segmentation& modelSegmentation;
+  bool mirror = false;  ///< mirror the left half's strips onto the right (mirrorSymmetric maps)
+};
+
 // One construction, start to finish (validated options): its stages go to `reached` with
 // fractions of its own run. The strips over any of carryColumns (empty: none) carry floating
 // parts (sliceStrips). withSills adds sills (detail::addSills) to the openings.
-Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides& guides,
-                                  const detail::OpeningGuides& openingGuides, const Segmentation& segmentation,
-                                  const Card& card, const DesignOptions& options, Construction construction,
+Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGuides& guides,
+                                  const detail::OpeningGuides& openingGuides, const Card& card, const DesignOptions& options, Construction construction,
                                   bool withSills, const DesignProgress& reached,
                                   const std::vector<bool>& carryColumns = {}) {
+  const Maps45& maps = inputs.maps;
+  const Segmentation& segmentation = inputs.segmentation;
   reached("slice", 0);
   const double p = maps.pitchMm;
   GridShape shape;
@@ -258,7 +270,9 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
   detail::SupportSettings support{cellsFor(options.supportWidthMm, p),
                                   options.minFoldLengthMm > 0 ? cellsFor(options.minFoldLengthMm, p) : 0,
                                   options.maxSupportRounds};
-  const std::vector<Strip> strips = detail::chooseStrips(maps, segmentation, shape, slice);
+  const bool mirror = inputs.mirror;
+  const std::vector<Strip> strips = mirror ? detail::mirroredStrips(detail::chooseStrips(maps, segmentation, shape, slice), shape.columns)
+                                           : detail::chooseStrips(maps, segmentation, shape, slice);
   const bool boxesChosen = construction == Construction::Box;
   std::vector<bool> box(strips.size(), boxesChosen);
   std::vector<bool> carry;
@@ -271,8 +285,21 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
 
   for (int attempt = 0; attempt < 3; ++attempt) {
     PlaneGrid grid = detail::sliceStrips(maps, guides, shape, strips, box, slice, carry);
+    // A mirror-symmetric model's right half is its left half mirrored, supports included while
+    // they still prove every patch rigid.
+    if (mirror) detail::mirrorLeftHalf(grid);
     reached("stabilise", kSlicedShare);
-    const detail::StabiliseOutcome outcome = detail::stabilise(grid, strips, support);
+    detail::StabiliseOutcome outcome = detail::stabilise(grid, strips, support);
+    if (mirror && outcome.proven && !outcome.supports.empty()) {
+      PlaneGrid mirrored = grid;
+      detail::mirrorLeftHalf(mirrored);
+      detail::StabiliseOutcome again = detail::stabilise(mirrored, strips, support);
+      if (again.proven) {
+        grid = std::move(mirrored);
+        again.supports.insert(again.supports.begin(), outcome.supports.begin(), outcome.supports.end());
+        outcome = std::move(again);
+      }
+    }
     if (!outcome.proven && attempt < 2) {
       bool more = false;
       for (size_t s = 0; s < strips.size(); ++s)
@@ -322,7 +349,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
     std::vector<detail::Sill> sills;
     if (withSills && !holes.empty()) {
       PlaneGrid withFlaps = grid;
-      std::vector<detail::Sill> added = detail::addSills(withFlaps, maps);
+      std::vector<detail::Sill> added = detail::addSills(withFlaps, maps, mirror);
       if (!added.empty()) {
         auto rebuilt = detail::buildChecked(withFlaps, checks);
         if (!rebuilt.isOk()) return rebuilt.status();
@@ -365,7 +392,7 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
     r.stable = true;
     r.stripCount = strips.size();
     describe(plan, grid, patches, r);
-    segmentLosses(maps, segmentation, grid, options.gapMm, size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r);
+    segmentLosses(inputs.modelMaps, inputs.modelSegmentation, grid, options.gapMm, size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r);
     for (const detail::CellRegion& t : thin)
       r.changes.push_back(changeOverColumns(
           DesignChange::Kind::Dropped, t.first, t.last, p,
@@ -504,6 +531,9 @@ constexpr double kStaircaseShare = 0.55;
 // Where Auto's two extra cards start when none of the others beats the naive card: they take
 // about a third of a run that makes them.
 constexpr double kRescueShare = 2.0 / 3;
+// How much more wrong (mismatchScore points) a mirror-symmetric card may be than the card it
+// replaces: four cuts' worth.
+constexpr double kMirrorAllowance = 4 * detail::kScorePerCut;
 
 // No card depends on another: natively half of them are made on a second thread meanwhile;
 // without threads (wasm) those are made when their results are asked for.
@@ -537,17 +567,31 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     return [&reached, from, to](std::string_view stage, double fraction) { reached(stage, from + (to - from) * fraction); };
   };
   // The report's metrics: the default tolerances at the maps' pitch. The model's contours at
-  // those serve the fit and the metrics of every card built here.
+  // those serve the fit and the metrics of every card built here; where thin parts were
+  // widened, the fit reads the widened maps' contours.
   FidelityOptions metrics;
   metrics.pitchMm = maps.pitchMm;
   const detail::ModelContours model = detail::modelContours(maps, metrics.contourDepthJumpMm, metrics.contourCreaseDeg);
+  const detail::Widened widened = detail::widenThinParts(
+      maps, segmentation, cellsFor(std::max(options.minPatchWidthMm, options.minFoldLengthMm), maps.pitchMm));
+  const bool widen = widened.cells > 0;
+  const FitInputs own{maps, segmentation, maps, segmentation};
+  const FitInputs mirroredOwn{maps, segmentation, maps, segmentation, true};
+  const FitInputs thick{widened.maps, widened.segmentation, maps, segmentation};
   const detail::SliceGuides guides = detail::sliceGuides(maps, model);
   const detail::OpeningGuides openingGuides = detail::openingGuides(maps);
+  const detail::SliceGuides thickGuides =
+      widen ? detail::sliceGuides(widened.maps, detail::modelContours(widened.maps, metrics.contourDepthJumpMm,
+                                                                      metrics.contourCreaseDeg))
+            : detail::SliceGuides{};
+  const detail::OpeningGuides thickOpeningGuides = widen ? detail::openingGuides(widened.maps) : detail::OpeningGuides{};
   const DesignProgress silent = [](std::string_view, double) {};
-  const auto measured = [&](const DesignOptions& fit, Construction construction, const DesignProgress& progress,
-                            bool withSills = false) -> Result<Design> {
-    auto design =
-        designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, withSills, progress);
+  const auto fitted = [&](const FitInputs& inputs, const DesignOptions& fit, Construction construction,
+                          const DesignProgress& progress, bool withSills) -> Result<Design> {
+    const bool thin = &inputs == &thick;
+    const detail::SliceGuides& sliceGuides = thin ? thickGuides : guides;
+    const detail::OpeningGuides& holeGuides = thin ? thickOpeningGuides : openingGuides;
+    auto design = designConstruction(inputs, sliceGuides, holeGuides, card, fit, construction, withSills, progress);
     if (!design.isOk()) return design;
     if (Status s = measure(design.value(), maps, model, card, metrics); !s.isOk()) return s;
     // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
@@ -555,15 +599,26 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     // carrying it, and the card that gets less wrong is kept.
     const std::vector<bool> carried = droppedColumns(design.value().report, segmentation, maps);
     if (carried.empty()) return design;
-    auto again = designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, withSills, silent,
-                                    carried);
+    auto again = designConstruction(inputs, sliceGuides, holeGuides, card, fit, construction, withSills, silent, carried);
     if (!again.isOk()) return again.status();
     if (Status s = measure(again.value(), maps, model, card, metrics); !s.isOk()) return s;
     if (mismatchScore(again.value().report) < mismatchScore(design.value().report)) return again;
     return design;
   };
+  const auto measured = [&](const DesignOptions& fit, Construction construction, const DesignProgress& progress,
+                            bool withSills = false) { return fitted(own, fit, construction, progress, withSills); };
+  // Widening thin parts shows them, and costs what the widened cells and their cuts add (the
+  // spider's many legs become more paper than spider): the widened fit is one more candidate,
+  // kept only when it gets less wrong.
+  const auto thicker = [&](Result<Design> design, Construction construction) -> Result<Design> {
+    if (!widen || !design.isOk()) return design;
+    auto other = fitted(thick, options, construction, silent, false);
+    if (!other.isOk()) return other.status();
+    if (mismatchScore(other.value().report) < mismatchScore(design.value().report)) return other;
+    return design;
+  };
   if (options.construction != Construction::Auto) {
-    auto one = measured(options, options.construction, share(0, 1));
+    auto one = thicker(measured(options, options.construction, share(0, 1)), options.construction);
     if (!one.isOk()) return one;
     one.value().report.grade = gradeDesign(one.value().report);
     reached("done", 1);
@@ -587,11 +642,11 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   auto others = std::async(kOtherThread, [&] {
     std::vector<Result<Design>> made;
     if (refit) made.push_back(measured(surfaceFirst, Construction::Staircase, silent));
-    made.push_back(measured(options, Construction::Box, silent));
+    made.push_back(thicker(measured(options, Construction::Box, silent), Construction::Box));
     return made;
   });
   std::vector<Result<Design>> mine;
-  mine.push_back(measured(options, Construction::Staircase, share(0, stairsShare)));
+  mine.push_back(thicker(measured(options, Construction::Staircase, share(0, stairsShare)), Construction::Staircase));
   if (refit) mine.push_back(measured(surfaceFirst, Construction::Box, refitStarts));
   reached("compare", refit ? 0.5 : kStaircaseShare);
   std::vector<Result<Design>> theirs = others.get();
@@ -604,6 +659,8 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   if (refit) cards.push_back(std::move(mine.back()));
   for (const Result<Design>& candidate : cards)
     if (!candidate.isOk()) return candidate.status();
+  const size_t rescueFrom = cards.size();
+  std::optional<NaiveBar> bar;
   if (options.beatBaselineStripGapMm > 0) {
     // When no card clears the naive card's bar, two more are fitted with coarser strips (fewer
     // cuts) and sills (more surface).
@@ -611,9 +668,9 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     if (!naive.isOk()) return naive.status();
     auto naiveFidelity = detail::measureFidelity(naive.value(), maps, card, metrics, model);
     if (!naiveFidelity.isOk()) return naiveFidelity.status();
-    const NaiveBar bar{naiveFidelity.value()};
-    const auto clears = [&bar](const Result<Design>& candidate) { return bar.clearedBy(candidate.value().report); };
-    const auto mendable = [&bar](const Result<Design>& candidate) { return bar.mendable(candidate.value().report); };
+    bar = NaiveBar{naiveFidelity.value()};
+    const auto clears = [&bar](const Result<Design>& candidate) { return bar->clearedBy(candidate.value().report); };
+    const auto mendable = [&bar](const Result<Design>& candidate) { return bar->mendable(candidate.value().report); };
     if (std::none_of(cards.begin(), cards.end(), clears) && std::any_of(cards.begin(), cards.end(), mendable)) {
       reached("rescue", kRescueShare);
       DesignOptions coarse = options;
@@ -635,6 +692,23 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     const DesignReport& r = cards[k].value().report;
     const DesignReport& b = cards[best].value().report;
     if (r.beatsBaseline != b.beatsBaseline ? r.beatsBaseline : mismatchScore(r) < mismatchScore(b)) best = k;
+  }
+  // A model that is its own mirror image gets the card kept, fitted again with its right half
+  // the left's mirror image (issue 26), unless that gets more than kMirrorAllowance points more
+  // wrong or loses the naive card's bar: the sweep from the left places the right half's cuts
+  // and folds unlike the left's, which a visitor sees at once on a symmetric model.
+  if (detail::mirrorSymmetric(maps)) {
+    const DesignReport& b = cards[best].value().report;
+    DesignOptions fit = options;
+    fit.surfaceMissCostMm = b.surfaceMissCostMm;
+    fit.frontWeight = b.frontWeight;
+    fit.stripGapMm = b.stripGapMm;
+    auto symmetric = fitted(mirroredOwn, fit, b.construction, silent, best >= rescueFrom);
+    if (!symmetric.isOk()) return symmetric.status();
+    DesignReport& r = symmetric.value().report;
+    r.beatsBaseline = bar && bar->clearedBy(r);
+    if ((r.beatsBaseline || !b.beatsBaseline) && mismatchScore(r) <= mismatchScore(b) + kMirrorAllowance)
+      cards[best] = std::move(symmetric);
   }
   cards[best].value().report.grade = gradeDesign(cards[best].value().report);
   return std::move(cards[best]);

@@ -141,6 +141,20 @@ struct SliceSettings {
 std::vector<Strip> chooseStrips(const Maps45& maps, const Segmentation& segmentation, const GridShape& shape,
                                 const SliceSettings& settings);
 
+/// Whether the maps are their own mirror image across the card's centre (column i against
+/// columns - 1 - i): the cells where one of the pair shows the model and the other does not,
+/// or their depths differ by more than two pitches, are at most 1 % of the model's cells.
+bool mirrorSymmetric(const Maps45& maps);
+
+/// Strips made mirror-symmetric: those of `strips` left of the one holding the left centre
+/// column, one middle strip from that one's first column to its mirror image, and the left
+/// ones mirrored. For a model whose maps are mirrorSymmetric, a sweep from the left alone
+/// would place the right half's strips, and so its cuts and folds, unlike the left's.
+std::vector<Strip> mirroredStrips(const std::vector<Strip>& strips, int columns);
+
+/// Gives every column right of the centre the keys of its mirror image on the left.
+void mirrorLeftHalf(PlaneGrid& grid);
+
 /// What the fit reads of the maps besides their depths and normals. It depends on the maps
 /// alone, so a design computes it once for all its slicings.
 struct SliceGuides {
@@ -149,6 +163,11 @@ struct SliceGuides {
   std::vector<uint8_t> nearContour45, nearContourFront;
   /// Front cells that see the back through an opening the model encloses in the front view.
   std::vector<bool> enclosedFront;
+  /// Plan cells from which the 45-degree view sees the back or the floor through an opening the
+  /// model encloses in that view (not linked to the card's edge past the model), and the
+  /// model cells facing up right below such cells in their column (a step or floor seen
+  /// through a colonnade's gaps, a ring's inner bottom), which cutHoles opens down to.
+  std::vector<bool> enclosed45;
 };
 SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model);
 
@@ -195,6 +214,21 @@ struct Extension {
 };
 Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm);
 
+/// Thin parts widened (widen.cpp): along every row of the 45-degree maps and of the front map,
+/// a run of model cells narrower than minWidthCells, with only the base (back or floor) around
+/// it, of a part that stays that thin over at least 2 minWidthCells rows, is drawn
+/// minWidthCells wide, centred on it, each added cell a copy of the run's nearer
+/// end (depth, normal, triangle, part, segment), wherever every cell it covers sees the base and
+/// the cell beyond each end does too (the widened part touches nothing). The segments' cell
+/// counts and column extents grow with their cells. The designer fits and cuts these maps and
+/// measures the card against the model's own.
+struct Widened {
+  Maps45 maps;                ///< empty when no 45-degree cell was added
+  Segmentation segmentation;  ///< likewise
+  size_t cells = 0;           ///< 45-degree cells added
+};
+Widened widenThinParts(const Maps45& maps, const Segmentation& segmentation, int minWidthCells);
+
 /// What cutHoles reads of the maps besides their depths; it depends on the maps alone, so a
 /// design computes it once for all its cuttings.
 struct OpeningGuides {
@@ -216,6 +250,9 @@ OpeningGuides openingGuides(const Maps45& maps);
 /// overhang, in the wall down to the floor that carries it) is cut only if the volume metric it
 /// gives back exceeds kOpeningCuts * kScorePerCut points. Not cut either: an opening that would
 /// split a patch anyway (a ring-shaped opening), or of fewer cells than two 2 w_min squares.
+/// Below an opening cut, the V framing it gives its cells down to its fold onto the H below to
+/// that H where the H's plane shows the model there within gapMm in every column of the
+/// opening (the step seen between a colonnade's columns), unless the V would fall apart.
 /// `guides` is openingGuides of the maps.
 using Hole = CellRegion;
 std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGuides& guides, double gapMm);
@@ -228,8 +265,9 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGui
 /// opening is cut out with the opening. The post is a V minWidthCells wide at one end of the
 /// flap, at the depth of its back edge, rising through the opening to the H above, which it
 /// meets where that H is exactly that deep; of the two ends, the one whose post hides fewer
-/// well-shown cells. A sill is made only where it shows more cells well than it hides, at most
-/// one per opening. Only the exact checks can tell whether the card still stands.
+/// well-shown cells; with centredPost, in the middle of the flap instead (a mirror-symmetric
+/// card). A sill is made only where it shows more cells well than it hides, at most one per
+/// opening. Only the exact checks can tell whether the card still stands.
 struct Sill {
   int first = 0, last = 0;          ///< the flap's columns
   int postFirst = 0, postLast = 0;  ///< the post's columns
@@ -237,7 +275,7 @@ struct Sill {
   double backDepthMm = 0;           ///< depth of the flap's back edge, the post's plane
   size_t cells = 0;                 ///< cells whose plane changed
 };
-std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps);
+std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps, bool centredPost);
 
 /// Spec 3.5, the vector part (smooth_holes.cpp): each hole's cell-staircase outline moves onto
 /// the model's vector contours where they run within 0.75 pitch of it, then becomes the polygon

@@ -37,6 +37,10 @@ constexpr double kSeeThroughWeight = 0.25;
 // at 0.25, slabs 5 mm thick floating 40-80 mm up, or jutting out of the back that high, still
 // got no patch; at 0.05 all of them stand on legs.
 constexpr double kCarryWeight = 0.05;
+// The same where most of the strip's columns see the base through an opening the model
+// encloses in the 45-degree view (between a colonnade's columns, a ring's hole): cutHoles cuts
+// that out, so the plane there is hardly seen.
+constexpr double kEnclosedWeight = 0.05;
 
 // Columns stay in one strip while they differ by more than the gap on at most this many
 // minimum widths of rows; a contour crossing the profile obliquely differs on a few rows only.
@@ -73,6 +77,40 @@ std::vector<Strip> chooseStrips(const Maps45& maps, const Segmentation& segmenta
     strips.pop_back();
   }
   return strips;
+}
+
+bool mirrorSymmetric(const Maps45& maps) {
+  const size_t columns = size_t(maps.columns);
+  size_t model = 0, differing = 0;
+  for (size_t j = 0; j < size_t(maps.rows); ++j)
+    for (size_t i = 0; i < columns; ++i) {
+      const size_t a = j * columns + i, b = j * columns + columns - 1 - i;
+      model += maps.triangle[a] >= 0;
+      differing += (maps.triangle[a] >= 0) != (maps.triangle[b] >= 0) ||
+                   std::fabs(maps.depthMm[a] - maps.depthMm[b]) > 2 * maps.pitchMm;
+    }
+  return model > 0 && 100 * differing <= model;
+}
+
+std::vector<Strip> mirroredStrips(const std::vector<Strip>& strips, int columns) {
+  const int centre = (columns - 1) / 2;
+  std::vector<Strip> out;
+  for (const Strip& s : strips) {
+    if (s.last < centre) {
+      out.push_back(s);
+      continue;
+    }
+    out.push_back({s.first, columns - 1 - s.first});
+    break;
+  }
+  for (size_t k = out.size() - 1; k-- > 0;) out.push_back({columns - 1 - out[k].last, columns - 1 - out[k].first});
+  return out;
+}
+
+void mirrorLeftHalf(PlaneGrid& grid) {
+  const GridShape& g = grid.shape;
+  for (int j = 0; j < g.rows; ++j)
+    for (int i = g.columns - g.columns / 2; i < g.columns; ++i) grid.keys[g.cell(i, j)] = grid.keys[g.cell(g.columns - 1 - i, j)];
 }
 
 namespace {
@@ -435,10 +473,14 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
     pr.target[size_t(j)] = *mid;
   }
   const double below = carry ? kCarryWeight : kSeeThroughWeight;
-  for (int j = 0; j < shape.rows; ++j)
+  for (int j = 0; j < shape.rows; ++j) {
+    int enclosed = 0;
+    for (int i = strip.first; i <= strip.last; ++i) enclosed += guides.enclosed45[shape.cell(i, j)];
     pr.seeThrough[size_t(j)] = float(j > lastModel && lastModel >= 0 ? below
+                                     : 2 * enclosed > pr.width ? kEnclosedWeight
                                      : j > firstModel && 2 * pr.modelCells[size_t(j)] < pr.width ? kSeeThroughWeight
                                                                                                  : 1);
+  }
   pr.front.resize(size_t(maps.frontRows));
   pr.frontAbove.assign(size_t(maps.frontRows) + 1, 0.0);
   for (int k = 0; k < maps.frontRows; ++k) {
@@ -481,8 +523,21 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
 }  // namespace
 
 SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model) {
+  GridShape view;
+  view.columns = maps.columns;
+  view.rows = maps.rows;
+  std::vector<bool> enclosed(maps.triangle.size());
+  for (size_t c = 0; c < enclosed.size(); ++c) enclosed[c] = maps.triangle[c] < 0;
+  const std::vector<bool> outside = reachedFromBorder(view, enclosed);
+  for (size_t c = 0; c < enclosed.size(); ++c) enclosed[c] = enclosed[c] && !outside[c];
+  const float up = float(std::cos(kMetrics.surfaceNormalDeg * kPi / 180));
+  for (int i = 0; i < maps.columns; ++i)
+    for (int j = 1; j < maps.rows; ++j) {
+      const size_t c = view.cell(i, j);
+      if (maps.triangle[c] >= 0 && maps.normals[3 * c + 1] >= up && enclosed[view.cell(i, j - 1)]) enclosed[c] = true;
+    }
   return {nearContour(model.view45, maps.columns, maps.rows), nearContour(model.front, maps.columns, maps.frontRows),
-          enclosedFrontOpenings(maps)};
+          enclosedFrontOpenings(maps), std::move(enclosed)};
 }
 
 PlaneGrid sliceStrips(const Maps45& maps, const SliceGuides& guides, const GridShape& shape,
