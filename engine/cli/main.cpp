@@ -1,6 +1,8 @@
 // popcard: the command-line face of the engine. Each command is a function taking its
 // arguments; exit status 0 on success, 1 for a negative verdict, 2 for bad input or usage.
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +17,7 @@
 
 #include "popcard/card.h"
 #include "popcard/checks.h"
+#include "popcard/colour_map.h"
 #include "popcard/design.h"
 #include "popcard/exports.h"
 #include "popcard/grade.h"
@@ -273,6 +276,8 @@ struct ExportRequest {
   popcard::PdfOptions pdf;
   popcard::GltfOptions gltf;
   popcard::FoldOptions fold;
+  bool cutOnPrintPage = false;  // --cut-layout page: the cutting SVG on the print's sheet
+  const popcard::ColourMap* colour = nullptr;  // printed under the PDF, print SVG and GLB
 };
 
 const char* kExportFileOptions[] = {"--pdf", "--svg", "--cut-svg", "--dxf", "--fold", "--gltf"};
@@ -282,7 +287,8 @@ const char* kExportFileOptions[] = {"--pdf", "--svg", "--cut-svg", "--dxf", "--f
 bool parseExportOption(const std::vector<std::string>& args, size_t& k, ExportRequest& request, std::string& error) {
   const std::string& arg = args[k];
   const bool isFile = std::find(std::begin(kExportFileOptions), std::end(kExportFileOptions), arg) != std::end(kExportFileOptions);
-  if (!isFile && arg != "--page" && arg != "--angle" && arg != "--fold-cuts") return false;
+  if (!isFile && arg != "--page" && arg != "--angle" && arg != "--fold-cuts" && arg != "--marks" && arg != "--cut-layout")
+    return false;
   if (k + 1 >= args.size()) {
     error = arg + " needs a value";
     return true;
@@ -294,6 +300,12 @@ bool parseExportOption(const std::vector<std::string>& args, size_t& k, ExportRe
     if (value == "a4") request.pdf.page = popcard::PageSize::A4;
     else if (value == "letter") request.pdf.page = popcard::PageSize::Letter;
     else error = "--page must be a4 or letter, got '" + value + "'";
+  } else if (arg == "--marks") {
+    if (value == "on" || value == "off") request.pdf.registrationMarks = value == "on";
+    else error = "--marks must be on or off, got '" + value + "'";
+  } else if (arg == "--cut-layout") {
+    if (value == "card" || value == "page") request.cutOnPrintPage = value == "page";
+    else error = "--cut-layout must be card or page, got '" + value + "'";
   } else if (arg == "--fold-cuts") {
     if (value == "c") request.fold.cuts = popcard::FoldCuts::Assigned;
     else if (value == "split") request.fold.cuts = popcard::FoldCuts::Split;
@@ -317,15 +329,20 @@ popcard::Status writeExports(const popcard::Plan& plan, const ExportRequest& req
     popcard::Result<std::string> bytes = std::string();
     popcard::PdfOptions pdf = request.pdf;
     pdf.title = request.title;
+    pdf.colour = request.colour;
     if (option == "--pdf") bytes = popcard::exportPdf(plan, pdf);
-    if (option == "--svg") bytes = popcard::exportPrintSvg(plan, {10, request.title, request.pdf.page});
-    if (option == "--cut-svg") bytes = popcard::exportCutSvg(plan);
+    if (option == "--svg") bytes = popcard::exportPrintSvg(plan, {10, request.title, request.pdf.page, request.colour});
+    popcard::CutSvgOptions cut;
+    if (request.cutOnPrintPage) cut.printPage = request.pdf.page, cut.printTitle = request.title;
+    if (option == "--cut-svg") bytes = popcard::exportCutSvg(plan, cut);
     if (option == "--dxf") bytes = popcard::exportDxf(plan);
     popcard::FoldOptions fold = request.fold;
     fold.title = request.title;
     if (option == "--fold") bytes = popcard::exportFold(plan, fold);
     if (option == "--gltf") {
-      auto glb = popcard::exportGlb(plan, request.gltf);
+      popcard::GltfOptions gltf = request.gltf;
+      gltf.colour = request.colour;
+      auto glb = popcard::exportGlb(plan, gltf);
       if (!glb.isOk()) return glb.status();
       bytes = textOf(glb.value());
     }
@@ -339,13 +356,15 @@ popcard::Status writeExports(const popcard::Plan& plan, const ExportRequest& req
 const char* kExportUsage =
     "usage: popcard export FILE.fold [--pdf F] [--svg F] [--cut-svg F] [--dxf F] [--fold F]\n"
     "                      [--gltf F] [--page a4|letter] [--angle DEG] [--fold-cuts c|split]\n"
+    "                      [--marks on|off] [--cut-layout card|page]\n"
     "\n"
     "Reads a FOLD crease pattern (see 'check') and writes the requested files: --pdf a printable\n"
-    "template (--page a4, the default, or letter), --svg the print SVG, --cut-svg the SVG for\n"
-    "cutting machines, --dxf DXF R12 in mm, --fold FOLD 1.2 again (cuts as C edges, or with\n"
-    "--fold-cuts split as pairs of B edges for tools that do not read C), --gltf a GLB of the\n"
-    "card opened to --angle degrees (default 90). Exit status 2 for unreadable input or a failed\n"
-    "export.\n";
+    "template (--page a4, the default, or letter; --marks on adds print-then-cut registration\n"
+    "marks at three corners), --svg the print SVG, --cut-svg the SVG for cutting machines (the\n"
+    "card alone, or with --cut-layout page on the print's sheet, where the print has it), --dxf\n"
+    "DXF R12 in mm, --fold FOLD 1.2 again (cuts as C edges, or with --fold-cuts split as pairs of\n"
+    "B edges for tools that do not read C), --gltf a GLB of the card opened to --angle degrees\n"
+    "(default 90). Exit status 2 for unreadable input or a failed export.\n";
 
 int runExport(const std::vector<std::string>& args) {
   if (wantsHelp(args)) {
@@ -377,6 +396,8 @@ const char* kDesignUsage =
     "                      [--floor-mm D] [--paper PRESET] [--pitch MM] [--min-patch-mm W]\n"
     "                      [--weak correct|warn] [--construction auto|stairs|boxes]\n"
     "                      [--angle DEG] [--page a4|letter] [--fold-cuts c|split]\n"
+    "                      [--marks on|off] [--cut-layout card|page] [--colour auto|on|off]\n"
+    "                      [--colour-pitch MM] [--background #RRGGBB] [--shading K]\n"
     "\n"
     "Turns a glTF/GLB model into a parallel OA pop-up card and writes the requested files (see\n"
     "'export'); --report writes the design report as JSON. The model is turned by --yaw degrees\n"
@@ -390,7 +411,25 @@ const char* kDesignUsage =
     "default). Prints a summary, with the card's fidelity metrics against the model (percent,\n"
     "0 = exact) and its grade: good, fair, poor or blank, a likeness score (0..100), the reasons\n"
     "and what to try.\n"
+    "The model's colours (glTF base colour, PNG/JPEG textures, vertex colours) are printed under\n"
+    "the lines of the PDF and print SVG and on the GLB's printed side: --colour auto (default)\n"
+    "when the model has colour, on always (white where it has none), off never. --colour-pitch\n"
+    "is the colour image's pixel in mm (default 0.1, 254 dpi), --background the sheet's colour\n"
+    "where no model part shows (default #ffffff), --shading 0..1 bakes light from the model's\n"
+    "normals into the colours (default 0). The cutting SVG and DXF stay lines only.\n"
     "Exit status 2 for bad input or a failed design or export.\n";
+
+std::optional<std::array<uint8_t, 3>> parseHexColour(const std::string& text) {
+  if (text.size() != 7 || text[0] != '#') return std::nullopt;
+  std::array<uint8_t, 3> rgb{};
+  for (size_t c = 0; c < 3; ++c) {
+    const std::string pair = text.substr(1 + 2 * c, 2);
+    if (!std::isxdigit(static_cast<unsigned char>(pair[0])) || !std::isxdigit(static_cast<unsigned char>(pair[1])))
+      return std::nullopt;
+    rgb[c] = uint8_t(std::strtoul(pair.c_str(), nullptr, 16));
+  }
+  return rgb;
+}
 
 std::string jsonString(const std::string& text) {
   std::string out = "\"";
@@ -440,7 +479,19 @@ void printGrade(const popcard::Grade& grade) {
   std::printf("\n");
 }
 
-std::string reportJson(const popcard::DesignReport& r) {
+// The report's "colour" object: whether colours were printed, and from what.
+std::string colourJson(const popcard::ColourMap* map, const popcard::ColourSources& sources) {
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "{\"used\": %s, \"factor\": %s, \"texture\": %s, \"vertexColours\": %s, \"pitchMm\": %.4f,"
+                " \"columns\": %d, \"rows\": %d, \"modelPixels\": %zu}",
+                map ? "true" : "false", sources.factor ? "true" : "false", sources.texture ? "true" : "false",
+                sources.vertexColours ? "true" : "false", map ? map->pitchMm : 0.0, map ? map->columns : 0,
+                map ? map->rows : 0, map ? map->modelPixels : size_t{0});
+  return text;
+}
+
+std::string reportJson(const popcard::DesignReport& r, const std::string& colour) {
   char numbers[1024];
   std::snprintf(numbers, sizeof numbers,
                 "\"foldable\": %s, \"stable\": %s, \"patchCount\": %zu, \"foldCount\": %zu, \"cutCount\": %zu,\n"
@@ -458,7 +509,8 @@ std::string reportJson(const popcard::DesignReport& r) {
                 r.stripGapMm, r.beatsBaseline ? "true" : "false",
                 r.fidelity.volumeDifferencePercent, r.fidelity.surfaceDifferencePercent, r.fidelity.meanDepthErrorMm,
                 r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent);
-  std::string out = std::string("{") + numbers + ",\n \"grade\": " + gradeJson(r.grade) + ",\n \"changes\": [";
+  std::string out = std::string("{") + numbers + ",\n \"grade\": " + gradeJson(r.grade) + ",\n \"colour\": " + colour +
+                    ",\n \"changes\": [";
   for (size_t i = 0; i < r.changes.size(); ++i) {
     const auto& c = r.changes[i];
     char range[128];
@@ -495,11 +547,12 @@ int runDesign(const std::vector<std::string>& args) {
     std::fputs(kDesignUsage, stdout);
     return 0;
   }
-  std::string model, error, reportPath, paperName, weakMode;
+  std::string model, error, reportPath, paperName, weakMode, colourMode = "auto", background;
   std::optional<popcard::Construction> construction;
   ExportRequest request;
   std::map<std::string, double> numbers;
-  const std::vector<std::string> numeric{"--yaw", "--scale", "--width-mm", "--back-mm", "--floor-mm", "--pitch", "--min-patch-mm"};
+  const std::vector<std::string> numeric{"--yaw",   "--scale",        "--width-mm",     "--back-mm", "--floor-mm",
+                                         "--pitch", "--min-patch-mm", "--colour-pitch", "--shading"};
   for (size_t k = 0; k < args.size() && error.empty(); ++k) {
     const std::string& arg = args[k];
     if (parseExportOption(args, k, request, error)) continue;
@@ -509,10 +562,19 @@ int runDesign(const std::vector<std::string>& args) {
       continue;
     }
     const bool known = arg == "--report" || arg == "--paper" || arg == "--weak" || arg == "--construction" ||
+                       arg == "--colour" || arg == "--background" ||
                        std::find(numeric.begin(), numeric.end(), arg) != numeric.end();
     if (!known) error = "unknown option " + arg;
     else if (k + 1 >= args.size()) error = arg + " needs a value";
     else if (arg == "--report") reportPath = args[++k];
+    else if (arg == "--colour") {
+      colourMode = args[++k];
+      if (colourMode != "auto" && colourMode != "on" && colourMode != "off")
+        error = "--colour must be auto, on or off, not '" + colourMode + "'";
+    } else if (arg == "--background") {
+      background = args[++k];
+      if (!parseHexColour(background)) error = "--background must be #rrggbb, not '" + background + "'";
+    }
     else if (arg == "--paper") paperName = args[++k];
     else if (arg == "--weak") {
       weakMode = args[++k];
@@ -545,8 +607,13 @@ int runDesign(const std::vector<std::string>& args) {
   if (numbers.count("--min-patch-mm")) options.design.minPatchWidthMm = numbers["--min-patch-mm"];
   if (weakMode == "warn") options.design.weakPatches = popcard::WeakPatchMode::WarnOnly;
   if (construction) options.design.construction = *construction;
+  popcard::ColourMapOptions colourOptions;
+  if (numbers.count("--colour-pitch")) colourOptions.pitchMm = numbers["--colour-pitch"];
+  if (numbers.count("--shading")) colourOptions.shading = numbers["--shading"];
+  if (!background.empty()) colourOptions.backgroundRgb = *parseHexColour(background);
   auto loaded = loadModel(model);
   if (!loaded.isOk()) return printError(loaded.status());
+  for (const auto& warning : loaded.value().warnings) std::fprintf(stderr, "popcard design: warning: %s\n", warning.c_str());
   auto design = popcard::designFromMesh(loaded.value().mesh, card, options);
   if (!design.isOk()) return printError(design.status());
   const popcard::DesignReport& report = design.value().report;
@@ -566,8 +633,24 @@ int runDesign(const std::vector<std::string>& args) {
   if (report.weakCount > 0)
     std::fprintf(stderr, "popcard design: warning: %zu patches bend more than %.2f mm under their own weight\n",
                  report.weakCount, report.weakThresholdMm);
+  const popcard::ColourSources sources = popcard::colourSources(loaded.value().mesh);
+  std::optional<popcard::ColourMap> colour;
+  if (colourMode == "on" || (colourMode == "auto" && sources.any())) {
+    std::array<double, 16> placement{};
+    std::copy(report.modelToCardMm.begin(), report.modelToCardMm.end(), placement.begin());
+    auto map = popcard::renderColourMap(loaded.value().mesh, placement, card, colourOptions);
+    if (!map.isOk()) return printError(map.status());
+    colour = std::move(map).value();
+    request.colour = &*colour;
+  }
+  std::printf("colour %s", colour ? "yes" : "no");
+  const char* separator = " (";
+  for (const auto& [used, name] : {std::pair{sources.factor, "factor"}, std::pair{sources.texture, "texture"},
+                                   std::pair{sources.vertexColours, "vertex colours"}})
+    if (used) std::printf("%s%s", separator, name), separator = ", ";
+  std::printf("%s\n", sources.any() ? ")" : "");
   if (!reportPath.empty()) {
-    const popcard::Status written = writeFile(reportPath, reportJson(report));
+    const popcard::Status written = writeFile(reportPath, reportJson(report, colourJson(colour ? &*colour : nullptr, sources)));
     if (!written.isOk()) return printError(written);
   }
   request.title = model.substr(model.find_last_of('/') + 1);

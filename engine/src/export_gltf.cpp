@@ -4,13 +4,16 @@
 #include <cstring>
 #include <exception>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "export_colour.h"
 #include "export_graph.h"
+#include "image_codec.h"
 #include "popcard/exports.h"
 
 namespace popcard {
@@ -34,7 +37,7 @@ void putF32(std::vector<uint8_t>& out, float v) {
 
 // One side of the card: its own vertices (normals differ per side) and triangles.
 struct Side {
-  std::vector<float> positions, normals;
+  std::vector<float> positions, normals, texcoords;
   std::vector<uint32_t> indices;
 };
 
@@ -46,6 +49,11 @@ Result<std::vector<uint8_t>> exportGlb(const Plan& plan, const GltfOptions& opti
   for (const double* rgb : {options.frontRgb, options.backRgb})
     for (int i = 0; i < 3; ++i)
       if (!(rgb[i] >= 0 && rgb[i] <= 1)) return Status(ErrorCode::InvalidArgument, "colour channels must be in [0, 1]");
+  const ColourMap* colour = options.colour;
+  if (colour) {
+    const Status fits = detail::validateColourMap(*colour, plan);
+    if (!fits.isOk()) return fits;
+  }
   const auto pose = poseAt(plan, options.angleDeg);
   if (!pose.isOk()) return pose.status();
   try {
@@ -69,6 +77,12 @@ Result<std::vector<uint8_t>> exportGlb(const Plan& plan, const GltfOptions& opti
         for (Side* side : {&front, &back})
           for (double c : {p.x, p.y, p.z}) side->positions.push_back(float(c / 1000));
         for (double c : {n.x, n.y, n.z}) front.normals.push_back(float(c / len)), back.normals.push_back(float(-c / len));
+        if (colour) {
+          // The vertex's plan point in the image: u across its columns, v down its rows.
+          const PlanPoint q = graph.vertices[t.v[k]];
+          front.texcoords.push_back(float((q.x - colour->originXMm) / (colour->columns * colour->pitchMm)));
+          front.texcoords.push_back(float((colour->topUMm - q.u) / (colour->rows * colour->pitchMm)));
+        }
       }
       front.indices.insert(front.indices.end(), {corner[0], corner[1], corner[2]});
       back.indices.insert(back.indices.end(), {corner[0], corner[2], corner[1]});
@@ -101,17 +115,38 @@ Result<std::vector<uint8_t>> exportGlb(const Plan& plan, const GltfOptions& opti
                            {"count", values.size()}, {"type", "SCALAR"}});
       return accessors.size() - 1;
     };
+    auto addVec2 = [&](const std::vector<float>& values) {
+      const size_t offset = bin.size();
+      for (float v : values) putF32(bin, v);
+      accessors.push_back({{"bufferView", addView(offset, kArrayBuffer)}, {"componentType", kFloat},
+                           {"count", values.size() / 2}, {"type", "VEC2"}});
+      return accessors.size() - 1;
+    };
     nlohmann::ordered_json primitives = nlohmann::ordered_json::array();
     size_t material = 0;
     for (const Side* side : {&front, &back}) {
       const size_t position = addVec3(side->positions, true), normal = addVec3(side->normals, false);
-      primitives.push_back({{"attributes", {{"POSITION", position}, {"NORMAL", normal}}},
-                            {"indices", addIndices(side->indices)}, {"material", material++}, {"mode", 4}});
+      nlohmann::ordered_json attributes{{"POSITION", position}, {"NORMAL", normal}};
+      if (!side->texcoords.empty()) attributes["TEXCOORD_0"] = addVec2(side->texcoords);
+      primitives.push_back({{"attributes", attributes}, {"indices", addIndices(side->indices)}, {"material", material++}, {"mode", 4}});
     }
-    auto materialJson = [](const char* name, const double rgb[3]) {
-      return nlohmann::ordered_json{{"name", name},
-                                    {"pbrMetallicRoughness",
-                                     {{"baseColorFactor", {rgb[0], rgb[1], rgb[2], 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.9}}}};
+    // The PNG last, padded to 4 bytes, in a view with no target (images are not vertex data).
+    std::optional<size_t> imageView;
+    if (colour) {
+      const size_t offset = bin.size();
+      const std::vector<uint8_t> png = detail::encodePng(colour->rgb.data(), colour->columns, colour->rows);
+      bin.insert(bin.end(), png.begin(), png.end());
+      views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", png.size()}});
+      imageView = views.size() - 1;
+      while (bin.size() % 4) bin.push_back(0);
+    }
+    auto materialJson = [](const char* name, const double rgb[3], bool textured) {
+      nlohmann::ordered_json pbr{{"baseColorFactor", {rgb[0], rgb[1], rgb[2], 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.9}};
+      if (textured) {
+        pbr["baseColorFactor"] = {1.0, 1.0, 1.0, 1.0};
+        pbr["baseColorTexture"] = {{"index", 0}};
+      }
+      return nlohmann::ordered_json{{"name", name}, {"pbrMetallicRoughness", pbr}};
     };
     // Arrays are built with push_back: a braced list holding one json value is a copy for some
     // compilers and a one-element array for others.
@@ -134,9 +169,15 @@ Result<std::vector<uint8_t>> exportGlb(const Plan& plan, const GltfOptions& opti
     mesh["name"] = "card";
     mesh["primitives"] = primitives;
     gltf["meshes"] = arrayOf(mesh);
-    nlohmann::ordered_json materials = arrayOf(materialJson("front", options.frontRgb));
-    materials.push_back(materialJson("back", options.backRgb));
+    nlohmann::ordered_json materials = arrayOf(materialJson("front", options.frontRgb, colour != nullptr));
+    materials.push_back(materialJson("back", options.backRgb, false));
     gltf["materials"] = materials;
+    if (imageView) {
+      constexpr int kLinear = 9729, kClampToEdge = 33071;
+      gltf["images"] = arrayOf({{"name", "colour map"}, {"bufferView", *imageView}, {"mimeType", "image/png"}});
+      gltf["samplers"] = arrayOf({{"magFilter", kLinear}, {"minFilter", kLinear}, {"wrapS", kClampToEdge}, {"wrapT", kClampToEdge}});
+      gltf["textures"] = arrayOf({{"sampler", 0}, {"source", 0}});
+    }
     nlohmann::ordered_json buffer;
     buffer["byteLength"] = bin.size();
     gltf["buffers"] = arrayOf(buffer);

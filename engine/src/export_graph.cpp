@@ -923,6 +923,8 @@ std::optional<Layout> layoutOn(const Plan& plan, const PlanLines& lines, const P
   const double left = m + (printW - cardW) / 2, bottom = m + (printH - cardH) / 2, fold = bottom + plan.floorDepthMm;
   Layout out;
   out.sheet.paper = paper;
+  out.sheet.cardOriginXMm = left;
+  out.sheet.cardOriginYMm = fold;
   Drawing& drawing = out.sheet.drawing;
   drawCard(drawing, lines, plan, left, fold, std::fmin(5, left - 1));
   Room room(paper, m, plan, {left, bottom, left + cardW, bottom + cardH});

@@ -166,6 +166,7 @@ Paper paperOf(PageSize size, bool landscape);
 struct Sheet {
   Paper paper;
   Drawing drawing;
+  double cardOriginXMm = 0, cardOriginYMm = 0;  ///< where plan point (0, 0) lies on the paper
   bool complete = false;  ///< every note found a place
 };
 

@@ -5,8 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
+#include "export_colour.h"
 #include "export_graph.h"
+#include "image_codec.h"
 #include "popcard/exports.h"
 
 namespace popcard {
@@ -69,6 +72,39 @@ std::string strokeAttributes(detail::Ink ink) {
   return out;
 }
 
+std::string base64(const std::vector<uint8_t>& bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t k = 0; k < bytes.size(); k += 3) {
+    const uint32_t n = uint32_t(bytes[k]) << 16 | (k + 1 < bytes.size() ? uint32_t(bytes[k + 1]) << 8 : 0) |
+                       (k + 2 < bytes.size() ? uint32_t(bytes[k + 2]) : 0);
+    out += digits[n >> 18 & 63];
+    out += digits[n >> 12 & 63];
+    out += k + 1 < bytes.size() ? digits[n >> 6 & 63] : '=';
+    out += k + 2 < bytes.size() ? digits[n & 63] : '=';
+  }
+  return out;
+}
+
+// The "colour" layer: the sheet in the background colour (unless white) and the map as a PNG,
+// in a y-down SVG of heightMm whose card has plan point (0, 0) at (ox, oy) y-up.
+std::string colourLayer(const ColourMap& map, const Plan& plan, double ox, double oy, double heightMm) {
+  std::string out = layerOpen("colour", "colour", "stroke=\"none\"");
+  const auto& bg = map.backgroundRgb;
+  if (bg[0] != 255 || bg[1] != 255 || bg[2] != 255) {
+    const double rgb[3] = {bg[0] / 255.0, bg[1] / 255.0, bg[2] / 255.0};
+    out += "<rect x=\"" + formatMm(ox) + "\" y=\"" + formatMm(heightMm - (oy + plan.backHeightMm)) + "\" width=\"" +
+           formatMm(plan.widthMm) + "\" height=\"" + formatMm(plan.backHeightMm + plan.floorDepthMm) + "\" fill=\"" +
+           rgbHex(rgb) + "\"/>\n";
+  }
+  out += "<image x=\"" + formatMm(ox + map.originXMm) + "\" y=\"" + formatMm(heightMm - (oy + map.topUMm)) +
+         "\" width=\"" + formatMm(map.columns * map.pitchMm) + "\" height=\"" + formatMm(map.rows * map.pitchMm) +
+         "\" preserveAspectRatio=\"none\" href=\"data:image/png;base64," +
+         base64(detail::encodePng(map.rgb.data(), map.columns, map.rows)) + "\"/>\n";
+  return out + "</g>\n";
+}
+
 bool isHexColour(const std::string& colour) {
   if (colour.size() != 7 || colour[0] != '#') return false;
   for (size_t i = 1; i < 7; ++i)
@@ -83,6 +119,10 @@ Result<std::string> exportPrintSvg(const Plan& plan, const PrintSvgOptions& opti
   if (!valid.isOk()) return valid;
   if (!std::isfinite(options.marginMm) || options.marginMm < 5 || options.marginMm > 50)
     return Status(ErrorCode::InvalidArgument, "marginMm " + formatMm(options.marginMm) + " is outside [5, 50]");
+  if (options.colour) {
+    const Status colour = detail::validateColourMap(*options.colour, plan);
+    if (!colour.isOk()) return colour;
+  }
   // Page 1 of the PDF, so that the sheet prints the same from either file.
   Result<detail::Sheet> sheet = detail::layoutSheet(plan, options.page, options.marginMm, options.title);
   if (!sheet.isOk()) return sheet.status();
@@ -90,6 +130,8 @@ Result<std::string> exportPrintSvg(const Plan& plan, const PrintSvgOptions& opti
   const detail::Drawing& drawing = sheet.value().drawing;
 
   std::string out = header(width, height, options.title.empty() ? "Pop-up card template" : options.title);
+  if (options.colour)
+    out += colourLayer(*options.colour, plan, sheet.value().cardOriginXMm, sheet.value().cardOriginYMm, height);
   const std::pair<detail::Ink, const char*> layers[] = {
       {detail::Ink::Cut, "cut"}, {detail::Ink::Mountain, "mountain"}, {detail::Ink::Valley, "valley"}, {detail::Ink::Guide, "guides"}};
   for (const auto& [ink, name] : layers) {
@@ -124,13 +166,23 @@ Result<std::string> exportCutSvg(const Plan& plan, const CutSvgOptions& options)
     return Status(ErrorCode::InvalidArgument, "cutColor and scoreColor are both " + options.cutColor +
                                                   "; a machine would cut the folds");
   const double m = options.marginMm;
-  const double width = plan.widthMm + 2 * m, height = plan.backHeightMm + plan.floorDepthMm + 2 * m;
+  double width = plan.widthMm + 2 * m, height = plan.backHeightMm + plan.floorDepthMm + 2 * m;
+  // Where plan point (0, 0) lies, y up from the bottom of the SVG.
+  double ox = m, oy = m + plan.floorDepthMm;
+  if (options.printPage) {
+    if (!std::isfinite(options.printMarginMm) || options.printMarginMm < 5 || options.printMarginMm > 50)
+      return Status(ErrorCode::InvalidArgument, "printMarginMm " + formatMm(options.printMarginMm) + " is outside [5, 50]");
+    Result<detail::Sheet> sheet = detail::layoutSheet(plan, *options.printPage, options.printMarginMm, options.printTitle);
+    if (!sheet.isOk()) return sheet.status();
+    width = sheet.value().paper.widthMm, height = sheet.value().paper.heightMm;
+    ox = sheet.value().cardOriginXMm, oy = sheet.value().cardOriginYMm;
+  }
   const detail::PlanLines lines = detail::planLines(detail::buildPlanGraph(plan));
-  // Plan (x, u) -> SVG (m + x, m + backHeight - u).
+  // Plan (x, u) -> SVG (ox + x, height - (oy + u)).
   auto paths = [&](const std::vector<detail::LinePath>& list) {
     std::string out;
     for (detail::LinePath path : list) {
-      for (PlanPoint& p : path.points) p = {p.x + m, p.u + m + plan.floorDepthMm};
+      for (PlanPoint& p : path.points) p = {p.x + ox, p.u + oy};
       out += "<path d=\"" + pathData(path, height) + "\"/>\n";
     }
     return out;

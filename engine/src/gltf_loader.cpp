@@ -6,7 +6,6 @@
 
 #define TINYGLTF_NO_STB_IMAGE
 #define TINYGLTF_NO_STB_IMAGE_WRITE
-#define TINYGLTF_NO_EXTERNAL_IMAGE
 #define TINYGLTF_NO_INCLUDE_STB_IMAGE
 #define TINYGLTF_NO_INCLUDE_STB_IMAGE_WRITE
 #define TINYGLTF_IMPLEMENTATION
@@ -22,13 +21,16 @@
 #pragma GCC diagnostic pop
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <exception>
 #include <limits>
 #include <new>
+#include <optional>
 
 #include "gltf_schema.h"
+#include "image_codec.h"
 #include "mesh_builder.h"
 #include "popcard/mesh.h"
 
@@ -159,8 +161,13 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
 bool refuseWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
   return false;
 }
-bool ignoreImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                 const unsigned char*, int, void*) {
+// tinygltf hands over an image's encoded bytes here. Those of a buffer-view image point into
+// a buffer without a bounds check, so they are not touched: the loader reads them itself
+// through viewSpan. Data-URI and external images are kept encoded in image->image and decoded
+// when a material uses them.
+bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+  if (image->bufferView < 0 && bytes && size > 0) image->image.assign(bytes, bytes + size);
   return true;
 }
 
@@ -249,6 +256,26 @@ Result<ElementSpan> viewSpan(const tinygltf::Model& model, int viewIndex, size_t
   return ElementSpan{buffer.data.data() + view.byteOffset + byteOffset, stride};
 }
 
+size_t componentsOf(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return 1;
+    case TINYGLTF_TYPE_VEC2: return 2;
+    case TINYGLTF_TYPE_VEC3: return 3;
+    case TINYGLTF_TYPE_VEC4: return 4;
+    default: return 0;
+  }
+}
+
+const char* typeName(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
+    case TINYGLTF_TYPE_VEC2: return "VEC2";
+    case TINYGLTF_TYPE_VEC3: return "VEC3";
+    case TINYGLTF_TYPE_VEC4: return "VEC4";
+    default: return "another type";
+  }
+}
+
 // Reads an accessor into doubles, `components` per element, applying sparse substitution.
 Result<std::vector<double>> readAccessor(const tinygltf::Model& model, int accessorIndex,
                                          int expectedType, size_t maxCount) {
@@ -260,8 +287,7 @@ Result<std::vector<double>> readAccessor(const tinygltf::Model& model, int acces
   const auto& accessor = model.accessors[size_t(accessorIndex)];
   if (accessor.type != expectedType)
     return fail(ErrorCode::ParseError,
-                what + " has the wrong type for its use (expected " +
-                    (expectedType == TINYGLTF_TYPE_VEC3 ? "VEC3" : "SCALAR") + ")");
+                what + " has the wrong type for its use (expected " + typeName(expectedType) + ")");
   const size_t compSize = componentSize(accessor.componentType);
   if (compSize == 0)
     return fail(ErrorCode::ParseError, what + " has an unknown componentType " +
@@ -269,7 +295,7 @@ Result<std::vector<double>> readAccessor(const tinygltf::Model& model, int acces
   if (accessor.count > maxCount)
     return fail(ErrorCode::TooLarge, what + " has " + std::to_string(accessor.count) +
                                          " elements, over the limit of " + std::to_string(maxCount));
-  const size_t components = expectedType == TINYGLTF_TYPE_VEC3 ? 3 : 1;
+  const size_t components = componentsOf(expectedType);
   const size_t elementSize = compSize * components;
   std::vector<double> values(accessor.count * components, 0.0);
   if (accessor.bufferView >= 0) {
@@ -368,10 +394,197 @@ Matrix4 localTransform(const tinygltf::Node& node) {
   return multiply(t, multiply(r, s));
 }
 
+// === Colour (glTF 2.0 section 3.9: materials, textures, samplers; KHR_texture_transform)
+
+TextureWrap wrapOf(int mode) {
+  if (mode == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE) return TextureWrap::ClampToEdge;
+  if (mode == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT) return TextureWrap::MirroredRepeat;
+  return TextureWrap::Repeat;
+}
+
+TextureFilter filterOf(int mode, TextureFilter fallback) {
+  switch (mode) {
+    case TINYGLTF_TEXTURE_FILTER_NEAREST: return TextureFilter::Nearest;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR: return TextureFilter::Linear;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: return TextureFilter::NearestMipmap;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR: return TextureFilter::LinearMipmap;
+    default: return fallback;
+  }
+}
+
+double numberIn(const tinygltf::Value& object, const char* key, size_t index, double fallback) {
+  if (!object.IsObject() || !object.Has(key)) return fallback;
+  const tinygltf::Value& value = object.Get(key);
+  const tinygltf::Value& item = value.IsArray() ? value.Get(int(index)) : value;
+  if (!item.IsNumber()) return fallback;
+  const double number = item.GetNumberAsDouble();
+  return std::isfinite(number) ? number : fallback;
+}
+
+// The affine uv map of KHR_texture_transform: uv' = offset + rotation * (scale * uv), as the
+// extension's matrix translation * rotation * scale (rotation counter-clockwise in uv).
+struct UvTransform {
+  double a = 1, b = 0, c = 0, d = 1, e = 0, f = 0;  // u' = a u + b v + e, v' = c u + d v + f
+  int texCoord = 0;
+};
+
+UvTransform uvTransformOf(const tinygltf::TextureInfo& info) {
+  UvTransform t;
+  t.texCoord = info.texCoord;
+  const auto found = info.extensions.find("KHR_texture_transform");
+  if (found == info.extensions.end()) return t;
+  const tinygltf::Value& x = found->second;
+  const double rotation = numberIn(x, "rotation", 0, 0);
+  const double sx = numberIn(x, "scale", 0, 1), sy = numberIn(x, "scale", 1, 1);
+  const double cs = std::cos(rotation), sn = std::sin(rotation);
+  t = {cs * sx, -sn * sy, sn * sx, cs * sy, numberIn(x, "offset", 0, 0), numberIn(x, "offset", 1, 0),
+       int(numberIn(x, "texCoord", 0, info.texCoord))};
+  return t;
+}
+
+class ColourReader {
+ public:
+  ColourReader(const tinygltf::Model& model, const LoadOptions& options, LoadedMesh& out)
+      : model_(model), options_(options), out_(out), textureOf_(model.textures.size(), kNotRead) {}
+
+  // Appends the colour of one part just added (its vertices start at `base`, `vertexCount` of
+  // them): its PartColour, and vertex colours and texcoords when it or an earlier part has them.
+  Status addPart(const tinygltf::Primitive& primitive, size_t base, size_t vertexCount, const std::string& where) {
+    PartColour colour;
+    std::optional<std::vector<double>> colours, texcoords;
+    size_t colourComponents = 4;
+    if (primitive.material >= 0) {
+      if (size_t(primitive.material) >= model_.materials.size())
+        return fail(ErrorCode::IndexOutOfRange, where + " refers to material " + std::to_string(primitive.material) +
+                                                    " of " + std::to_string(model_.materials.size()));
+      const auto& pbr = model_.materials[size_t(primitive.material)].pbrMetallicRoughness;
+      for (size_t c = 0; c < 4 && c < pbr.baseColorFactor.size(); ++c)
+        colour.factor[c] = float(std::clamp(pbr.baseColorFactor[c], 0.0, 1.0));
+      if (pbr.baseColorTexture.index >= 0) {
+        const UvTransform transform = uvTransformOf(pbr.baseColorTexture);
+        const auto set = primitive.attributes.find("TEXCOORD_" + std::to_string(transform.texCoord));
+        if (set == primitive.attributes.end()) {
+          out_.warnings.push_back(where + " has a base colour texture but no TEXCOORD_" +
+                                  std::to_string(transform.texCoord) + "; printed without it");
+        } else {
+          colour.texture = texture(pbr.baseColorTexture.index, where);
+          if (colour.texture >= 0) {
+            auto uv = readAccessor(model_, set->second, TINYGLTF_TYPE_VEC2, vertexCount);
+            if (!uv.isOk()) return uv.status();
+            if (uv.value().size() != 2 * vertexCount)
+              return fail(ErrorCode::IndexOutOfRange, where + " TEXCOORD accessor count differs from POSITION's");
+            for (size_t v = 0; v < vertexCount; ++v) {
+              const double u0 = uv.value()[2 * v], v0 = uv.value()[2 * v + 1];
+              uv.value()[2 * v] = transform.a * u0 + transform.b * v0 + transform.e;
+              uv.value()[2 * v + 1] = transform.c * u0 + transform.d * v0 + transform.f;
+            }
+            texcoords = std::move(uv).value();
+          }
+        }
+      }
+    }
+    const auto colourAttribute = primitive.attributes.find("COLOR_0");
+    if (colourAttribute != primitive.attributes.end()) {
+      const int accessor = colourAttribute->second;
+      const bool rgb = accessor >= 0 && size_t(accessor) < model_.accessors.size() &&
+                       model_.accessors[size_t(accessor)].type == TINYGLTF_TYPE_VEC3;
+      colourComponents = rgb ? 3 : 4;
+      auto values = readAccessor(model_, accessor, rgb ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4, vertexCount);
+      if (!values.isOk()) return values.status();
+      if (values.value().size() != colourComponents * vertexCount)
+        return fail(ErrorCode::IndexOutOfRange, where + " COLOR_0 accessor count differs from POSITION's");
+      colours = std::move(values).value();
+    }
+    out_.mesh.partColours.push_back(colour);
+    Mesh& mesh = out_.mesh;
+    // The first part with vertex colours or texcoords gives every earlier vertex white or 0.
+    if (colours && mesh.colours.empty()) mesh.colours.assign(4 * base, 1.0f);
+    if (colours || !mesh.colours.empty()) {
+      for (size_t v = 0; v < vertexCount; ++v)
+        for (size_t c = 0; c < 4; ++c)
+          mesh.colours.push_back(!colours ? 1.0f
+                                 : c < colourComponents ? float(std::clamp((*colours)[v * colourComponents + c], 0.0, 1.0))
+                                                        : 1.0f);
+    }
+    if (texcoords && mesh.texcoords.empty()) mesh.texcoords.assign(2 * base, 0.0f);
+    if (texcoords || !mesh.texcoords.empty()) {
+      for (size_t k = 0; k < 2 * vertexCount; ++k) mesh.texcoords.push_back(texcoords ? float((*texcoords)[k]) : 0.0f);
+    }
+    return Status::ok();
+  }
+
+ private:
+  static constexpr int32_t kNotRead = -2;
+
+  // The Mesh::textures index of glTF texture `index`, decoding it on first use; -1 (with a
+  // warning) when it cannot be had.
+  int32_t texture(int index, const std::string& where) {
+    if (index < 0 || size_t(index) >= model_.textures.size()) {
+      out_.warnings.push_back(where + " names texture " + std::to_string(index) + " of " +
+                              std::to_string(model_.textures.size()) + "; printed without it");
+      return -1;
+    }
+    int32_t& known = textureOf_[size_t(index)];
+    if (known != kNotRead) return known;
+    known = -1;
+    const tinygltf::Texture& source = model_.textures[size_t(index)];
+    const std::string name = "texture " + std::to_string(index);
+    if (source.source < 0 || size_t(source.source) >= model_.images.size()) {
+      out_.warnings.push_back(name + " has no image (a KTX2 or WebP extension image is not read); printed without it");
+      return known;
+    }
+    const tinygltf::Image& image = model_.images[size_t(source.source)];
+    const std::string imageName = "image " + std::to_string(source.source) + (image.uri.empty() || image.uri.rfind("data:", 0) == 0 ? "" : " (" + image.uri + ")");
+    const uint8_t* bytes = image.image.data();
+    size_t size = image.image.size();
+    if (image.bufferView >= 0) {
+      const size_t length = size_t(image.bufferView) < model_.bufferViews.size()
+                                ? model_.bufferViews[size_t(image.bufferView)].byteLength : 0;
+      auto span = viewSpan(model_, image.bufferView, 0, 1, length, imageName);
+      if (!span.isOk()) {
+        out_.warnings.push_back(span.status().message() + "; printed without its texture");
+        return known;
+      }
+      bytes = span.value().base;
+      size = length;
+    }
+    if (size == 0) {
+      out_.warnings.push_back(imageName + " could not be read (external files need the model's folder); printed without it");
+      return known;
+    }
+    auto decoded = detail::decodePngOrJpeg(bytes, size, options_.maxTextureTexels);
+    if (!decoded.isOk()) {
+      out_.warnings.push_back(imageName + ": " + decoded.status().message() + "; printed without this texture");
+      return known;
+    }
+    Texture texture;
+    texture.width = decoded.value().width;
+    texture.height = decoded.value().height;
+    texture.rgba = std::move(decoded.value().rgba);
+    if (source.sampler >= 0 && size_t(source.sampler) < model_.samplers.size()) {
+      const tinygltf::Sampler& sampler = model_.samplers[size_t(source.sampler)];
+      texture.wrapS = wrapOf(sampler.wrapS);
+      texture.wrapT = wrapOf(sampler.wrapT);
+      texture.magFilter = filterOf(sampler.magFilter, TextureFilter::Linear);
+      texture.minFilter = filterOf(sampler.minFilter, TextureFilter::LinearMipmap);
+    }
+    out_.mesh.textures.push_back(std::move(texture));
+    known = int32_t(out_.mesh.textures.size() - 1);
+    return known;
+  }
+
+  const tinygltf::Model& model_;
+  const LoadOptions& options_;
+  LoadedMesh& out_;
+  std::vector<int32_t> textureOf_;
+};
+
 class SceneFlattener {
  public:
   SceneFlattener(const tinygltf::Model& model, const LoadOptions& options, LoadedMesh& out)
-      : model_(model), options_(options), out_(out), builder_(out.mesh, options) {}
+      : model_(model), options_(options), out_(out), builder_(out.mesh, options), colour_(model, options, out) {}
 
   Status flattenScene(int sceneIndex) {
     const auto& scene = model_.scenes[size_t(sceneIndex)];
@@ -467,7 +680,10 @@ class SceneFlattener {
     }
 
     std::vector<uint32_t> triangles = assembleTriangles(corners, mode);
-    return builder_.addPart(positions.value(), world, triangles, where);
+    const size_t base = out_.mesh.positions.size() / 3;
+    Status added = builder_.addPart(positions.value(), world, triangles, where);
+    if (!added.isOk()) return added;
+    return colour_.addPart(primitive, base, vertexCount, where);
   }
 
   static std::vector<uint32_t> assembleTriangles(const std::vector<uint32_t>& corners, int mode) {
@@ -494,6 +710,7 @@ class SceneFlattener {
   const LoadOptions& options_;
   LoadedMesh& out_;
   MeshBuilder builder_;
+  ColourReader colour_;
 };
 
 Result<LoadedMesh> loadGltfUnguarded(const uint8_t* bytes, size_t size,
@@ -512,7 +729,7 @@ Result<LoadedMesh> loadGltfUnguarded(const uint8_t* bytes, size_t size,
   ResolverContext context{&options.resolveResource, {}};
   tinygltf::FsCallbacks fs{&fileExists, &expandPath, &readWholeFile, &refuseWrite, &context};
   parser.SetFsCallbacks(fs);
-  parser.SetImageLoader(&ignoreImage, nullptr);
+  parser.SetImageLoader(&keepEncodedImage, nullptr);
   tinygltf::Model model;
   std::string err, warn;
   const bool parsed =

@@ -117,9 +117,20 @@ Result<LoadedMesh> finishMesh(LoadedMesh out) {
   return out;
 }
 
+ColourSources colourSources(const Mesh& mesh) {
+  ColourSources sources;
+  sources.vertexColours = !mesh.colours.empty();
+  for (const PartColour& part : mesh.partColours) {
+    if (part.texture >= 0 && size_t(part.texture) < mesh.textures.size()) sources.texture = true;
+    for (int c = 0; c < 3; ++c)
+      if (part.factor[c] != 1) sources.factor = true;
+  }
+  return sources;
+}
+
 Result<LoadedMesh> meshFromArrays(const std::vector<float>& positions,
                                   const std::vector<uint32_t>& indices,
-                                  const LoadOptions& options) {
+                                  const LoadOptions& options, const std::vector<float>& colours) {
   if (positions.size() % 3 != 0)
     return Status(ErrorCode::InvalidArgument, "positions length " + std::to_string(positions.size()) +
                                                   " is not a multiple of 3");
@@ -127,6 +138,13 @@ Result<LoadedMesh> meshFromArrays(const std::vector<float>& positions,
     return Status(ErrorCode::InvalidArgument,
                   "indices length " + std::to_string(indices.size()) + " is not a multiple of 3");
   const size_t vertexCount = positions.size() / 3;
+  if (!colours.empty() && colours.size() != 4 * vertexCount)
+    return Status(ErrorCode::InvalidArgument, "colours length " + std::to_string(colours.size()) +
+                                                  " is not 4 (RGBA) per vertex for " +
+                                                  std::to_string(vertexCount) + " vertices");
+  for (float c : colours)
+    if (!(c >= 0 && c <= 1))
+      return Status(ErrorCode::InvalidArgument, "colours must be finite RGBA values in 0..1");
   std::vector<uint32_t> triangles = indices;
   if (triangles.empty()) {
     if (vertexCount % 3 != 0)
@@ -151,6 +169,7 @@ Result<LoadedMesh> meshFromArrays(const std::vector<float>& positions,
                                   triangles, "the mesh");
   if (!status.isOk()) return status;
   out.degenerateTrianglesDropped = builder.degenerateDropped();
+  out.mesh.colours = colours;
   return finishMesh(std::move(out));
 }
 

@@ -17,9 +17,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "popcard/colour_map.h"
 #include "popcard/plan.h"
 #include "popcard/status.h"
 
@@ -102,6 +104,9 @@ struct PrintSvgOptions {
   double marginMm = 10;          ///< printable-area margin on every side, 5..50 (as PdfOptions)
   std::string title;             ///< printed above the notes; omitted when empty
   PageSize page = PageSize::A4;  ///< the paper the SVG is a sheet of
+  /// The model's colours (renderColourMap on the plan's card), printed under the lines; not
+  /// owned, must outlive the call. Null (default): lines only.
+  const ColourMap* colour = nullptr;
 };
 
 /// An SVG document whose width/height are the paper's in mm, portrait or landscape as the PDF
@@ -114,6 +119,9 @@ struct PrintSvgOptions {
 /// Layers (<g> with id and inkscape:label, inkscape:groupmode="layer"): "cut" (solid black: cuts,
 /// hole outlines and the card outline), "mountain" (red dash-dot), "valley" (blue dashed),
 /// "guides" (central-fold ticks outside the card, the check square, diagrams and all text).
+/// With options.colour, a first layer "colour" holds the colour map as one PNG <image> (data
+/// URI) at its true size and place under the card's lines, and the card's sheet filled with the
+/// map's background colour under it when that is not white.
 /// Same errors as exportPdf (TooLarge when the card does not fit the printable area either way,
 /// naming both sizes; InvalidArgument for marginMm outside [5, 50]), without the ASCII rule:
 /// the title is XML-escaped.
@@ -125,20 +133,36 @@ struct CutSvgOptions {
   std::string cutColor = "#ff0000";   ///< exact stroke colour of the cut layer, "#rrggbb"
   std::string scoreColor = "#0000ff"; ///< exact stroke colour of both score layers, "#rrggbb"
   double strokeMm = 0.1;           ///< hairline stroke width, mm, (0, 1]
+  /// Print-then-cut: when set, the SVG is that sheet of paper (the PDF's and print SVG's page
+  /// at printMarginMm, in the orientation they choose) with the lines exactly where the print
+  /// has them, so a cutter that registers on the PDF's marks cuts along the printed colours;
+  /// marginMm is then unused. Unset (default): the card alone with marginMm around it.
+  std::optional<PageSize> printPage;
+  double printMarginMm = 10;  ///< the print's margin when printPage is set, 5..50
+  std::string printTitle;     ///< the print's title (the page layout depends on it) with printPage
 };
 
-/// Strokes only (fill none, no dashes, no text), width/height in mm with a matching viewBox,
+/// Strokes only (fill none, no dashes, no text, never the colours), width/height in mm with a
+/// matching viewBox,
 /// every path inside it. File order: layers "score-valley", "score-mountain" (scored before the
 /// sheet is cut loose), then "cut": hole outlines first, then the other inner cuts, the card
 /// outline last, because not every machine sorts inner contours first.
-/// The common errors; InvalidArgument for marginMm or strokeMm out of range, a colour that is
-/// not "#rrggbb" or equal cut and score colours (the machine would merge the operations).
+/// The common errors; InvalidArgument for marginMm, printMarginMm or strokeMm out of range, a
+/// colour that is not "#rrggbb" or equal cut and score colours (the machine would merge the
+/// operations); with printPage, TooLarge as exportPdf when the card does not fit that page.
 Result<std::string> exportCutSvg(const Plan& plan, const CutSvgOptions& options = {});
 
 struct PdfOptions {
   PageSize page = PageSize::A4;
   double marginMm = 10;  ///< printable-area margin on every side, 5..50
   std::string title;     ///< printed above the notes and stored as /Title; ASCII, may be empty
+  /// The model's colours (renderColourMap on the plan's card), printed under the lines at true
+  /// size and position; not owned, must outlive the call. Null (default): lines only.
+  const ColourMap* colour = nullptr;
+  /// Print-then-cut registration marks on page 1 (Silhouette and Cricut style), just outside
+  /// the printable area's corners, 1..6 mm beyond it: a 5 mm filled square at the top left and
+  /// 20 mm L-shaped corners (0.5 mm thick) at the top right and bottom left. Default off.
+  bool registrationMarks = false;
 };
 
 /// A vector PDF 1.4 printed at 100 %: page 1 is the print SVG's sheet (exportPrintSvg: the card
@@ -147,8 +171,14 @@ struct PdfOptions {
 /// note finds no place on it (the default 277 x 190 mm card leaves no room for the steps on A4)
 /// a second page holds all the notes (with its own check square).
 /// /ViewerPreferences << /PrintScaling /None >>.
+/// With options.colour, page 1 paints the colour map first, as one RGB image at its plan
+/// position under the card (lines and text on top), over the card's sheet filled with the
+/// map's background colour when that is not white. The image is deflated (FlateDecode) when it
+/// has at most 256 colours (flat colours: an A4 card of a few colours stays far under 1 MB),
+/// else a JPEG at quality 90 (DCTDecode; photographic textures).
 /// Errors: the common ones; TooLarge when the card does not fit the printable area in either
-/// orientation (message gives both sizes); InvalidArgument for a title with non-ASCII bytes.
+/// orientation (message gives both sizes); InvalidArgument for a title with non-ASCII bytes or
+/// a colour map that is empty or does not lie on the plan's sheet.
 Result<std::string> exportPdf(const Plan& plan, const PdfOptions& options = {});
 
 /// DXF R12 (AC1009) ASCII in mm ($INSUNITS 4), for Silhouette Basic, CAD and lasers.
@@ -165,13 +195,19 @@ struct GltfOptions {
   double angleDeg = 90;                     ///< opening angle, 0 (closed) .. 180 (flat)
   double frontRgb[3] = {0.96, 0.95, 0.92};  ///< printed side base colour, linear RGB, 0..1
   double backRgb[3] = {0.80, 0.72, 0.60};   ///< back side base colour, linear RGB, 0..1
+  /// The model's colours printed on the front side (renderColourMap on the plan's card); not
+  /// owned. Null (default): the front is frontRgb.
+  const ColourMap* colour = nullptr;
 };
 
 /// A GLB (glTF 2.0, metres, +y up, +z towards the viewer: the card frame scaled by 1/1000) of
 /// every patch at opening angle angleDeg through poseAt: one mesh with two primitives, the
 /// printed side (material "front", counter-clockwise towards the printed normal) and the back
 /// side (material "back", opposite winding and normals), so both sides render with back-face
-/// culling. Errors: the common ones; InvalidArgument for an angle outside [0, 180] or a colour
+/// culling. With options.colour the front material's baseColorTexture is the colour map as a
+/// PNG (clamped to its edge, which is the background colour; linear filters) through the front
+/// side's TEXCOORD_0, the plan position of each vertex in the image, and its baseColorFactor
+/// white; the back side stays backRgb. Errors: the common ones; InvalidArgument for an angle outside [0, 180] or a colour
 /// channel outside [0, 1]; UnsupportedFeature for a patch that is not on a V or H plane (poseAt);
 /// Internal as exportFold.
 Result<std::vector<uint8_t>> exportGlb(const Plan& plan, const GltfOptions& options = {});
