@@ -5,12 +5,15 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <algorithm>
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "convert.h"
+#include "popcard/colour_map.h"
 #include "popcard/maps.h"
 #include "popcard/mesh.h"
 #include "popcard/placement.h"
@@ -133,17 +136,31 @@ val bytesValue(const std::string& text) {
   return copyToJs(std::vector<uint8_t>(text.begin(), text.end()));
 }
 
-popcard::Result<std::string> exportText(const popcard::Design& design, const std::string& format,
-                                        const val& options) {
+// options[name] when it is a boolean, else `fallback`.
+bool flag(const val& options, const char* name, bool fallback) {
+  if (options.isUndefined() || options.isNull()) return fallback;
+  const val field = options[name];
+  return field.typeOf().as<std::string>() == "boolean" ? field.as<bool>() : fallback;
+}
+
+popcard::Result<std::string> exportText(const popcard::Design& design, const popcard::ColourMap* colour,
+                                        const std::string& format, const val& options) {
   const popcard::Plan& plan = design.plan;
+  if (!flag(options, "colour", true)) colour = nullptr;
   std::string title;
   if (!options.isUndefined() && options["title"].typeOf().as<std::string>() == "string")
     title = options["title"].as<std::string>();
   const bool letter = !options.isUndefined() && options["page"].typeOf().as<std::string>() == "string" &&
                       options["page"].as<std::string>() == "letter";
   const popcard::PageSize page = letter ? popcard::PageSize::Letter : popcard::PageSize::A4;
-  if (format == "svg") return popcard::exportPrintSvg(plan, {10, title, page});
-  if (format == "cut-svg") return popcard::exportCutSvg(plan);
+  if (format == "svg") return popcard::exportPrintSvg(plan, {10, title, page, colour});
+  if (format == "cut-svg") {
+    popcard::CutSvgOptions cut;
+    if (!options.isUndefined() && options["layout"].typeOf().as<std::string>() == "string" &&
+        options["layout"].as<std::string>() == "page")
+      cut.printPage = page, cut.printTitle = title;
+    return popcard::exportCutSvg(plan, cut);
+  }
   if (format == "dxf") return popcard::exportDxf(plan);
   if (format == "fold") {
     popcard::FoldOptions fold;
@@ -163,6 +180,8 @@ popcard::Result<std::string> exportText(const popcard::Design& design, const std
     popcard::PdfOptions pdf;
     pdf.title = title;
     pdf.page = page;
+    pdf.colour = colour;
+    pdf.registrationMarks = flag(options, "marks", false);
     return popcard::exportPdf(plan, pdf);
   }
   return popcard::Status(popcard::ErrorCode::InvalidArgument,
@@ -203,11 +222,13 @@ class Session {
     return designMesh(loaded.value(), options, progress);
   }
 
-  val designArrays(const val& positions, const val& indices, const val& options, const val& onProgress) {
+  val designArrays(const val& positions, const val& indices, const val& colours, const val& options,
+                   const val& onProgress) {
     const JsProgress progress(onProgress);
     progress.loading();
     auto loaded = popcard::meshFromArrays(emscripten::convertJSArrayToNumberVector<float>(positions),
-                                          emscripten::convertJSArrayToNumberVector<uint32_t>(indices));
+                                          emscripten::convertJSArrayToNumberVector<uint32_t>(indices), {},
+                                          emscripten::convertJSArrayToNumberVector<float>(colours));
     if (!loaded.isOk()) return errorValue(loaded.status());
     return designMesh(loaded.value(), options, progress);
   }
@@ -217,10 +238,11 @@ class Session {
     if (format == "glb") {
       popcard::GltfOptions gltf;
       if (!options.isUndefined()) popcard::wasm::readNumber(options, "angleDeg", gltf.angleDeg);
+      if (colour_ && flag(options, "colour", true)) gltf.colour = &*colour_;
       auto glb = popcard::exportGlb(design_->plan, gltf);
       return glb.isOk() ? okValue(copyToJs(glb.value())) : errorValue(glb.status());
     }
-    auto text = exportText(*design_, format, options);
+    auto text = exportText(*design_, colour_ ? &*colour_ : nullptr, format, options);
     return text.isOk() ? okValue(bytesValue(text.value())) : errorValue(text.status());
   }
 
@@ -231,26 +253,52 @@ class Session {
     return okValue(popcard::wasm::strengthValue(design_->strength, paper_));
   }
 
+  // The colour map printed on the last design, or null when it has none (the page's 3D card).
+  val colourMap() {
+    if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
+    return okValue(colour_ ? popcard::wasm::colourMapValue(*colour_) : val::null());
+  }
+
  private:
   val designMesh(const popcard::LoadedMesh& loaded, const val& options, const JsProgress& progress) {
     design_.reset();
+    colour_.reset();
     const auto card = popcard::wasm::readCard(options);
     if (!card.isOk()) return errorValue(card.status());
     auto designOptions = popcard::wasm::readDesignOptions(options);
     if (!designOptions.isOk()) return errorValue(designOptions.status());
+    popcard::wasm::ColourUse use;
+    const auto colourOptions = popcard::wasm::readColourOptions(options, use);
+    if (!colourOptions.isOk()) return errorValue(colourOptions.status());
     designOptions.value().progress = progress.engineStages();
     auto design = popcard::designFromMesh(loaded.mesh, card.value(), designOptions.value());
     if (!design.isOk()) return errorValue(design.status());
+    const popcard::ColourSources sources = popcard::colourSources(loaded.mesh);
+    if (use == popcard::wasm::ColourUse::On || (use == popcard::wasm::ColourUse::Auto && sources.any())) {
+      auto colour = popcard::renderColourMap(loaded.mesh, placementMatrix(design.value().report), card.value(),
+                                             colourOptions.value());
+      if (!colour.isOk()) return errorValue(colour.status());
+      colour_ = std::move(colour).value();
+    }
     design_ = std::move(design).value();
     paper_ = card.value().paper;
     val out = val::object();
     out.set("stats", statsValue(loaded));
-    out.set("report", popcard::wasm::reportValue(design_->report));
+    val report = popcard::wasm::reportValue(design_->report);
+    report.set("colour", popcard::wasm::colourReportValue(colour_ ? &*colour_ : nullptr, sources));
+    out.set("report", report);
     out.set("plan", popcard::wasm::planValue(design_->plan));
     return okValue(out);
   }
 
+  static std::array<double, 16> placementMatrix(const popcard::DesignReport& report) {
+    std::array<double, 16> matrix{};
+    std::copy(report.modelToCardMm.begin(), report.modelToCardMm.end(), matrix.begin());
+    return matrix;
+  }
+
   std::optional<popcard::Design> design_;
+  std::optional<popcard::ColourMap> colour_;
   popcard::Paper paper_;
 };
 
@@ -262,7 +310,8 @@ EMSCRIPTEN_BINDINGS(popcard) {
       .function("design", &Session::design)
       .function("designArrays", &Session::designArrays)
       .function("exportFile", &Session::exportFile)
-      .function("strength", &Session::strength);
+      .function("strength", &Session::strength)
+      .function("colourMap", &Session::colourMap);
   emscripten::function("analyse", &analyseModel);
   emscripten::function("analyseArrays", &analyseArrays);
   emscripten::function("loadGltf", &loadGltfStats);

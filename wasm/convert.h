@@ -4,11 +4,13 @@
 
 #include <emscripten/val.h>
 
+#include <cctype>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "popcard/card.h"
+#include "popcard/colour_map.h"
 #include "popcard/maps.h"
 #include "popcard/placement.h"
 #include "popcard/segment.h"
@@ -60,6 +62,33 @@ inline MapOptions readMapOptions(const val& options) {
   MapOptions maps;
   readNumber(section(options, "maps"), "pitchMm", maps.pitchMm);
   return maps;
+}
+
+/// When to print the model's colours: options.colour.use 'auto' (default: when the model has
+/// colour), true or false.
+enum class ColourUse : uint8_t { Auto, On, Off };
+
+/// options.colour: {use, pitchMm, shading, background: '#rrggbb'}; InvalidArgument naming the
+/// field for a wrong type or a background that is not #rrggbb.
+inline Result<ColourMapOptions> readColourOptions(const val& options, ColourUse& use) {
+  ColourMapOptions out;
+  use = ColourUse::Auto;
+  const val c = section(options, "colour");
+  if (c.isUndefined() || c.isNull()) return out;
+  readNumber(c, "pitchMm", out.pitchMm);
+  readNumber(c, "shading", out.shading);
+  const val u = c["use"];
+  if (u.typeOf().as<std::string>() == "boolean") use = u.as<bool>() ? ColourUse::On : ColourUse::Off;
+  else if (!u.isUndefined() && !(u.typeOf().as<std::string>() == "string" && u.as<std::string>() == "auto"))
+    return Status(ErrorCode::InvalidArgument, "options.colour.use must be 'auto', true or false");
+  const val b = c["background"];
+  if (b.isUndefined()) return out;
+  const std::string text = b.typeOf().as<std::string>() == "string" ? b.as<std::string>() : "";
+  bool hex = text.size() == 7 && text[0] == '#';
+  for (size_t k = 1; hex && k < 7; ++k) hex = std::isxdigit(static_cast<unsigned char>(text[k])) != 0;
+  if (!hex) return Status(ErrorCode::InvalidArgument, "options.colour.background must be a colour '#rrggbb'");
+  for (size_t k = 0; k < 3; ++k) out.backgroundRgb[k] = uint8_t(std::stoul(text.substr(1 + 2 * k, 2), nullptr, 16));
+  return out;
 }
 
 /// A JS-owned copy of a vector (never a view into the wasm heap, which can move on growth).
@@ -300,6 +329,40 @@ inline val reportValue(const DesignReport& report) {
   out.set("placement", placement);
   out.set("fidelity", fidelityValue(report.fidelity));
   out.set("changes", changesValue(report.changes));
+  return out;
+}
+
+}  // namespace popcard::wasm
+
+namespace popcard::wasm {
+
+/// {used, factor, texture, vertexColours, pitchMm, columns, rows, modelPixels}, as the CLI's
+/// --report "colour".
+inline val colourReportValue(const ColourMap* map, const ColourSources& sources) {
+  val out = val::object();
+  out.set("used", map != nullptr);
+  out.set("factor", sources.factor);
+  out.set("texture", sources.texture);
+  out.set("vertexColours", sources.vertexColours);
+  out.set("pitchMm", map ? map->pitchMm : 0.0);
+  out.set("columns", map ? map->columns : 0);
+  out.set("rows", map ? map->rows : 0);
+  out.set("modelPixels", map ? double(map->modelPixels) : 0.0);
+  return out;
+}
+
+/// {columns, rows, pitchMm, originXMm, topUMm, background: [r, g, b], rgb: Uint8Array}.
+inline val colourMapValue(const ColourMap& map) {
+  val out = val::object();
+  out.set("columns", map.columns);
+  out.set("rows", map.rows);
+  out.set("pitchMm", map.pitchMm);
+  out.set("originXMm", map.originXMm);
+  out.set("topUMm", map.topUMm);
+  val background = val::array();
+  for (size_t k = 0; k < 3; ++k) background.set(k, map.backgroundRgb[k]);
+  out.set("background", background);
+  out.set("rgb", copyToJs(map.rgb));
   return out;
 }
 

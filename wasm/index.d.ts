@@ -33,6 +33,38 @@ export interface Options {
     supportWidthMm?: number;
     construction?: 'auto' | 'stairs' | 'boxes';
   };
+  /**
+   * the model's colours printed on the card: use 'auto' (default: when the model has colour),
+   * true or false; pitchMm the colour image's pixel (0.05..2, default 0.1 = 254 dpi); shading
+   * 0..1 bakes light from the normals (default 0); background the sheet where no model shows
+   */
+  colour?: { use?: 'auto' | boolean; pitchMm?: number; shading?: number; background?: string };
+}
+
+/** Whether colours were printed and from what (glTF base colour factor, texture, vertex colours). */
+export interface ColourReport {
+  used: boolean;
+  factor: boolean;
+  texture: boolean;
+  vertexColours: boolean;
+  /** the colour image's pixel, its size, and the pixels showing the model; 0 when not used */
+  pitchMm: number;
+  columns: number;
+  rows: number;
+  modelPixels: number;
+}
+
+/** The colour image in plan coordinates: pixel (i, j) covers x originXMm + [i, i+1) pitchMm, u topUMm - [j+1, j) pitchMm. */
+export interface ColourMap {
+  columns: number;
+  rows: number;
+  pitchMm: number;
+  originXMm: number;
+  topUMm: number;
+  /** sRGB of the sheet beyond the image */
+  background: [number, number, number];
+  /** sRGB, 3 bytes per pixel, row 0 at the top */
+  rgb: Uint8Array;
 }
 
 export interface Maps {
@@ -146,6 +178,7 @@ export interface DesignReport {
     contourDifference45Percent: number;
   };
   changes: { kind: string; xMinMm: number; xMaxMm: number; reason: string }[];
+  colour: ColourReport;
 }
 
 export interface Paper {
@@ -196,9 +229,13 @@ export interface Popcard {
   analyse(bytes: Uint8Array | ArrayBuffer, options?: Options): Maps;
   analyseArrays(positions: Float32Array, indices: Uint32Array, options?: Options): Maps;
   design(bytes: Uint8Array | ArrayBuffer, options?: Options, onProgress?: (progress: DesignProgress) => void): { stats: MeshStats; report: DesignReport; plan: Plan };
-  designArrays(positions: Float32Array, indices: Uint32Array, options?: Options, onProgress?: (progress: DesignProgress) => void): { stats: MeshStats; report: DesignReport; plan: Plan };
+  /** colours: linear RGBA per vertex, 0..1 (OBJ/PLY vertex or material colours) */
+  designArrays(positions: Float32Array, indices: Uint32Array, options?: Options, onProgress?: (progress: DesignProgress) => void, colours?: Float32Array): { stats: MeshStats; report: DesignReport; plan: Plan };
   strength(): StrengthReport;
-  exportFile(format: ExportFormat, options?: { title?: string; page?: 'a4' | 'letter'; angleDeg?: number; foldCuts?: 'c' | 'split' }): Uint8Array;
+  /** the colour map of the last design, null when it prints none */
+  colourMap(): ColourMap | null;
+  /** colour: false leaves the colours off the PDF, print SVG and GLB; marks: PDF registration marks; layout: 'page' puts the cutting SVG on the print's page */
+  exportFile(format: ExportFormat, options?: { title?: string; page?: 'a4' | 'letter'; angleDeg?: number; foldCuts?: 'c' | 'split'; colour?: boolean; marks?: boolean; layout?: 'card' | 'page' }): Uint8Array;
   dispose(): void;
 }
 

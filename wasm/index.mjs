@@ -100,7 +100,11 @@ class Popcard {
    * patches ({id, role, frame: {origin, xAxis, uAxis}, outer: Float64Array of x,u pairs in mm,
    * holes}), folds ({a, b, patchA, patchB, kind}) and cuts. options as for analyse, plus
    * design: {minPatchWidthMm, gapMm, minFoldLengthMm, supportWidthMm, construction: 'auto' |
-   * 'stairs' | 'boxes'}. The design is kept for exportFile(). onProgress({stage, fraction}), if
+   * 'stairs' | 'boxes'}, colour: {use: 'auto' (default: when the model has colour) | true | false,
+   * pitchMm (0.05..2, default 0.1), shading (0..1, default 0), background ('#rrggbb', default
+   * '#ffffff')}. report.colour says whether colours were printed and from what ({used, factor,
+   * texture, vertexColours, pitchMm, columns, rows, modelPixels}). The design (and its colour
+   * map) is kept for exportFile() and colourMap(). onProgress({stage, fraction}), if
    * given, is called as each stage starts (load, place, maps, segment, slice, stabilise, checks,
    * strength, refit and compare (construction 'auto' only), done) with the share of the run
    * before it, growing from 0 to 1.
@@ -112,12 +116,29 @@ class Popcard {
     return withProgress(onProgress, (report) => this.#session.design(data, options, report));
   }
 
-  /** design() for a mesh given as arrays (from three.js loaders: OBJ, STL, PLY, Draco). */
-  designArrays(positions, indices, options = {}, onProgress = undefined) {
+  /**
+   * design() for a mesh given as arrays (from three.js loaders: OBJ, STL, PLY, Draco). colours,
+   * if given, is a Float32Array of linear RGBA (0..1) per vertex: the loaders' vertex colours,
+   * or a material's colour given to each of its vertices.
+   */
+  designArrays(positions, indices, options = {}, onProgress = undefined, colours = new Float32Array(0)) {
     if (!(positions instanceof Float32Array)) throw invalid('positions must be a Float32Array of xyz coordinates');
     if (!(indices instanceof Uint32Array)) throw invalid('indices must be a Uint32Array');
+    if (!(colours instanceof Float32Array)) throw invalid('colours must be a Float32Array of RGBA per vertex');
+    if (colours.length !== 0 && colours.length !== (positions.length / 3) * 4)
+      throw invalid(`colours length ${colours.length} is not 4 (RGBA) per vertex for ${positions.length / 3} vertices`);
     checkOptions(options);
-    return withProgress(onProgress, (report) => this.#session.designArrays(positions, indices, options, report));
+    return withProgress(onProgress, (report) => this.#session.designArrays(positions, indices, colours, options, report));
+  }
+
+  /**
+   * The colour map printed on the last design, or null when it prints none: {columns, rows,
+   * pitchMm, originXMm, topUMm, background: [r, g, b], rgb: Uint8Array (sRGB, 3 per pixel, row
+   * 0 at the top)}. Pixel (i, j) covers plan x originXMm + [i, i + 1) pitchMm and u topUMm -
+   * [j + 1, j) pitchMm; beyond it the sheet is the background colour.
+   */
+  colourMap() {
+    return unwrap(this.#session.colourMap());
   }
 
   /**
@@ -132,9 +153,11 @@ class Popcard {
   }
 
   /**
-   * A template of the last design as bytes: format 'pdf' ({page: 'a4'|'letter', title}),
-   * 'svg' (print), 'cut-svg' (cutting machines), 'dxf', 'fold' ({foldCuts: 'c', the default, for
-   * C edges, or 'split' for pairs of B edges}) or 'glb' ({angleDeg}).
+   * A template of the last design as bytes: format 'pdf' ({page: 'a4'|'letter', title, marks:
+   * true for print-then-cut registration marks}), 'svg' (print), 'cut-svg' (cutting machines;
+   * {layout: 'page'} puts the lines where the print of that page and title has them), 'dxf',
+   * 'fold' ({foldCuts: 'c', the default, for C edges, or 'split' for pairs of B edges}) or 'glb'
+   * ({angleDeg}). The PDF, print SVG and GLB carry the design's colour map unless {colour: false}.
    */
   exportFile(format, options = {}) {
     if (!EXPORT_FORMATS.includes(format))

@@ -3,7 +3,7 @@
 // converter leaves the texture as an external TGA, which glTF 2.0 does not allow and the engine
 // does not decode. Run: node tests/support/make-textured-duck.mjs [ASSIMP_MODELS_DIR]
 import { readFileSync, writeFileSync } from 'node:fs';
-import { deflateSync } from 'node:zlib';
+import { encodePng } from './png.mjs';
 
 const here = new URL('../data/models/assimp/', import.meta.url);
 const models = process.argv[2] ?? '/usr/share/assimp/models';
@@ -24,38 +24,12 @@ function readTga(bytes) {
   return { width, height, rgb };
 }
 
-const crcTable = Array.from({ length: 256 }, (_, n) => {
-  let c = n;
-  for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
-  return c >>> 0;
-});
-function crc32(buffer) {
-  let c = 0xffffffff;
-  for (const byte of buffer) c = crcTable[(c ^ byte) & 0xff] ^ (c >>> 8);
-  return (c ^ 0xffffffff) >>> 0;
-}
-function chunk(type, data) {
-  const length = Buffer.alloc(4), crc = Buffer.alloc(4), body = Buffer.concat([Buffer.from(type, 'ascii'), data]);
-  length.writeUInt32BE(data.length);
-  crc.writeUInt32BE(crc32(body));
-  return Buffer.concat([length, body, crc]);
-}
-function png({ width, height, rgb }) {
-  const header = Buffer.alloc(13);
-  header.writeUInt32BE(width, 0), header.writeUInt32BE(height, 4);
-  header[8] = 8, header[9] = 2;  // 8-bit RGB
-  const raw = Buffer.alloc((width * 3 + 1) * height);
-  for (let y = 0; y < height; y++) rgb.copy(raw, y * (width * 3 + 1) + 1, y * width * 3, (y + 1) * width * 3);
-  return Buffer.concat([Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]), chunk('IHDR', header),
-    chunk('IDAT', deflateSync(raw, { level: 9 })), chunk('IEND', Buffer.alloc(0))]);
-}
-
 const glb = readFileSync(new URL('duck.glb', here));
 const jsonLength = glb.readUInt32LE(12);
 const gltf = JSON.parse(glb.subarray(20, 20 + jsonLength).toString('utf8'));
 const binStart = 20 + jsonLength + 8;
 let bin = glb.subarray(binStart, binStart + glb.readUInt32LE(20 + jsonLength));
-const image = png(readTga(readFileSync(`${models}/Collada/duckCM.tga`)));
+const image = encodePng(readTga(readFileSync(`${models}/Collada/duckCM.tga`)));
 const offset = bin.length;
 bin = Buffer.concat([bin, image, Buffer.alloc((4 - (image.length % 4)) % 4)]);
 gltf.bufferViews.push({ buffer: 0, byteOffset: offset, byteLength: image.length });
