@@ -73,6 +73,7 @@ export class CardView {
   #angleDeg = 90;
   #materials = [];
   #surface = null;  // a CanvasTexture of the plan drawn over the paper, or null
+  #colour = null;   // a CanvasTexture of the model's colours on the printed side, or null
   #framing = null;  // {centre, distance} of the pop-up structure
   #direction = FIRST_DIRECTION;
 
@@ -88,7 +89,7 @@ export class CardView {
     this.#group.matrixAutoUpdate = false;  // setAngle sets the fold matrix
     const front = new THREE.MeshLambertMaterial({ color: FRONT_COLOUR, side: THREE.FrontSide });
     const back = new THREE.MeshLambertMaterial({ color: BACK_COLOUR, side: THREE.BackSide });
-    this.#materials = [[front, FRONT_COLOUR], [back, BACK_COLOUR]];
+    this.#materials = [[front, FRONT_COLOUR, true], [back, BACK_COLOUR, false]];
     this.#applySurface();
     // One geometry per material: a software renderer pays per draw call, and a card has
     // hundreds of patches and folds.
@@ -143,10 +144,23 @@ export class CardView {
     this.#applySurface();
   }
 
+  /**
+   * Prints the model's colours on the card's printed side: a canvas of the whole flat sheet
+   * (colour-surface.js), or null for plain card stock. An overlay (setSurface) shows over it;
+   * the reverse stays card colour.
+   */
+  setColour(canvas) {
+    this.#colour?.dispose();
+    this.#colour = canvas ? new THREE.CanvasTexture(canvas) : null;
+    if (this.#colour) this.#colour.colorSpace = THREE.SRGBColorSpace;
+    this.#applySurface();
+  }
+
   #applySurface() {
-    for (const [material, colour] of this.#materials) {
-      material.map = this.#surface;
-      material.color.set(this.#surface ? 0xffffff : colour);
+    for (const [material, colour, printed] of this.#materials) {
+      const map = this.#surface ?? (printed ? this.#colour : null);
+      material.map = map;
+      material.color.set(map ? 0xffffff : colour);
       material.needsUpdate = true;
     }
     this.#view.invalidate();

@@ -8,10 +8,11 @@ const methods = {
   analyse: (engine, [bytes, options]) => engine.analyse(new Uint8Array(bytes), options),
   analyseArrays: (engine, [positions, indices, options]) => engine.analyseArrays(positions, indices, options),
   design: (engine, [bytes, options], onProgress) => engine.design(new Uint8Array(bytes), options, onProgress),
-  designArrays: (engine, [positions, indices, options], onProgress) =>
-    engine.designArrays(positions, indices, options, onProgress),
+  designArrays: (engine, [positions, indices, options, colours], onProgress) =>
+    engine.designArrays(positions, indices, options, onProgress, colours ?? new Float32Array(0)),
   exportFile: (engine, [format, options]) => engine.exportFile(format, options),
   strength: (engine) => engine.strength(),
+  colourMap: (engine) => engine.colourMap(),
 };
 
 self.onmessage = async (event) => {

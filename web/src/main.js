@@ -4,12 +4,13 @@
 // fresh engine: the card on show, its name and its downloads stay usable until it succeeds,
 // and a design that fails or is cancelled (Cancel, Esc) leaves them as they were.
 import { CardView } from './card-view.js';
+import { colourCanvas } from './colour-surface.js';
 import { DesignProgress } from './design-progress.js';
 import { DesignEngines } from './engine-client.js';
 import { fillList, Findings } from './findings.js';
 import { drawMaps } from './maps-view.js';
 import { decodeWithThree, fetchSameOrigin, formatOfName, modelFromFiles, needsThreeDecoding } from './model-input.js';
-import { engineOptions, readOptions } from './options-form.js';
+import { engineOptions, readOptions, sameCard } from './options-form.js';
 import { TemplateZoom } from './template-zoom.js';
 import { renderVerdict } from './verdict.js';
 import { ModelViewer } from './viewer.js';
@@ -37,6 +38,7 @@ let shownModel = null;    // the model whose card is on show
 let shownOptions = null;  // the options its card was designed with
 let currentMaps = null;
 let templateUrl = null;
+let shownColour = null;   // {plan, map}: the colour map of the card on show (null map: none)
 let designRun = 0;
 let loadRun = 0;
 
@@ -154,6 +156,18 @@ function showReport(report) {
   ]);
 }
 
+/** Whether the card on show prints its model's colours (the toggle, and a map to print). */
+function showsColour() {
+  return Boolean(shownColour?.map) && (shownOptions ?? readOptions()).colour !== false;
+}
+
+/** The colour toggle changed only: the card stays, its colours show or go, without designing. */
+async function applyColourToggle(state) {
+  shownOptions = state;
+  cardView.setColour(showsColour() ? colourCanvas(shownColour.plan, shownColour.map) : null);
+  await showTemplate();
+}
+
 function currentOptions() {
   return engineOptions(readOptions());
 }
@@ -169,7 +183,7 @@ function templateTitle() {
 async function templateSvg() {
   try {
     $('template-heading').textContent = 'Template (as it prints)';
-    return await engine.call('exportFile', ['svg', { title: templateTitle() }]);
+    return await engine.call('exportFile', ['svg', { title: templateTitle(), colour: showsColour() }]);
   } catch (error) {
     if (error?.code !== 'TooLarge') throw error;
     $('template-heading').textContent = 'Template (larger than the paper: the cutting lines)';
@@ -206,7 +220,7 @@ async function designModel(engine, model, options, run) {
     // A newer run started while three.js decoded: its design must stay the engine's last one.
     if (run !== designRun) throw { code: 'Cancelled', message: 'a newer run replaced this one' };
   }
-  return engine.call('designArrays', [model.mesh.positions, model.mesh.indices, options], [], onProgress);
+  return engine.call('designArrays', [model.mesh.positions, model.mesh.indices, options, model.mesh.colours], [], onProgress);
 }
 
 /**
@@ -227,6 +241,9 @@ async function design() {
     shownModel = model;
     shownOptions = state;
     cardView.show(result.plan);
+    shownColour = { plan: result.plan, map: await engine.call('colourMap', []) };
+    if (run !== designRun) return false;
+    cardView.setColour(showsColour() ? colourCanvas(result.plan, shownColour.map) : null);
     showReport(result.report);
     $('card-name').textContent = `Card of ${model.name}`;
     findings.show(result);
@@ -361,7 +378,7 @@ async function showMaps() {
 async function download(format) {
   const [type, suffix] = FILE_TYPES[format];
   const page = $('card-size').value === 'letter' ? 'letter' : 'a4';
-  const bytes = await engine.call('exportFile', [format, { title: templateTitle(), page }]);
+  const bytes = await engine.call('exportFile', [format, { title: templateTitle(), page, colour: showsColour() }]);
   const link = document.createElement('a');
   link.href = URL.createObjectURL(new Blob([bytes], { type }));
   link.download = templateTitle().replace(/\.(glb|gltf|obj|stl|ply)$/i, '') + suffix;
@@ -425,6 +442,12 @@ $('template-open').addEventListener('click', openTemplate);
 $('template').addEventListener('click', openTemplate);
 
 watchOptionState(() => {
+  const state = readOptions();
+  if (currentModel && currentModel === shownModel && shownOptions && sameCard(state, shownOptions) &&
+      document.body.dataset.status === 'ready') {
+    applyColourToggle(state).catch((error) => showError(shownModel.name, error, 'export'));
+    return;
+  }
   currentMaps = null;
   showNotice(null);
   viewer.setTurn(Number($('yaw').value));

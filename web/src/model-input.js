@@ -89,7 +89,34 @@ async function parseWithThree(format, buffer) {
   }
 }
 
-/** Every triangle of the meshes under `root`, in world space, as engine arrays. */
+const WHITE = new THREE.Color(1, 1, 1);
+
+// The material of each vertex of a mesh (the group's where the geometry has groups, each vertex
+// taking the last group that names it), as the material colour to give its vertices.
+function vertexMaterials(mesh) {
+  const materials = Array.isArray(mesh.material) ? mesh.material : [mesh.material];
+  const { geometry } = mesh, count = geometry.getAttribute('position').count;
+  const of = new Array(count).fill(materials[0]);
+  if (materials.length > 1)
+    for (const group of geometry.groups)
+      for (let k = group.start; k < group.start + group.count; k++) {
+        const vertex = geometry.index ? geometry.index.getX(k) : k;
+        if (vertex < count) of[vertex] = materials[group.materialIndex] ?? materials[0];
+      }
+  return of;
+}
+
+// Whether any mesh carries colour: vertex colours, or a material colour that is not white.
+function hasColour(meshes) {
+  return meshes.some((mesh) => mesh.geometry.getAttribute('color') ||
+    (Array.isArray(mesh.material) ? mesh.material : [mesh.material])
+      .some((material) => material?.color && material.color.getHex() !== 0xffffff));
+}
+
+/**
+ * Every triangle of the meshes under `root`, in world space, as engine arrays; `colours` (linear
+ * RGBA per vertex) when the model has vertex or material colours, else empty.
+ */
 export function flattenTriangles(root) {
   root.updateMatrixWorld(true);
   const meshes = [];
@@ -104,27 +131,39 @@ export function flattenTriangles(root) {
   }
   const positions = new Float32Array(vertexCount * 3);
   const indices = new Uint32Array(indexCount);
-  const point = new THREE.Vector3();
+  const colours = new Float32Array(hasColour(meshes) ? vertexCount * 4 : 0);
+  const point = new THREE.Vector3(), rgba = [1, 1, 1, 1];
   let vertexBase = 0, indexAt = 0;
-  for (const { geometry, matrixWorld } of meshes) {
+  for (const mesh of meshes) {
+    const { geometry, matrixWorld } = mesh;
     const position = geometry.getAttribute('position');  // fromBufferAttribute reads quantized and interleaved data too
+    const colour = geometry.getAttribute('color');
+    const materials = colours.length ? vertexMaterials(mesh) : null;
     for (let i = 0; i < position.count; i++) {
       point.fromBufferAttribute(position, i).applyMatrix4(matrixWorld);
       const at = (vertexBase + i) * 3;
       positions[at] = point.x;
       positions[at + 1] = point.y;
       positions[at + 2] = point.z;
+      if (!materials) continue;
+      // Linear RGBA, as three.js keeps colours: the vertex colour times its material's.
+      const base = materials[i]?.color ?? WHITE;
+      rgba[0] = base.r, rgba[1] = base.g, rgba[2] = base.b;
+      if (colour) rgba[0] *= colour.getX(i), rgba[1] *= colour.getY(i), rgba[2] *= colour.getZ(i);
+      for (let c = 0; c < 3; c++) rgba[c] = Math.min(1, Math.max(0, rgba[c]));
+      colours.set(rgba, (vertexBase + i) * 4);
     }
     const { index } = geometry;
     const count = index ? index.count : position.count - (position.count % 3);
     for (let k = 0; k < count; k++) indices[indexAt++] = vertexBase + (index ? index.getX(k) : k);
     vertexBase += position.count;
   }
-  return { positions, indices };
+  return { positions, indices, colours };
 }
 
 /**
- * Decodes a file with three.js: {object (for the model view), positions, indices}. Rejects
+ * Decodes a file with three.js: {object (for the model view), positions, indices, colours}
+ * (textures of Draco or meshopt glTF are not kept, only vertex and material colours). Rejects
  * with {code, message, advice} when the file cannot be read or holds no triangles.
  */
 export async function decodeWithThree(format, buffer) {
@@ -138,7 +177,7 @@ export async function decodeWithThree(format, buffer) {
     if (node.isMesh && node.geometry.getAttribute('position') && !node.geometry.getAttribute('normal'))
       node.geometry.computeVertexNormals();  // for the model view's shading
   });
-  const { positions, indices } = flattenTriangles(object);
+  const { positions, indices, colours } = flattenTriangles(object);
   if (indices.length === 0) {
     throw {
       code: 'NoTriangles',
@@ -146,7 +185,7 @@ export async function decodeWithThree(format, buffer) {
       advice: REREAD_ADVICE[format],
     };
   }
-  return { object, positions, indices };
+  return { object, positions, indices, colours };
 }
 
 /** The name and bytes of a model at a same-origin URL (?model=); other sites are refused. */

@@ -5,7 +5,7 @@ import { CARD_SIZES } from './card-sizes.js';
 
 export const DEFAULT_OPTIONS = {
   size: 'a4', widthMm: 277, heightMm: 190, paper: 'cardstock-250', yawDeg: 0,
-  autoScale: true, scale: 1000, minPatchWidthMm: 2, pitchMm: 0.5, construction: 'auto',
+  autoScale: true, scale: 1000, minPatchWidthMm: 2, pitchMm: 0.5, construction: 'auto', colour: true,
 };
 
 const ENGINE_SUPPORT_WIDTH_MM = 3;  // DesignOptions.supportWidthMm's default (design.h)
@@ -24,6 +24,7 @@ export function readOptions() {
     minPatchWidthMm: $('min-patch').valueAsNumber,
     pitchMm: Number($('pitch').value),
     construction: $('construction').value,
+    colour: $('colour').checked,
   };
 }
 
@@ -45,6 +46,7 @@ export function writeOptions(state) {
   $('auto-scale').checked = options.autoScale;
   $('scale').value = String(options.scale);
   $('min-patch').value = String(options.minPatchWidthMm);
+  $('colour').checked = options.colour !== false;
   syncDependents();
 }
 
@@ -77,6 +79,14 @@ export function validateOptions(state) {
   if (!Number.isFinite(state.minPatchWidthMm) || state.minPatchWidthMm < state.pitchMm || state.minPatchWidthMm > 50)
     return `Smallest piece must be from ${state.pitchMm} mm (the detail) to 50 mm.`;
   return null;
+}
+
+/**
+ * Whether two states design the same card: they differ at most in whether the colours show,
+ * which the engine's design does not depend on (it keeps the colour map either way).
+ */
+export function sameCard(a, b) {
+  return Object.keys(DEFAULT_OPTIONS).every((key) => key === 'colour' || a[key] === b[key]);
 }
 
 /** The engine's options (wasm/index.d.ts Options) for a valid state. */

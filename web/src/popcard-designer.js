@@ -5,16 +5,25 @@
 // the element works from whatever path the host serves it.
 import { CardView } from './card-view.js';
 import { CARD_SIZES } from './card-sizes.js';
+import { colourCanvas } from './colour-surface.js';
 import { EngineClient } from './engine-client.js';
 import { renderVerdict } from './verdict.js';
 
 // The option fields the engine reads, by section; anything else is named as an error rather
-// than silently ignored (the engine skips unknown fields).
+// than silently ignored (the engine skips unknown fields). Fields are finite numbers unless
+// FIELD_RULES says otherwise.
 const OPTION_FIELDS = {
   card: ['widthMm', 'backHeightMm', 'floorDepthMm'],
   placement: ['yawDeg', 'tiltDeg', 'scale', 'fitMargin'],
   maps: ['pitchMm'],
   design: ['minPatchWidthMm', 'gapMm', 'minFoldLengthMm', 'supportWidthMm'],
+  colour: ['use', 'pitchMm', 'shading', 'background'],
+};
+
+// Fields that are not plain numbers: a check and what to say when it fails.
+const FIELD_RULES = {
+  'colour.use': [(v) => v === 'auto' || typeof v === 'boolean', "'auto', true or false"],
+  'colour.background': [(v) => typeof v === 'string' && /^#[0-9a-fA-F]{6}$/.test(v), "a colour '#rrggbb'"],
 };
 
 function invalid(message) {
@@ -29,7 +38,8 @@ function checkCardName(name, where) {
 
 /**
  * Checks design options and returns them as the engine takes them: the sections of
- * OPTION_FIELDS with finite numbers, where `card` may also be a size name ('a4', ...).
+ * OPTION_FIELDS with finite numbers (colour.use 'auto', true or false; colour.background
+ * '#rrggbb'), where `card` may also be a size name ('a4', ...).
  * Throws {code: 'InvalidArgument', message} naming the first bad field.
  */
 export function engineOptions(options) {
@@ -50,7 +60,10 @@ export function engineOptions(options) {
     for (const [field, number] of Object.entries(value)) {
       if (!OPTION_FIELDS[section].includes(field))
         throw invalid(`options.${section}.${field} is not an option (expected ${OPTION_FIELDS[section].join(', ')})`);
-      if (typeof number !== 'number' || !Number.isFinite(number))
+      const rule = FIELD_RULES[`${section}.${field}`];
+      if (rule) {
+        if (!rule[0](number)) throw invalid(`options.${section}.${field} must be ${rule[1]}, got ${JSON.stringify(number)}`);
+      } else if (typeof number !== 'number' || !Number.isFinite(number))
         throw invalid(`options.${section}.${field} must be a finite number, got ${typeof number === 'number' ? number : typeof number}`);
       result[section][field] = number;
     }
@@ -223,6 +236,7 @@ export class PopcardDesigner extends HTMLElement {
       }
       if (exports.length > 0) progress({ stage: 'export', fraction: 1 });
       this.#cardView.show(result.plan);
+      this.#cardView.setColour(colourCanvas(result.plan, await engine.call('colourMap', [])));
       this.#showVerdict(result.report);
       this.#report = result.report;
       this.#model = model;
