@@ -12,6 +12,7 @@
 #include <cmath>
 #include <string>
 #include <unordered_set>
+#include <utility>
 
 namespace popcard {
 
@@ -132,12 +133,32 @@ class Sampler {
   std::vector<Level> levels_;
 };
 
-// A triangle in the plan: corners (x, u), the depth plane s(x, u), and what pass 2 needs.
+// The edge function of the plan edge opposite corner e, with its ends in a canonical order so
+// that two triangles sharing an edge get exactly opposite values and a pixel centre on it is
+// covered by at least one of them (as render45 does it): no speck of background between them.
+struct Edge {
+  double ax = 0, au = 0, bx = 0, bu = 0, sign = 1;
+  double at(double x, double u) const { return sign * ((bx - ax) * (u - au) - (bu - au) * (x - ax)); }
+};
+
+// A triangle in the plan: corners (x, u), its edges, and the depth plane s(x, u).
 struct PlanTriangle {
   double x[3], u[3];
+  Edge edge[3];
   double s0 = 0, sx = 0, su = 0;  // s = s0 + sx (x - x[0]) + su (u - u[0])
-  double area = 0;               // signed, twice the plan area
+  double area = 0;               // signed, twice the plan area; edge[e] / area is corner e's weight
 };
+
+Edge edgeOpposite(const PlanTriangle& t, int e) {
+  const int a = (e + 1) % 3, b = (e + 2) % 3;
+  Edge edge{t.x[a], t.u[a], t.x[b], t.u[b], 1};
+  if (edge.bx < edge.ax || (edge.bx == edge.ax && edge.bu < edge.au)) {
+    std::swap(edge.ax, edge.bx);
+    std::swap(edge.au, edge.bu);
+    edge.sign = -1;
+  }
+  return edge;
+}
 
 Status validate(const Mesh& mesh, const std::array<double, 16>& m, const Card& card, const ColourMapOptions& o) {
   if (Status s = validateCard(card); !s.isOk()) return s;
@@ -190,8 +211,11 @@ std::vector<float> smoothNormals(const Mesh& mesh, const std::vector<double>& ca
 
 size_t countDistinct(const std::vector<uint8_t>& rgb, size_t cap) {
   std::unordered_set<uint32_t> seen;
-  for (size_t k = 0; k + 2 < rgb.size() && seen.size() < cap; k += 3)
-    seen.insert(uint32_t(rgb[k]) << 16 | uint32_t(rgb[k + 1]) << 8 | rgb[k + 2]);
+  uint32_t last = 0xffffffff;  // no colour: runs of one colour are looked up once
+  for (size_t k = 0; k + 2 < rgb.size() && seen.size() < cap; k += 3) {
+    const uint32_t colour = uint32_t(rgb[k]) << 16 | uint32_t(rgb[k + 1]) << 8 | rgb[k + 2];
+    if (colour != last) seen.insert(colour), last = colour;
+  }
   return seen.size();
 }
 
@@ -268,6 +292,7 @@ Result<ColourMap> renderColourMap(const Mesh& mesh, const std::array<double, 16>
     if (!(std::fabs(toward) > 1e-6 * length)) continue;  // edge-on, as render45
     tri.area = (tri.x[1] - tri.x[0]) * (tri.u[2] - tri.u[0]) - (tri.u[1] - tri.u[0]) * (tri.x[2] - tri.x[0]);
     if (tri.area == 0) continue;
+    for (int e = 0; e < 3; ++e) tri.edge[e] = edgeOpposite(tri, e);
     tri.s0 = pt[0][2];
     tri.sx = -n[0] / toward;
     tri.su = -n[1] / toward;
@@ -283,12 +308,9 @@ Result<ColourMap> renderColourMap(const Mesh& mesh, const std::array<double, 16>
       const double sBase = std::max(0.0, -u) - baseTolerance;
       for (int i = a0; i <= a1; ++i) {
         const double x = map.originXMm + (i + 0.5) * p;
-        bool inside = true;
-        for (int e = 0; e < 3 && inside; ++e) {
-          const int a = (e + 1) % 3, b = (e + 2) % 3;
-          inside = orientation * ((tri.x[b] - tri.x[a]) * (u - tri.u[a]) - (tri.u[b] - tri.u[a]) * (x - tri.x[a])) >= 0;
-        }
-        if (!inside) continue;
+        if (orientation * tri.edge[0].at(x, u) < 0 || orientation * tri.edge[1].at(x, u) < 0 ||
+            orientation * tri.edge[2].at(x, u) < 0)
+          continue;
         const double s = tri.s0 + tri.sx * (x - tri.x[0]) + tri.su * (u - tri.u[0]);
         const size_t c = size_t(j) * size_t(map.columns) + size_t(i);
         if (s < sBase || !(float(s) > bestS[c])) continue;
@@ -322,10 +344,7 @@ Result<ColourMap> renderColourMap(const Mesh& mesh, const std::array<double, 16>
       const PlanTriangle& tri = triangles[size_t(t)];
       const double x = map.originXMm + (i + 0.5) * p;
       float w[3];
-      for (int e = 0; e < 3; ++e) {
-        const int a = (e + 1) % 3, b = (e + 2) % 3;
-        w[e] = float(((tri.x[b] - tri.x[a]) * (u - tri.u[a]) - (tri.u[b] - tri.u[a]) * (x - tri.x[a])) / tri.area);
-      }
+      for (int e = 0; e < 3; ++e) w[e] = float(tri.edge[e].at(x, u) / tri.area);
       size_t corner[3];
       for (size_t k = 0; k < 3; ++k) corner[k] = mesh.indices[3 * size_t(t) + k];
       const uint32_t part = mesh.triangleParts[size_t(t)];

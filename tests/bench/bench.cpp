@@ -1,5 +1,6 @@
 // popcard_bench: times each pipeline stage on the given models, natively or as wasm under node,
-// and prints one tab-separated row per (model, pitch, stage) with the median of several runs.
+// and prints one tab-separated row per (model, pitch, stage) with the median of several runs
+// (the colour rows: pitch is the colour map's pixel; pdf-colour's cells column is its size in bytes).
 // scripts/bench runs both builds and joins their tables. Not a test: it asserts nothing.
 // With --compare FILE it also writes, per model and pitch, the fidelity metrics (fidelity.h) of
 // Popcard's design and of the naive baseline (baseline.h) as TSV rows to FILE.
@@ -19,7 +20,9 @@
 #include <vector>
 
 #include "popcard/baseline.h"
+#include "popcard/colour_map.h"
 #include "popcard/design.h"
+#include "popcard/exports.h"
 #include "popcard/fidelity.h"
 #include "popcard/maps.h"
 #include "popcard/mesh.h"
@@ -108,6 +111,19 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
     if (result.isOk()) placed = std::move(result).value();
   });
   row(name, triangles, 0, "place", 0, placeMs);
+  // The colour map printed under the lines, at the print default (0.1 mm) and coarser; it runs
+  // once per design, whatever the plan pitch. "colour-pdf" is the PDF export with it (deflate
+  // or JPEG of the image included), less the line-only export, which the design pays anyway.
+  for (double colourPitch : {0.1, 0.25}) {
+    popcard::ColourMapOptions colourOptions;
+    colourOptions.pitchMm = colourPitch;
+    popcard::ColourMap colour;
+    const double colourMs = medianMs(runs, [&] {
+      auto result = popcard::renderColourMap(mesh, placed.modelToCardMm, card, colourOptions);
+      if (result.isOk()) colour = std::move(result).value();
+    });
+    row(name, triangles, colourPitch, "colour", size_t(colour.columns) * size_t(colour.rows), colourMs);
+  }
   for (double pitch : pitches) {
     popcard::MapOptions mapOptions;
     mapOptions.pitchMm = pitch;
@@ -145,6 +161,18 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
       (void)popcard::analyseStrength(design.value().plan, card.paper);
     });
     row(name, triangles, pitch, "strength", cells, strengthMs);
+    // Printing the colours: the PDF with the 0.1 mm colour map against the line-only PDF.
+    auto colour = popcard::renderColourMap(mesh, placed.modelToCardMm, card);
+    if (colour.isOk()) {
+      popcard::PdfOptions withColour;
+      withColour.colour = &colour.value();
+      const double plainMs = medianMs(runs, [&] { (void)popcard::exportPdf(design.value().plan); });
+      const double colourPdfMs = medianMs(runs, [&] { (void)popcard::exportPdf(design.value().plan, withColour); });
+      const auto pdf = popcard::exportPdf(design.value().plan, withColour);
+      row(name, triangles, pitch, "pdf-lines", 0, plainMs);
+      // cells: the PDF's size in bytes
+      row(name, triangles, pitch, "pdf-colour", pdf.isOk() ? pdf.value().size() : 0, colourPdfMs);
+    }
     popcard::FidelityOptions fidelity;
     fidelity.pitchMm = pitch;  // as fine as the design
     popcard::Result<popcard::FidelityReport> ours = popcard::Status(popcard::ErrorCode::Internal, "not run");
