@@ -233,6 +233,11 @@ TEST_CASE("the colour map's background, shading and pitch options", "[colour]") 
   options.pitchMm = 0.01;
   CHECK(renderColourMap(mesh, placement(mesh), Card{}, options).status().code() == ErrorCode::InvalidArgument);
   options = {};
+  options.maxPixels = 1000;
+  auto tooMany = renderColourMap(mesh, placement(mesh), Card{}, options);
+  CHECK(tooMany.status().code() == ErrorCode::InvalidArgument);
+  CHECK_THAT(tooMany.status().message(), Catch::Contains("pitchMm") && Catch::Contains("maxPixels"));
+  options = {};
   options.shading = 2;
   auto bad = renderColourMap(mesh, placement(mesh), Card{}, options);
   CHECK(bad.status().code() == ErrorCode::InvalidArgument);

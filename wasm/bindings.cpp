@@ -274,18 +274,23 @@ class Session {
     auto design = popcard::designFromMesh(loaded.mesh, card.value(), designOptions.value());
     if (!design.isOk()) return errorValue(design.status());
     const popcard::ColourSources sources = popcard::colourSources(loaded.mesh);
+    std::string colourWarning;
     if (use == popcard::wasm::ColourUse::On || (use == popcard::wasm::ColourUse::Auto && sources.any())) {
       auto colour = popcard::renderColourMap(loaded.mesh, placementMatrix(design.value().report), card.value(),
                                              colourOptions.value());
-      if (!colour.isOk()) return errorValue(colour.status());
-      colour_ = std::move(colour).value();
+      // Asked for, a failure is the answer; by default the card is printed plain instead.
+      if (!colour.isOk() && use == popcard::wasm::ColourUse::On) return errorValue(colour.status());
+      if (colour.isOk()) colour_ = std::move(colour).value();
+      else colourWarning = colour.status().message();
     }
     design_ = std::move(design).value();
     paper_ = card.value().paper;
     val out = val::object();
     out.set("stats", statsValue(loaded));
     val report = popcard::wasm::reportValue(design_->report);
-    report.set("colour", popcard::wasm::colourReportValue(colour_ ? &*colour_ : nullptr, sources));
+    val colourReport = popcard::wasm::colourReportValue(colour_ ? &*colour_ : nullptr, sources);
+    if (!colourWarning.empty()) colourReport.set("warning", colourWarning);
+    report.set("colour", colourReport);
     out.set("report", report);
     out.set("plan", popcard::wasm::planValue(design_->plan));
     return okValue(out);

@@ -52,6 +52,8 @@ export interface ColourReport {
   columns: number;
   rows: number;
   modelPixels: number;
+  /** with colour.use 'auto', why the colours were left off (e.g. too many pixels at that pitch) */
+  warning?: string;
 }
 
 /** The colour image in plan coordinates: pixel (i, j) covers x originXMm + [i, i+1) pitchMm, u topUMm - [j+1, j) pitchMm. */

@@ -103,7 +103,8 @@ class Popcard {
    * 'stairs' | 'boxes'}, colour: {use: 'auto' (default: when the model has colour) | true | false,
    * pitchMm (0.05..2, default 0.1), shading (0..1, default 0), background ('#rrggbb', default
    * '#ffffff')}. report.colour says whether colours were printed and from what ({used, factor,
-   * texture, vertexColours, pitchMm, columns, rows, modelPixels}). The design (and its colour
+   * texture, vertexColours, pitchMm, columns, rows, modelPixels}, and with use 'auto' a warning
+   * when the colours could not be made and the card prints plain). The design (and its colour
    * map) is kept for exportFile() and colourMap(). onProgress({stage, fraction}), if
    * given, is called as each stage starts (load, place, maps, segment, slice, stabilise, checks,
    * strength, refit and compare (construction 'auto' only), done) with the share of the run

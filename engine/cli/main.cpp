@@ -639,9 +639,14 @@ int runDesign(const std::vector<std::string>& args) {
     std::array<double, 16> placement{};
     std::copy(report.modelToCardMm.begin(), report.modelToCardMm.end(), placement.begin());
     auto map = popcard::renderColourMap(loaded.value().mesh, placement, card, colourOptions);
-    if (!map.isOk()) return printError(map.status());
-    colour = std::move(map).value();
-    request.colour = &*colour;
+    // Asked for (--colour on), a failure stops; by default the card is printed plain instead.
+    if (!map.isOk() && colourMode == "on") return printError(map.status());
+    if (map.isOk()) {
+      colour = std::move(map).value();
+      request.colour = &*colour;
+    } else {
+      std::fprintf(stderr, "popcard design: warning: the colours are left off: %s\n", map.status().message().c_str());
+    }
   }
   std::printf("colour %s", colour ? "yes" : "no");
   const char* separator = " (";

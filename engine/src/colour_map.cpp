@@ -249,18 +249,20 @@ Result<ColourMap> renderColourMap(const Mesh& mesh, const std::array<double, 16>
   map.backgroundRgb = options.backgroundRgb;
   map.sources = colourSources(mesh);
   // The grid of the whole sheet, then the model's box on it with a background pixel around.
-  const int sheetColumns = int(std::ceil(card.widthMm / p - 1e-9));
-  const int sheetRows = int(std::ceil((card.backHeightMm + card.floorDepthMm) / p - 1e-9));
-  if (double(sheetColumns) * double(sheetRows) > double(options.maxPixels))
-    return invalid("ColourMapOptions.pitchMm = " + std::to_string(p) + " gives " +
-                   std::to_string(size_t(sheetColumns) * size_t(sheetRows)) + " pixels on this card, over maxPixels = " +
-                   std::to_string(options.maxPixels));
-  const int i0 = vertexCount ? std::clamp(int(std::floor(xLo / p)) - 1, 0, sheetColumns) : 0;
-  const int i1 = vertexCount ? std::clamp(int(std::ceil(xHi / p)) + 1, 0, sheetColumns) : 0;
-  const int j0 = vertexCount ? std::clamp(int(std::floor((card.backHeightMm - uHi) / p)) - 1, 0, sheetRows) : 0;
-  const int j1 = vertexCount ? std::clamp(int(std::ceil((card.backHeightMm - uLo) / p)) + 1, 0, sheetRows) : 0;
+  const double sheetColumns = std::ceil(card.widthMm / p - 1e-9);
+  const double sheetRows = std::ceil((card.backHeightMm + card.floorDepthMm) / p - 1e-9);
+  // Clamped in double first: a model far off the card must not overflow the int conversion.
+  auto cell = [](double v, double count) { return int(std::clamp(v, 0.0, count)); };
+  const int i0 = vertexCount ? cell(std::floor(xLo / p) - 1, sheetColumns) : 0;
+  const int i1 = vertexCount ? cell(std::ceil(xHi / p) + 1, sheetColumns) : 0;
+  const int j0 = vertexCount ? cell(std::floor((card.backHeightMm - uHi) / p) - 1, sheetRows) : 0;
+  const int j1 = vertexCount ? cell(std::ceil((card.backHeightMm - uLo) / p) + 1, sheetRows) : 0;
   map.columns = std::max(0, i1 - i0);
   map.rows = std::max(0, j1 - j0);
+  if (size_t(map.columns) * size_t(map.rows) > options.maxPixels)
+    return invalid("ColourMapOptions.pitchMm = " + std::to_string(p) + " gives the model's colours " +
+                   std::to_string(size_t(map.columns) * size_t(map.rows)) + " pixels on this card, over maxPixels = " +
+                   std::to_string(options.maxPixels) + " (use a coarser colour pitch)");
   map.originXMm = i0 * p;
   map.topUMm = card.backHeightMm - j0 * p;
   const size_t pixels = size_t(map.columns) * size_t(map.rows);

@@ -31,7 +31,7 @@ struct ColourMapOptions {
   /// print. Default 0 (off): the flat colours of the model.
   double shading = 0;
   /// InvalidArgument (naming pitchMm) when the map would have more pixels. Default 40 million
-  /// (the whole default card at 0.05 mm has 21 million).
+  /// (the whole default card at 0.05 mm has 21 million; a 1 x 2 m card at 0.1 mm has 200).
   size_t maxPixels = 40'000'000;
 };
 
