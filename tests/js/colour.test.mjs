@@ -142,3 +142,32 @@ test('the native CLI and the wasm engine make the same colour image', async () =
   assert.equal(engine.colourMap(), null);
   engine.dispose();
 });
+
+test('print-then-cut: registration marks print at three corners, and the cutting SVG on the print\'s page registers with it', () => {
+  const file = model('colour/box-texture.gltf');
+  const marked = path.join(out, 'marks.pdf'), plainPdf = path.join(out, 'no-marks.pdf');
+  const svg = path.join(out, 'marks.svg'), cut = path.join(out, 'marks-cut.svg');
+  let run = popcard('design', file, '--pdf', marked, '--svg', svg, '--cut-svg', cut, '--marks', 'on', '--cut-layout', 'page');
+  assert.equal(run.status, 0, run.stderr);
+  run = popcard('design', file, '--pdf', plainPdf);
+  assert.equal(run.status, 0, run.stderr);
+  // The marks lie 1..6 mm outside the 10 mm margin: the square's middle at (6.5, 6.5) mm from the
+  // top left corner, the L corners' outer tips 4 mm from the top right and bottom left corners.
+  const at = (page, xMm, yFromTopMm) => {
+    const k = 3 * (Math.floor((yFromTopMm * DPI) / 25.4) * page.width + Math.floor((xMm * DPI) / 25.4));
+    return [page.rgb[k], page.rgb[k + 1], page.rgb[k + 2]];
+  };
+  const withMarks = renderPage(marked), without = renderPage(plainPdf);
+  const W = withMarks.widthMm, H = withMarks.heightMm;
+  for (const [x, y, what] of [[6.5, 6.5, 'top left square'], [W - 4.2, 8, 'top right corner'], [8, H - 4.2, 'bottom left corner']]) {
+    near(at(withMarks, x, y), [0, 0, 0], 40, `${what} with --marks on`);
+    near(at(without, x, y), [255, 255, 255], 0, `${what} without marks`);
+  }
+  // The cutting SVG is the print's sheet, and its card outline is where the print draws it.
+  const cutText = fs.readFileSync(cut, 'utf8'), printText = fs.readFileSync(svg, 'utf8');
+  const size = (text) => /<svg[^>]* width="([^"]+)" height="([^"]+)"/.exec(text).slice(1);
+  assert.deepEqual(size(cutText), size(printText));
+  const outline = [...cutText.matchAll(/<path d="([^"]+)"\/>/g)].at(-1)[1];
+  assert.ok(printText.includes(`d="${outline}"`), 'the card outline of the cutting SVG is not where the print has it');
+  assert.doesNotMatch(cutText, /<image/);
+});
