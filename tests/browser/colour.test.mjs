@@ -76,6 +76,52 @@ test('the duck\'s card shows its colours in 3D and on the template; the toggle t
   await page.close();
 });
 
+// An ASCII PLY of the red/blue boxes of tests/data/models/colour (the left half red, the right
+// blue), with per-vertex colours as PLY files carry them.
+function colouredBoxesPly() {
+  const vertices = [], faces = [];
+  for (const [x0, x1, rgb] of [[-0.05, 0, '255 0 0'], [0, 0.05, '0 0 255']]) {
+    const base = vertices.length;
+    for (const z of [-0.03, 0.03]) for (const y of [0, 0.06]) for (const x of [x0, x1]) vertices.push(`${x} ${y} ${z} ${rgb}`);
+    // Corner k = x + 2 y + 4 z; each face as two outward triangles.
+    for (const [a, b, c, d] of [[4, 5, 7, 6], [1, 0, 2, 3], [5, 1, 3, 7], [0, 4, 6, 2], [6, 7, 3, 2], [0, 1, 5, 4]])
+      faces.push(`3 ${base + a} ${base + b} ${base + c}`, `3 ${base + a} ${base + c} ${base + d}`);
+  }
+  return ['ply', 'format ascii 1.0', `element vertex ${vertices.length}`, 'property float x', 'property float y',
+    'property float z', 'property uchar red', 'property uchar green', 'property uchar blue',
+    `element face ${faces.length}`, 'property list uchar int vertex_indices', 'end_header', ...vertices, ...faces, ''].join('\n');
+}
+
+test('a PLY with vertex colours keeps them through the page\'s loader: red and blue on the card', async () => {
+  const { page, errors } = await openPage(app.browser, app.server.url);
+  await page.waitForFunction(() => document.body.dataset.status === 'ready', null, { timeout: 90000 });
+  await page.setInputFiles('#file-input', { name: 'boxes.ply', mimeType: 'application/octet-stream', buffer: Buffer.from(colouredBoxesPly()) });
+  await page.waitForFunction(() => document.getElementById('model-name').textContent === 'boxes.ply' &&
+    document.body.dataset.status === 'ready', null, { timeout: 90000 });
+  const row = await page.evaluate(() => [...document.querySelectorAll('#report dt')].find((dt) => dt.textContent === 'Colours')?.nextElementSibling.textContent);
+  assert.equal(row, 'printed, from its vertex colours');
+  await page.click('#view-45');
+  await page.waitForTimeout(300);
+  const png = await page.locator('#card-view').screenshot();
+  const shares = await page.evaluate(async (bytes) => {
+    const bitmap = await createImageBitmap(new Blob([new Uint8Array(bytes)], { type: 'image/png' }));
+    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const context = canvas.getContext('2d');
+    context.drawImage(bitmap, 0, 0);
+    const { data } = context.getImageData(0, 0, bitmap.width, bitmap.height);
+    let red = 0, blue = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i] > 120 && data[i + 1] < 60 && data[i + 2] < 60) red++;
+      if (data[i + 2] > 120 && data[i] < 60 && data[i + 1] < 60) blue++;
+    }
+    return { red: red / (data.length / 4), blue: blue / (data.length / 4) };
+  }, [...png]);
+  assert.ok(shares.red > 0.01 && shares.blue > 0.01, `red ${shares.red}, blue ${shares.blue} of the 3D card`);
+  assert.match(await templateText(page), /<image /);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('<popcard-designer> takes options.colour, refusing unknown keys and bad values by name', async () => {
   const { page, errors } = await openPage(app.browser, app.server.url);
   await page.waitForFunction(() => document.body.dataset.status === 'ready', null, { timeout: 90000 });

@@ -39,6 +39,7 @@ let shownOptions = null;  // the options its card was designed with
 let currentMaps = null;
 let templateUrl = null;
 let shownColour = null;   // {plan, map}: the colour map of the card on show (null map: none)
+let shownReport = null;
 let designRun = 0;
 let loadRun = 0;
 
@@ -139,7 +140,16 @@ function partsShown(report) {
   return `${shown}; ${report.specksNotShown} specks (${report.specksNotShownMm2.toFixed(0)} mm²) too small to show`;
 }
 
+// What the printed side carries: the model's colours and where they come from, or why not.
+function colourSummary(colour) {
+  const sources = [['texture', 'its texture'], ['factor', 'its base colour'], ['vertexColours', 'its vertex colours']]
+    .filter(([key]) => colour?.[key]).map(([, name]) => name);
+  if (!colour?.used) return colour?.warning ? `left off: ${colour.warning}` : 'none in the model (plain card)';
+  return showsColour() ? `printed, from ${sources.join(' and ') || 'the model'}` : 'off (plain card)';
+}
+
 function showReport(report) {
+  shownReport = report;
   renderVerdict($('verdict'), report);
   const supports = report.legCount + report.beamCount;
   fillList($('report'), [
@@ -153,6 +163,7 @@ function showReport(report) {
     ['Differs from the model', differences(report.fidelity)],
     ['Parts shown', partsShown(report)],
     ['By hand', `about ${craftMinutes(report)} min to cut and fold`],
+    ['Colours', colourSummary(report.colour)],
   ]);
 }
 
@@ -165,6 +176,7 @@ function showsColour() {
 async function applyColourToggle(state) {
   shownOptions = state;
   cardView.setColour(showsColour() ? colourCanvas(shownColour.plan, shownColour.map) : null);
+  showReport(shownReport);
   await showTemplate();
 }
 
