@@ -2,7 +2,7 @@
 // for the bunny and house samples, the card in 3D opened to 45 and to 90 degrees, and page 1 of
 // the PDF template as poppler's pdftoppm prints it; and the duck with its own texture
 // (tests/data/models/assimp/duck-textured.glb), its coloured card standing at 90 degrees seen
-// from 45 degrees and its coloured PDF page. Usage: node scripts/docs-pictures.mjs [NAME...]
+// from 45 degrees and from the side, and its coloured PDF page. Usage: node scripts/docs-pictures.mjs [NAME...]
 // (bunny, house, duck; default all). Review the images before committing them: a changed
 // picture is a changed design.
 import { execFileSync } from 'node:child_process';
@@ -54,6 +54,12 @@ try {
     const file = path.join(imagesDir, 'duck-colour-card-90.png');
     fs.writeFileSync(file, await page.locator('#card-view').screenshot());
     console.log(`wrote ${path.relative(repoRoot, file)}`);
+    // And from the first view's direction, off to the side, where it stands out of the card.
+    await page.click('#view-45');
+    await page.waitForTimeout(300);
+    const side = path.join(imagesDir, 'duck-colour-card-side.png');
+    fs.writeFileSync(side, await page.locator('#card-view').screenshot());
+    console.log(`wrote ${path.relative(repoRoot, side)}`);
     await savePdfPage(page, 'duck-colour', 80);
   }
   if (errors.length > 0) throw new Error(`the page reported errors: ${errors.join('; ')}`);
