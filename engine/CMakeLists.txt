@@ -36,3 +36,9 @@ if(POPCARD_BUILD_CLI AND NOT EMSCRIPTEN)
   target_link_libraries(popcard PRIVATE popcard_engine popcard_compile_options)
   set_target_properties(popcard PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 endif()
+# stb_image_write's JPEG encoder shifts negative values left: undefined before C++20 by the
+# letter, two's complement on every compiler that builds Popcard. Only that third-party shift
+# check is off, and only in the one file that holds stb; the rest stays fully checked.
+if(POPCARD_SANITIZE)
+  set_source_files_properties(src/image_codec.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=shift")
+endif()
