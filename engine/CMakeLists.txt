@@ -12,6 +12,7 @@ add_library(popcard_engine
   src/export_graph.cpp src/export_fold.cpp src/export_svg.cpp src/export_pdf.cpp src/export_dxf.cpp src/export_gltf.cpp
   src/slice.cpp src/connect.cpp src/contour_image.cpp src/stabilise.cpp src/strengthen.cpp src/smooth_holes.cpp src/sills.cpp src/extend.cpp src/widen.cpp src/design.cpp
   src/fidelity.cpp src/fidelity_raster.cpp src/baseline.cpp src/grade.cpp
+  src/colour_map.cpp src/image_codec.cpp
 )
 target_include_directories(popcard_engine
   PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
@@ -34,4 +35,10 @@ if(POPCARD_BUILD_CLI AND NOT EMSCRIPTEN)
   add_executable(popcard cli/main.cpp)
   target_link_libraries(popcard PRIVATE popcard_engine popcard_compile_options)
   set_target_properties(popcard PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+endif()
+# stb_image_write's JPEG encoder shifts negative values left: undefined before C++20 by the
+# letter, two's complement on every compiler that builds Popcard. Only that third-party shift
+# check is off, and only in the one file that holds stb; the rest stays fully checked.
+if(POPCARD_SANITIZE)
+  set_source_files_properties(src/image_codec.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=shift")
 endif()
