@@ -114,6 +114,71 @@ TEST_CASE("a box designed exactly reproduces the box", "[fidelity]") {
   CHECK(r.totalFoldLengthMm == Approx(3 * 60 + 277 - 60));
 }
 
+// A colonnade: a roof over x in [100, 160], y in [25, 30], on `columns` posts 4 mm wide spread
+// evenly under it, all 20 mm deep; the back shows between the posts.
+Mesh colonnadeMesh(int columns) {
+  std::vector<float> p;
+  std::vector<uint32_t> idx;
+  const auto box = [&](float x0, float x1, float y0, float y1) {
+    const auto base = uint32_t(p.size() / 3);
+    for (int k = 0; k < 8; ++k) p.insert(p.end(), {k & 1 ? x1 : x0, k & 2 ? y1 : y0, k & 4 ? 20.0f : 0.0f});
+    const uint32_t faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+    for (const auto& f : faces)
+      for (int t : {0, 1, 2, 0, 2, 3}) idx.push_back(base + f[t]);
+  };
+  box(100, 160, 25, 30);
+  for (int c = 0; c < columns; ++c) {
+    const float x = 100 + float(c) * (60 - 4) / float(columns - 1);
+    box(x, x + 4, 0, 25);
+  }
+  auto mesh = meshFromArrays(p, idx);
+  REQUIRE(mesh.isOk());
+  return std::move(mesh).value().mesh;
+}
+
+TEST_CASE("silhouette agreement: a box's card matches it, a card that fills a colonnade's gaps does not", "[fidelity]") {
+  const Card card;
+  const FidelityReport box = measureOk(boxPlan(100, 160, 30, 20), placeAsIs(boxMesh(100, 160, 30, 20), card));
+  CHECK(box.silhouetteAgreementFront > 0.98);
+  CHECK(box.silhouetteAgreement45 > 0.98);
+  // The same solid card against seven free posts under a roof: the gaps between the posts, which
+  // the card fills with wall, are 52 % of what either covers in front (36 of 60 mm below the roof).
+  const FidelityReport filled = measureOk(boxPlan(100, 160, 30, 20), placeAsIs(colonnadeMesh(7), card));
+  INFO("front " << filled.silhouetteAgreementFront << ", 45 " << filled.silhouetteAgreement45);
+  CHECK(filled.silhouetteAgreementFront < 0.6);
+  CHECK(filled.silhouetteAgreement45 < 0.8);
+  CHECK(filled.silhouetteAgreement45 < box.silhouetteAgreement45 - 0.15);
+  CHECK(filled.silhouetteAgreementFront < box.silhouetteAgreementFront - 0.3);
+  // No card at all covers nothing the model covers.
+  const FidelityReport bare = measureOk(boxPlan(0, 0, 30, 20), placeAsIs(colonnadeMesh(7), card));
+  CHECK(bare.silhouetteAgreementFront == 0);
+  CHECK(bare.silhouetteAgreement45 == 0);
+}
+
+TEST_CASE("the designer's card of a colonnade keeps its silhouette better than a solid wall does", "[fidelity]") {
+  const Card card;
+  const Mesh colonnade = colonnadeMesh(7);
+  const PlacedMesh placed = placeAsIs(colonnade, card);
+  auto maps = render45(placed, card);
+  REQUIRE(maps.isOk());
+  auto segments = segment(maps.value());
+  REQUIRE(segments.isOk());
+  auto design = designParallel(maps.value(), segments.value(), card);
+  REQUIRE(design.isOk());
+  const FidelityReport& designed = design.value().report.fidelity;
+  const FidelityReport wall = measureOk(boxPlan(100, 160, 30, 20), placed);
+  INFO("designed front " << designed.silhouetteAgreementFront << ", 45 " << designed.silhouetteAgreement45
+                         << "; wall " << wall.silhouetteAgreementFront << ", " << wall.silhouetteAgreement45
+                         << "; grade " << design.value().report.grade.score);
+  CHECK(designed.silhouetteAgreementFront > wall.silhouetteAgreementFront);
+  // The grade sees the difference: the wall's report, with every other number the designer's,
+  // scores lower.
+  DesignReport asWall = design.value().report;
+  asWall.fidelity.silhouetteAgreementFront = wall.silhouetteAgreementFront;
+  asWall.fidelity.silhouetteAgreement45 = wall.silhouetteAgreement45;
+  CHECK(gradeDesign(asWall).score < design.value().report.grade.score - 10);
+}
+
 // A straight cut is one stroke, however the plan draws it: split into collinear pieces that
 // meet or overlap it counts once; a piece off its line, or a gap in it, is one more cut.
 TEST_CASE("collinear cut pieces count as one straight cut", "[fidelity]") {

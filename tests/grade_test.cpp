@@ -125,6 +125,7 @@ TEST_CASE("designParallel grades without the placement, designFromMesh with it",
   const PlacementFit fit = measurePlacementFit(test::loadSharedModel("stairs.glb"), stairs.mesh, card);
   CHECK(fit.onCardPercent == Approx(100));
   CHECK(fit.sizePercent == Approx(90).margin(0.01));
+  CHECK(fit.sizePercent == Approx(stairs.mesh.boundUsedPercent));
   const Design whole = designedOk(test::loadSharedModel("stairs.glb"));
   CHECK(whole.report.grade.score == gradeDesign(whole.report, fit).score);
 }
@@ -169,6 +170,8 @@ TEST_CASE("a perfect report is good; each reason fires exactly at its threshold"
       {"shapeDiffers",
        [](DesignReport& r, bool at) { r.fidelity.volumeDifferencePercent = kGradeShapePercent - (at ? 0 : 0.01); }},
       {"partsShownBadly", [](DesignReport& r, bool at) { r.featuresShownPercent = kGradeFeaturesPercent + (at ? 0 : 0.01); }},
+      {"silhouetteDiffers",
+       [](DesignReport& r, bool at) { r.fidelity.silhouetteAgreement45 = kGradeSilhouetteAgreement + (at ? 0 : 0.01); }},
       {"partsLeftOut", [](DesignReport& r, bool at) { r.changes.assign(kGradeDroppedParts - (at ? 0 : 1), dropped()); }},
       {"weakPieces", [](DesignReport& r, bool at) { r.weakCount = at ? 1 : 0; }},
       {"notFoldable", [](DesignReport& r, bool at) { r.foldable = !at; }},
@@ -249,4 +252,12 @@ TEST_CASE("the levels follow the likeness score, capped by the checks and the fi
   CHECK(offCard.reasons.front().code == "modelDoesNotFit");
   CHECK(offCard.reasons.front().text == "The model does not fit the card: 40 % of it is on the card");
   CHECK(std::string(gradeLevelName(GradeLevel::Blank)) == "blank");
+
+  // The silhouettes scale the likeness by their mean agreement: a card that fills a quarter of
+  // the gaps around its model's outline loses that share of its score.
+  DesignReport filled = perfectReport();
+  filled.fidelity.silhouetteAgreementFront = 0.7;
+  filled.fidelity.silhouetteAgreement45 = 0.9;
+  CHECK(gradeDesign(filled).score == 80);
+  CHECK(hasReason(gradeDesign(filled), "silhouetteDiffers"));
 }

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "popcard/card.h"
+#include "popcard/design.h"
 #include "popcard/placement.h"
 #include "support/card_models.h"
 #include "support/files.h"
@@ -150,6 +151,7 @@ TEST_CASE("auto-fit keeps every vertex inside the closed card, on the floor, cen
       // Largest fit: one of the two constraints is tight at the margin.
       const double widthShare = (m.boundsMaxMm[0] - m.boundsMinMm[0]) / card.widthMm;
       CHECK(std::max(worst / limit, widthShare) == Approx(options.fitMargin));
+      CHECK(m.boundUsedPercent == Approx(100 * options.fitMargin));
       checkInsideCard(m, card);
     }
   }
@@ -276,4 +278,159 @@ TEST_CASE("bad placement options are InvalidArgument naming the option", "[place
   requireInvalid(placeOnCard(point, Card{}).status(), "scale");
   point.positions.pop_back();
   requireInvalid(placeOnCard(point, Card{}).status(), "multiple of 3");
+}
+
+namespace {
+
+// A box of the given size in model units, standing on y = 0 (outward-wound).
+Mesh blockMesh(float w, float h, float d) {
+  const std::vector<float> p{0, 0, 0, w, 0, 0, w, h, 0, 0, h, 0, 0, 0, d, w, 0, d, w, h, d, 0, h, d};
+  const std::vector<uint32_t> idx{0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
+                                  3, 7, 6, 3, 6, 2, 0, 4, 7, 0, 7, 3, 1, 2, 6, 1, 6, 5};
+  auto mesh = meshFromArrays(p, idx);
+  REQUIRE(mesh.isOk());
+  return std::move(mesh).value().mesh;
+}
+
+// The larger of the highest y + z over the closed limit and the x extent over the width.
+double reachShare(const PlacedMesh& m, const Card& card) {
+  double reach = 0;
+  for (size_t v = 0; v < m.positions.size() / 3; ++v) reach = std::max(reach, m.positions[3 * v + 1] + m.positions[3 * v + 2]);
+  return std::max(reach / card.closedLimitMm(), (m.boundsMaxMm[0] - m.boundsMinMm[0]) / card.widthMm);
+}
+
+}  // namespace
+
+TEST_CASE("the fit reaches the closed card's bound, or the width, at fitMargin", "[placement]") {
+  // A tall thin post (its height binds), a wide flat slab (its width binds), a cube.
+  const std::vector<Mesh> models{blockMesh(0.1f, 1, 0.1f), blockMesh(2, 0.1f, 0.2f), blockMesh(1, 1, 1)};
+  for (const CardPreset& preset : cardPresets()) {
+    const Card card = preset.on(Paper{});
+    for (size_t k = 0; k < models.size(); ++k) {
+      INFO(preset.name << " model " << k);
+      PlacementOptions exact;
+      exact.fitMargin = 1;
+      auto placed = placeOnCard(models[k], card, exact);
+      REQUIRE(placed.isOk());
+      CHECK(reachShare(placed.value(), card) >= 0.99);
+      CHECK(reachShare(placed.value(), card) <= 1 + 1e-12);
+      CHECK(placed.value().boundUsedPercent == Approx(100 * reachShare(placed.value(), card)));
+      auto scale = fitScale(models[k], card, exact);
+      REQUIRE(scale.isOk());
+      CHECK(scale.value() == placed.value().scale);
+      // The default leaves the room the designer's boxes and steps need under the bound
+      // (placement.h).
+      auto byDefault = placeOnCard(models[k], card);
+      REQUIRE(byDefault.isOk());
+      CHECK(byDefault.value().boundUsedPercent == Approx(90));
+    }
+  }
+  // An explicit scale past the fit reports more than the bound.
+  PlacementOptions large;
+  large.scale = 200;
+  auto over = placeOnCard(blockMesh(0.1f, 1, 0.1f), Card{}, large);
+  REQUIRE(over.isOk());
+  CHECK(over.value().boundUsedPercent == Approx((200.0 + 20) / 95 * 100));  // its top back corner: y 200, z 20
+}
+
+TEST_CASE("card presets: the margins of A4, A5 and Letter, whole millimetres, a4 the default", "[placement]") {
+  const auto& presets = cardPresets();
+  REQUIRE(presets.size() == 8);
+  const Card standard;
+  CHECK(presets.front().name == "a4");
+  CHECK(presets.front().widthMm == standard.widthMm);
+  CHECK(presets.front().backHeightMm == standard.backHeightMm);
+  CHECK(presets.front().floorDepthMm == standard.floorDepthMm);
+  const auto size = [](const std::string& name) {
+    auto preset = cardPreset(name);
+    REQUIRE(preset.isOk());
+    return std::array<double, 3>{preset.value().widthMm, preset.value().backHeightMm, preset.value().floorDepthMm};
+  };
+  CHECK(size("a4-short") == std::array<double, 3>{210 - 20, 138, 138});  // (297 - 20) / 2 = 138.5
+  CHECK(size("a5") == std::array<double, 3>{210 - 20, 64, 64});
+  CHECK(size("a5-short") == std::array<double, 3>{148 - 20, 95, 95});
+  CHECK(size("letter-short") == std::array<double, 3>{195, 129, 129});  // 215.9 - 20, (279.4 - 20) / 2
+  for (const CardPreset& preset : presets) {
+    INFO(preset.name);
+    CHECK(validateCard(preset.on(Paper{})).isOk());
+    CHECK(preset.backHeightMm == std::floor(preset.backHeightMm));
+    CHECK_FALSE(preset.label.empty());
+    // Every preset prints on A4 or on Letter; square prints on both.
+    CHECK((cardFitsSheet(preset.on(Paper{}), 210, 297) || cardFitsSheet(preset.on(Paper{}), 215.9, 279.4)));
+  }
+  CHECK(cardFitsSheet(cardPreset("square").value().on(Paper{}), 210, 297));
+  CHECK(cardFitsSheet(cardPreset("square").value().on(Paper{}), 215.9, 279.4));
+  CHECK_FALSE(cardFitsSheet(cardPreset("letter-short").value().on(Paper{}), 210, 297));
+  CHECK_FALSE(cardFitsSheet(cardPreset("a4-short").value().on(Paper{}), 215.9, 279.4));
+  auto unknown = cardPreset("postcard");
+  CHECK(unknown.status().code() == ErrorCode::InvalidArgument);
+  CHECK(unknown.status().message().find("a4-short") != std::string::npos);
+}
+
+TEST_CASE("the card shaped for the model: tall models get a tall card, wide ones a wide card", "[placement]") {
+  const Mesh tall = blockMesh(0.1f, 1, 0.1f), wide = blockMesh(2, 0.1f, 0.2f);
+  const Paper paper;
+  auto tallA4 = largestPreset(tall, paper);
+  auto wideA4 = largestPreset(wide, paper);
+  REQUIRE(tallA4.isOk());
+  REQUIRE(wideA4.isOk());
+  CHECK(tallA4.value().preset.name == "a4-short");
+  CHECK(wideA4.value().preset.name == "a4");
+  auto tallLetter = largestPreset(tall, paper, {}, 215.9, 279.4);
+  auto wideLetter = largestPreset(wide, paper, {}, 215.9, 279.4);
+  REQUIRE(tallLetter.isOk());
+  REQUIRE(wideLetter.isOk());
+  CHECK(tallLetter.value().preset.name == "letter-short");
+  CHECK(wideLetter.value().preset.name == "letter");
+  // The pick is the largest fit of every preset that prints on the sheet.
+  for (const CardPreset& preset : cardPresets()) {
+    if (!cardFitsSheet(preset.on(paper), 210, 297)) continue;
+    INFO(preset.name);
+    CHECK(fitScale(tall, preset.on(paper)).value() <= tallA4.value().scale);
+    CHECK(fitScale(wide, preset.on(paper)).value() <= wideA4.value().scale);
+  }
+  CHECK(tallA4.value().scale == fitScale(tall, tallA4.value().preset.on(paper)).value());
+  // No preset fits a postcard-sized sheet.
+  CHECK(largestPreset(tall, paper, {}, 100, 150).status().code() == ErrorCode::InvalidArgument);
+}
+
+TEST_CASE("designFromMesh on the card picked for the model: its matrix re-measures the placed mesh", "[placement]") {
+  const Mesh bunny = test::loadSharedModel("bunny.glb");
+  DesignFromMeshOptions options;
+  options.cardPreset = "auto";
+  options.maps.pitchMm = 1;
+  options.placement.yawDeg = 30;
+  auto design = designFromMesh(bunny, Card{}, options);
+  INFO(design.status().message());
+  REQUIRE(design.isOk());
+  const DesignReport& report = design.value().report;
+  auto pick = largestPreset(bunny, Paper{}, options.placement);
+  REQUIRE(pick.isOk());
+  CHECK(report.cardPreset == pick.value().preset.name);
+  CHECK(report.cardPresetAuto);
+  CHECK(design.value().plan.widthMm == pick.value().preset.widthMm);
+  CHECK(design.value().plan.backHeightMm == pick.value().preset.backHeightMm);
+  CHECK(report.boundUsedPercent == Approx(90));
+  // The report's matrix takes model vertices to where the placement put them on that card.
+  const Card card = pick.value().preset.on(Paper{});
+  auto placed = placeOnCard(bunny, card, options.placement);
+  REQUIRE(placed.isOk());
+  REQUIRE(report.modelToCardMm.size() == 16);
+  const auto& M = report.modelToCardMm;
+  REQUIRE(placed.value().indices.size() == bunny.indices.size());  // nothing clipped: vertex k is model vertex k
+  for (size_t k = 0; k < bunny.indices.size(); k += 311) {
+    const float* q = &bunny.positions[3 * bunny.indices[k]];
+    const Vec3 p = vertex(placed.value(), placed.value().indices[k]);
+    for (size_t row = 0; row < 3; ++row)
+      CHECK(M[row] * q[0] + M[4 + row] * q[1] + M[8 + row] * q[2] + M[12 + row] == Approx(p[row]).margin(1e-9 * card.widthMm));
+  }
+  // A named preset is used as named, not picked.
+  options.cardPreset = "square";
+  auto square = designFromMesh(bunny, Card{}, options);
+  REQUIRE(square.isOk());
+  CHECK(square.value().report.cardPreset == "square");
+  CHECK_FALSE(square.value().report.cardPresetAuto);
+  CHECK(square.value().plan.widthMm == 129);
+  options.cardPreset = "postcard";
+  CHECK(designFromMesh(bunny, Card{}, options).status().code() == ErrorCode::InvalidArgument);
 }

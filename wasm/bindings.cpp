@@ -109,11 +109,15 @@ val analyseArrays(const val& positions, const val& indices, const val& options) 
 
 val analyseMesh(const popcard::Result<popcard::LoadedMesh>& loaded, const val& options) {
   if (!loaded.isOk()) return errorValue(loaded.status());
-  const auto card = popcard::wasm::readCard(options);
+  popcard::DesignFromMeshOptions choice;
+  const auto given = popcard::wasm::readCard(options, choice.cardPreset);
+  if (!given.isOk()) return errorValue(given.status());
+  choice.placement = popcard::wasm::readPlacement(options);
+  const auto card = popcard::chooseCard(loaded.value().mesh, given.value(), choice);
   if (!card.isOk()) return errorValue(card.status());
-  auto placed = popcard::placeOnCard(loaded.value().mesh, card.value(), popcard::wasm::readPlacement(options));
+  auto placed = popcard::placeOnCard(loaded.value().mesh, card.value().card, choice.placement);
   if (!placed.isOk()) return errorValue(placed.status());
-  auto maps = popcard::render45(placed.value(), card.value(), popcard::wasm::readMapOptions(options));
+  auto maps = popcard::render45(placed.value(), card.value().card, popcard::wasm::readMapOptions(options));
   if (!maps.isOk()) return errorValue(maps.status());
   auto segmentation = popcard::segment(maps.value());
   if (!segmentation.isOk()) return errorValue(segmentation.status());
@@ -234,10 +238,12 @@ class Session {
  private:
   val designMesh(const popcard::LoadedMesh& loaded, const val& options, const JsProgress& progress) {
     design_.reset();
-    const auto card = popcard::wasm::readCard(options);
+    std::string preset;
+    const auto card = popcard::wasm::readCard(options, preset);
     if (!card.isOk()) return errorValue(card.status());
     auto designOptions = popcard::wasm::readDesignOptions(options);
     if (!designOptions.isOk()) return errorValue(designOptions.status());
+    designOptions.value().cardPreset = preset;
     designOptions.value().progress = progress.engineStages();
     auto design = popcard::designFromMesh(loaded.mesh, card.value(), designOptions.value());
     if (!design.isOk()) return errorValue(design.status());
@@ -264,6 +270,7 @@ EMSCRIPTEN_BINDINGS(popcard) {
       .function("exportFile", &Session::exportFile)
       .function("strength", &Session::strength);
   emscripten::function("analyse", &analyseModel);
+  emscripten::function("cardPresets", &popcard::wasm::cardPresetsValue);
   emscripten::function("analyseArrays", &analyseArrays);
   emscripten::function("loadGltf", &loadGltfStats);
   emscripten::function("meshFromArrays", &meshFromArraysStats);

@@ -29,11 +29,36 @@ inline val section(const val& options, const char* name) {
   return options[name];
 }
 
-/// The card's size and, from card.paper, its paper preset (paperPresets(); default the thesis'
-/// 250 g/m^2 card). InvalidArgument for a paper that is not a preset name.
-inline Result<Card> readCard(const val& options) {
+/// The card as options.card gives it: a preset name or 'auto' (the string itself, or
+/// card.preset), or its size (widthMm, backHeightMm, floorDepthMm; a missing one keeps the
+/// default card's); and, from card.paper, its paper preset (paperPresets(); default the thesis'
+/// 250 g/m^2 card). Without a size or a preset, 'auto'. `preset` receives what
+/// DesignFromMeshOptions::cardPreset takes: empty for a card given by its size. InvalidArgument
+/// for a paper that is not a preset name, an unknown card preset, or a preset with a size.
+inline Result<Card> readCard(const val& options, std::string& preset) {
   Card card;
   const val c = section(options, "card");
+  preset = "auto";
+  if (c.typeOf().as<std::string>() == "string") {
+    preset = c.as<std::string>();
+  } else if (!c.isUndefined() && !c.isNull()) {
+    const bool sized = !c["widthMm"].isUndefined() || !c["backHeightMm"].isUndefined() || !c["floorDepthMm"].isUndefined();
+    if (!c["preset"].isUndefined()) {
+      if (c["preset"].typeOf().as<std::string>() != "string")
+        return Status(ErrorCode::InvalidArgument, "options.card.preset must be 'auto' or a card preset name such as 'a4'");
+      if (sized)
+        return Status(ErrorCode::InvalidArgument,
+                      "options.card: give a preset or widthMm, backHeightMm and floorDepthMm, not both");
+      preset = c["preset"].as<std::string>();
+    } else if (sized) {
+      preset.clear();
+    }
+  }
+  if (!preset.empty() && preset != "auto") {
+    auto known = cardPreset(preset);
+    if (!known.isOk()) return Status(ErrorCode::InvalidArgument, "options.card: " + known.status().message());
+  }
+  if (c.typeOf().as<std::string>() == "string") return card;
   readNumber(c, "widthMm", card.widthMm);
   readNumber(c, "backHeightMm", card.backHeightMm);
   readNumber(c, "floorDepthMm", card.floorDepthMm);
@@ -60,6 +85,22 @@ inline MapOptions readMapOptions(const val& options) {
   MapOptions maps;
   readNumber(section(options, "maps"), "pitchMm", maps.pitchMm);
   return maps;
+}
+
+/// The card presets (cardPresets()): [{name, label, widthMm, backHeightMm, floorDepthMm}].
+inline val cardPresetsValue() {
+  val list = val::array();
+  const auto& presets = cardPresets();
+  for (size_t k = 0; k < presets.size(); ++k) {
+    val item = val::object();
+    item.set("name", presets[k].name);
+    item.set("label", presets[k].label);
+    item.set("widthMm", presets[k].widthMm);
+    item.set("backHeightMm", presets[k].backHeightMm);
+    item.set("floorDepthMm", presets[k].floorDepthMm);
+    list.set(k, item);
+  }
+  return list;
 }
 
 /// A JS-owned copy of a vector (never a view into the wasm heap, which can move on growth).
@@ -104,6 +145,8 @@ inline val fidelityValue(const FidelityReport& f) {
   out.set("meanDepthErrorMm", f.meanDepthErrorMm);
   out.set("contourDifferenceFrontPercent", f.contourDifferenceFrontPercent);
   out.set("contourDifference45Percent", f.contourDifference45Percent);
+  out.set("silhouetteAgreementFront", f.silhouetteAgreementFront);
+  out.set("silhouetteAgreement45", f.silhouetteAgreement45);
   return out;
 }
 
@@ -297,6 +340,9 @@ inline val reportValue(const DesignReport& report) {
   val matrix = val::array();
   for (size_t i = 0; i < report.modelToCardMm.size(); ++i) matrix.set(i, report.modelToCardMm[i]);
   placement.set("modelToCardMm", matrix);
+  placement.set("boundUsedPercent", report.boundUsedPercent);
+  placement.set("cardPreset", report.cardPreset.empty() ? val::null() : val(report.cardPreset));
+  placement.set("cardPresetAuto", report.cardPresetAuto);
   out.set("placement", placement);
   out.set("fidelity", fidelityValue(report.fidelity));
   out.set("changes", changesValue(report.changes));

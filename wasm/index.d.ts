@@ -21,8 +21,13 @@ export interface MeshStats {
 
 /** Every field is optional; omitted fields keep the engine defaults. Lengths in mm. */
 export interface Options {
-  /** paper: a preset name ('cardstock-160', '-200', '-250' (default), '-300') */
-  card?: { widthMm?: number; backHeightMm?: number; floorDepthMm?: number; paper?: string };
+  /**
+   * A card preset's name (cardPresets()), 'auto' (the default: the preset that prints on A4 in
+   * which the model is largest), or an object: a size (a missing length keeps the 'a4'
+   * preset's) or a preset, not both, and the paper: a preset name ('cardstock-160', '-200',
+   * '-250' (default), '-300')
+   */
+  card?: string | { preset?: string; widthMm?: number; backHeightMm?: number; floorDepthMm?: number; paper?: string };
   placement?: { yawDeg?: number; tiltDeg?: number; scale?: number; fitMargin?: number };
   maps?: { pitchMm?: number };
   /** construction: 'stairs', 'boxes', or 'auto' (default: both, each also fitted surface first, the card closest to the model kept) */
@@ -136,13 +141,24 @@ export interface DesignReport {
    * column-major as in glTF) from the model's scene coordinates to card mm at 90 degrees
    * (x along the central fold, y up the back, z out along the floor)
    */
-  placement: { modelToCardMm: number[] };
+  placement: {
+    modelToCardMm: number[];
+    /** how much of the closed card's bound (height + depth) or of its width the model reaches, percent */
+    boundUsedPercent: number;
+    /** the preset the card was designed on, null for a card given by its size */
+    cardPreset: string | null;
+    /** the preset was picked for the model (options.card 'auto') */
+    cardPresetAuto: boolean;
+  };
   /** the card against the model (engine fidelity.h): percent differences, 0 = exact */
   fidelity: {
     volumeDifferencePercent: number;
     surfaceDifferencePercent: number;
     meanDepthErrorMm: number;
     contourDifferenceFrontPercent: number;
+    /** intersection over union of the model's and the card's silhouettes, 0..1 (1 = same outline) */
+    silhouetteAgreementFront: number;
+    silhouetteAgreement45: number;
     contourDifference45Percent: number;
   };
   changes: { kind: string; xMinMm: number; xMaxMm: number; reason: string }[];
@@ -190,7 +206,17 @@ export interface DesignProgress {
 
 export type ExportFormat = 'pdf' | 'svg' | 'cut-svg' | 'dxf' | 'fold' | 'glb';
 
+export interface CardPreset {
+  name: string;
+  label: string;
+  widthMm: number;
+  backHeightMm: number;
+  floorDepthMm: number;
+}
+
 export interface Popcard {
+  /** the card presets options.card names, the default ('a4') first */
+  cardPresets(): CardPreset[];
   loadGltf(bytes: Uint8Array | ArrayBuffer): MeshStats;
   meshFromArrays(positions: Float32Array, indices?: Uint32Array): MeshStats;
   analyse(bytes: Uint8Array | ArrayBuffer, options?: Options): Maps;

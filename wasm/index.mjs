@@ -46,6 +46,14 @@ class Popcard {
   }
 
   /**
+   * The card presets, the default first: [{name, label, widthMm, backHeightMm, floorDepthMm}]
+   * (the open card inside a 10 mm print margin, mm). options.card takes a name, or 'auto'.
+   */
+  cardPresets() {
+    return this.#module.cardPresets();
+  }
+
+  /**
    * Loads a glTF 2.0 model (GLB, or glTF JSON with embedded buffers) and returns its stats:
    * {triangleCount, vertexCount, partCount, boundsMin, boundsMax, largestExtent (metres),
    *  degenerateTrianglesDropped, warnings}. Throws PopcardError on bad input.
@@ -165,6 +173,7 @@ function withProgress(onProgress, run) {
 function checkOptions(options) {
   if (typeof options !== 'object' || options === null) throw invalid('options must be an object');
   for (const [sectionName, section] of Object.entries(options)) {
+    if (sectionName === 'card' && typeof section === 'string') continue;  // a preset's name or 'auto'
     if (typeof section !== 'object' || section === null)
       throw invalid(`options.${sectionName} must be an object`);
     for (const [name, value] of Object.entries(section)) {

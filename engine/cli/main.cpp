@@ -440,8 +440,8 @@ void printGrade(const popcard::Grade& grade) {
   std::printf("\n");
 }
 
-std::string reportJson(const popcard::DesignReport& r) {
-  char numbers[1024];
+std::string reportJson(const popcard::DesignReport& r, const popcard::Plan& plan) {
+  char numbers[1536];
   std::snprintf(numbers, sizeof numbers,
                 "\"foldable\": %s, \"stable\": %s, \"patchCount\": %zu, \"foldCount\": %zu, \"cutCount\": %zu,\n"
                 " \"totalCutLengthMm\": %.4f, \"totalFoldLengthMm\": %.4f, \"narrowestPatchMm\": %.4f,\n"
@@ -450,15 +450,20 @@ std::string reportJson(const popcard::DesignReport& r) {
                 " \"specksNotShownMm2\": %.4f, \"construction\": \"%s\", \"surfaceMissCostMm\": %.4f,"
                 " \"frontWeight\": %.4f, \"stripGapMm\": %.4f, \"beatsBaseline\": %s,\n"
                 " \"fidelity\": {\"volumeDifferencePercent\": %.4f, \"surfaceDifferencePercent\": %.4f,"
-                " \"meanDepthErrorMm\": %.4f, \"contourDifferenceFrontPercent\": %.4f, \"contourDifference45Percent\": %.4f}",
+                " \"meanDepthErrorMm\": %.4f, \"contourDifferenceFrontPercent\": %.4f, \"contourDifference45Percent\": %.4f,"
+                " \"silhouetteAgreementFront\": %.4f, \"silhouetteAgreement45\": %.4f}",
                 r.foldable ? "true" : "false", r.stable ? "true" : "false", r.patchCount, r.foldCount, r.cutCount,
                 r.totalCutLengthMm, r.totalFoldLengthMm, r.narrowestPatchMm, r.shortestFoldMm, r.stripCount,
                 r.legCount, r.beamCount, r.fallbackStripCount, r.featuresShownPercent, r.specksNotShown, r.specksNotShownMm2,
                 popcard::constructionName(r.construction), r.surfaceMissCostMm, r.frontWeight,
                 r.stripGapMm, r.beatsBaseline ? "true" : "false",
                 r.fidelity.volumeDifferencePercent, r.fidelity.surfaceDifferencePercent, r.fidelity.meanDepthErrorMm,
-                r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent);
-  std::string out = std::string("{") + numbers + ",\n \"grade\": " + gradeJson(r.grade) + ",\n \"changes\": [";
+                r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent,
+                r.fidelity.silhouetteAgreementFront, r.fidelity.silhouetteAgreement45);
+  char sheet[160];
+  std::snprintf(sheet, sizeof sheet, ",\n \"card\": {\"widthMm\": %.4f, \"backHeightMm\": %.4f, \"floorDepthMm\": %.4f}",
+                plan.widthMm, plan.backHeightMm, plan.floorDepthMm);
+  std::string out = std::string("{") + numbers + sheet + ",\n \"grade\": " + gradeJson(r.grade) + ",\n \"changes\": [";
   for (size_t i = 0; i < r.changes.size(); ++i) {
     const auto& c = r.changes[i];
     char range[128];
@@ -473,7 +478,11 @@ std::string reportJson(const popcard::DesignReport& r) {
     std::snprintf(number, sizeof number, "%s%.17g", i ? ", " : "", r.modelToCardMm[i]);
     out += number;
   }
-  out += "]},\n \"strength\": {";
+  char fit[128];
+  std::snprintf(fit, sizeof fit, "], \"boundUsedPercent\": %.4f, \"cardPreset\": ", r.boundUsedPercent);
+  out += std::string(fit) + (r.cardPreset.empty() ? "null" : jsonString(r.cardPreset)) +
+         ", \"cardPresetAuto\": " + (r.cardPresetAuto ? "true" : "false");
+  out += "},\n \"strength\": {";
   char head[160];
   std::snprintf(head, sizeof head,
                 "\"weakThresholdMm\": %.4f, \"weakCount\": %zu, \"weakBeforeCorrection\": %zu, "
@@ -495,11 +504,11 @@ int runDesign(const std::vector<std::string>& args) {
     std::fputs(kDesignUsage, stdout);
     return 0;
   }
-  std::string model, error, reportPath, paperName, weakMode;
+  std::string model, error, reportPath, paperName, weakMode, cardName;
   std::optional<popcard::Construction> construction;
   ExportRequest request;
   std::map<std::string, double> numbers;
-  const std::vector<std::string> numeric{"--yaw", "--scale", "--width-mm", "--back-mm", "--floor-mm", "--pitch", "--min-patch-mm"};
+  const std::vector<std::string> numeric{"--yaw", "--scale", "--fit-margin", "--width-mm", "--back-mm", "--floor-mm", "--pitch", "--min-patch-mm"};
   for (size_t k = 0; k < args.size() && error.empty(); ++k) {
     const std::string& arg = args[k];
     if (parseExportOption(args, k, request, error)) continue;
@@ -509,10 +518,11 @@ int runDesign(const std::vector<std::string>& args) {
       continue;
     }
     const bool known = arg == "--report" || arg == "--paper" || arg == "--weak" || arg == "--construction" ||
-                       std::find(numeric.begin(), numeric.end(), arg) != numeric.end();
+                       arg == "--card" || std::find(numeric.begin(), numeric.end(), arg) != numeric.end();
     if (!known) error = "unknown option " + arg;
     else if (k + 1 >= args.size()) error = arg + " needs a value";
     else if (arg == "--report") reportPath = args[++k];
+    else if (arg == "--card") cardName = args[++k];
     else if (arg == "--paper") paperName = args[++k];
     else if (arg == "--weak") {
       weakMode = args[++k];
@@ -525,6 +535,11 @@ int runDesign(const std::vector<std::string>& args) {
     else ++k;
   }
   if (error.empty() && model.empty()) error = "no model given";
+  const bool dimensions = numbers.count("--width-mm") || numbers.count("--back-mm") || numbers.count("--floor-mm");
+  if (error.empty() && dimensions && !cardName.empty())
+    error = "give the card as --card or as --width-mm, --back-mm and --floor-mm, not both";
+  if (error.empty() && !cardName.empty() && cardName != "auto" && !popcard::cardPreset(cardName).isOk())
+    error = "--card: " + popcard::cardPreset(cardName).status().message();
   if (!error.empty()) {
     std::fprintf(stderr, "popcard design: %s\n\n%s", error.c_str(), kDesignUsage);
     return kExitBadInput;
@@ -539,8 +554,11 @@ int runDesign(const std::vector<std::string>& args) {
   if (numbers.count("--back-mm")) card.backHeightMm = numbers["--back-mm"];
   if (numbers.count("--floor-mm")) card.floorDepthMm = numbers["--floor-mm"];
   popcard::DesignFromMeshOptions options;
+  if (!dimensions) options.cardPreset = cardName.empty() ? "auto" : cardName;
+  if (request.pdf.page == popcard::PageSize::Letter) options.sheetWidthMm = 215.9, options.sheetHeightMm = 279.4;
   if (numbers.count("--yaw")) options.placement.yawDeg = numbers["--yaw"];
   if (numbers.count("--scale")) options.placement.scale = numbers["--scale"];
+  if (numbers.count("--fit-margin")) options.placement.fitMargin = numbers["--fit-margin"];
   if (numbers.count("--pitch")) options.maps.pitchMm = numbers["--pitch"];
   if (numbers.count("--min-patch-mm")) options.design.minPatchWidthMm = numbers["--min-patch-mm"];
   if (weakMode == "warn") options.design.weakPatches = popcard::WeakPatchMode::WarnOnly;
@@ -555,9 +573,15 @@ int runDesign(const std::vector<std::string>& args) {
               report.cutCount, report.legCount, report.beamCount, report.fallbackStripCount);
   const popcard::FidelityReport& f = report.fidelity;
   std::printf("construction %s\nfidelity: volume %.1f %%, surface %.1f %%, contour front %.1f %%, contour 45 %.1f %%, "
-              "mean depth error %.2f mm\n",
+              "mean depth error %.2f mm, silhouette front %.3f, silhouette 45 %.3f\n",
               popcard::constructionName(report.construction), f.volumeDifferencePercent, f.surfaceDifferencePercent,
-              f.contourDifferenceFrontPercent, f.contourDifference45Percent, f.meanDepthErrorMm);
+              f.contourDifferenceFrontPercent, f.contourDifference45Percent, f.meanDepthErrorMm,
+              f.silhouetteAgreementFront, f.silhouetteAgreement45);
+  const popcard::Plan& sheet = design.value().plan;
+  std::printf("card %s%s: %.1f x %.1f + %.1f mm, bound used %.1f %%\n",
+              report.cardPreset.empty() ? "custom" : report.cardPreset.c_str(),
+              report.cardPresetAuto ? " (picked for the model)" : "", sheet.widthMm, sheet.backHeightMm,
+              sheet.floorDepthMm, report.boundUsedPercent);
   double worst = 0;
   for (const auto& p : report.strength) worst = std::max({worst, p.standingMaxMm, p.lyingMaxMm});
   std::printf("strength: worst %.2f mm, threshold %.2f mm, %zu weak (%zu before correction), %zu supports added\n",
@@ -567,7 +591,7 @@ int runDesign(const std::vector<std::string>& args) {
     std::fprintf(stderr, "popcard design: warning: %zu patches bend more than %.2f mm under their own weight\n",
                  report.weakCount, report.weakThresholdMm);
   if (!reportPath.empty()) {
-    const popcard::Status written = writeFile(reportPath, reportJson(report));
+    const popcard::Status written = writeFile(reportPath, reportJson(report, design.value().plan));
     if (!written.isOk()) return printError(written);
   }
   request.title = model.substr(model.find_last_of('/') + 1);

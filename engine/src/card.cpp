@@ -55,6 +55,48 @@ Result<Paper> paperPreset(const std::string& name) {
                 "unknown paper preset \"" + name + "\"; known: " + known);
 }
 
+Card CardPreset::on(const Paper& paper) const {
+  Card card;
+  card.widthMm = widthMm;
+  card.backHeightMm = backHeightMm;
+  card.floorDepthMm = floorDepthMm;
+  card.paper = paper;
+  return card;
+}
+
+// Sheets less a 10 mm margin on every side; each half the height rounded down to whole mm.
+// A4 297 x 210, A5 210 x 148, US Letter 279.4 x 215.9 mm. The Letter card along its long side
+// has been 257 x 97 + 97 since before the table (a wider margin than 10 mm along the fold);
+// it stays, so that saved pages and host pages that name it get the same card.
+const std::vector<CardPreset>& cardPresets() {
+  static const std::vector<CardPreset> presets{
+      {"a4", "A4 folded along its long side", 277, 95, 95},
+      {"a4-short", "A4 folded along its short side", 190, 138, 138},
+      {"a5", "A5 folded along its long side", 190, 64, 64},
+      {"a5-short", "A5 folded along its short side", 128, 95, 95},
+      {"letter", "US Letter folded along its long side", 257, 97, 97},
+      {"letter-short", "US Letter folded along its short side", 195, 129, 129},
+      {"square", "Square when closed", 129, 129, 129},
+      {"small", "Small", 150, 75, 75},
+  };
+  return presets;
+}
+
+Result<CardPreset> cardPreset(const std::string& name) {
+  std::string known;
+  for (const CardPreset& preset : cardPresets()) {
+    if (preset.name == name) return preset;
+    known += (known.empty() ? "" : ", ") + preset.name;
+  }
+  return Status(ErrorCode::InvalidArgument, "unknown card preset \"" + name + "\"; known: " + known);
+}
+
+bool cardFitsSheet(const Card& card, double sheetWidthMm, double sheetHeightMm, double marginMm) {
+  const double w = card.widthMm, h = card.backHeightMm + card.floorDepthMm;
+  const double roomW = sheetWidthMm - 2 * marginMm, roomH = sheetHeightMm - 2 * marginMm;
+  return (w <= roomW && h <= roomH) || (w <= roomH && h <= roomW);
+}
+
 Status validateCard(const Card& card) {
   if (!inRange(card.widthMm, 20, 2000)) return outOfRange("widthMm", card.widthMm, "20..2000");
   if (!inRange(card.backHeightMm, 10, 2000))

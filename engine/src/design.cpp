@@ -640,9 +640,24 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   return std::move(cards[best]);
 }
 
-Result<Design> designFromMesh(const Mesh& mesh, const Card& card, const DesignFromMeshOptions& options) {
+Result<CardChoice> chooseCard(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options) {
+  if (options.cardPreset.empty()) return CardChoice{given, {}};
+  if (options.cardPreset == "auto") {
+    auto pick = largestPreset(mesh, given.paper, options.placement, options.sheetWidthMm, options.sheetHeightMm);
+    if (!pick.isOk()) return pick.status();
+    return CardChoice{pick.value().preset.on(given.paper), pick.value().preset.name};
+  }
+  auto preset = cardPreset(options.cardPreset);
+  if (!preset.isOk()) return preset.status();
+  return CardChoice{preset.value().on(given.paper), preset.value().name};
+}
+
+Result<Design> designFromMesh(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options) {
   StageReporter reached(options.progress);
   reached("place", 0);
+  auto chosen = chooseCard(mesh, given, options);
+  if (!chosen.isOk()) return chosen.status();
+  const Card& card = chosen.value().card;
   auto placed = placeOnCard(mesh, card, options.placement);
   if (!placed.isOk()) return placed.status();
   reached("maps", kPlacedShare);
@@ -661,6 +676,9 @@ Result<Design> designFromMesh(const Mesh& mesh, const Card& card, const DesignFr
     DesignReport& report = designed.value().report;
     const auto& matrix = placed.value().modelToCardMm;
     report.modelToCardMm.assign(matrix.begin(), matrix.end());
+    report.boundUsedPercent = placed.value().boundUsedPercent;
+    report.cardPreset = chosen.value().preset;
+    report.cardPresetAuto = options.cardPreset == "auto";
     report.grade = gradeDesign(report, measurePlacementFit(mesh, placed.value(), card));
   }
   return designed;

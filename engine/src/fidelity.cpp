@@ -50,7 +50,8 @@ Status validateOptions(const Card& card, const FidelityOptions& o) {
                           checkRange("surfaceNormalDeg", o.surfaceNormalDeg, 0, 180),
                           checkRange("contourDepthJumpMm", o.contourDepthJumpMm, 0.01, 100),
                           checkRange("contourCreaseDeg", o.contourCreaseDeg, 0, 180),
-                          checkRange("contourTolerancePixels", o.contourTolerancePixels, 0, 20)})
+                          checkRange("contourTolerancePixels", o.contourTolerancePixels, 0, 20),
+                          checkRange("silhouetteDepthMm", o.silhouetteDepthMm, 0, 100)})
     if (!s.isOk()) return s;
   return Status::ok();
 }
@@ -149,6 +150,19 @@ double contourDifferencePercent(const std::vector<uint8_t>& model, const std::ve
   return 100 * (1 - f1);
 }
 
+// Intersection over union of two silhouettes, counted cell by cell; 1 when both are empty.
+class Overlap {
+ public:
+  void add(bool model, bool card) {
+    both_ += model && card;
+    either_ += model || card;
+  }
+  double agreement() const { return either_ == 0 ? 1.0 : double(both_) / double(either_); }
+
+ private:
+  size_t both_ = 0, either_ = 0;
+};
+
 // The 45-degree metrics: volume, surface, mean depth error and contours. The OA's image of each
 // view lives only while its metric is computed, so a fine grid holds one at a time.
 Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, const Maps45& maps,
@@ -180,10 +194,14 @@ Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, con
   size_t surfaceMisses = 0;
   const double normalCos = std::cos(options.surfaceNormalDeg * kPi / 180);
   View oa45(maps.columns, maps.rows);
+  Overlap silhouette;
   for (size_t c = 0; c < cells; ++c) {
     const int j = int(c / size_t(maps.columns));
     const double u = maps.cellU(j);
     const double sModel = maps.depthMm[c];
+    const double base = maps.baseDepthMm(j);
+    silhouette.add(std::fabs(sModel - base) > options.silhouetteDepthMm,
+                   std::fabs(sOA[c] - base) > options.silhouetteDepthMm);
     const double error = std::fabs(sOA[c] - sModel);
     volumeDiff += error;
     modelVolume += sModel - maps.baseDepthMm(j);
@@ -203,15 +221,16 @@ Status measure45(const Plan& plan, const std::vector<ParallelPlane>& planes, con
   report.volumeDifferencePercent = 100 * volumeDiff / modelVolume;
   report.surfaceDifferencePercent = 100 * double(surfaceMisses) / double(report.visibleModelCells);
   report.meanDepthErrorMm = depthErrorSum / double(report.visibleModelCells);
+  report.silhouetteAgreement45 = silhouette.agreement();
   report.contourDifference45Percent = contourDifferencePercent(
       modelContour, contourPixels(oa45, options.contourDepthJumpMm, options.contourCreaseDeg), maps.columns,
       maps.rows, options.contourTolerancePixels);
   return Status::ok();
 }
 
-// The contour metric of the front view.
-double frontContourPercent(const Plan& plan, const std::vector<ParallelPlane>& planes, const Maps45& maps,
-                           const Card& card, const FidelityOptions& options, const std::vector<uint8_t>& modelContour) {
+// The metrics of the front view: contours and silhouettes.
+void measureFront(const Plan& plan, const std::vector<ParallelPlane>& planes, const Maps45& maps, const Card& card,
+                  const FidelityOptions& options, const std::vector<uint8_t>& modelContour, FidelityReport& report) {
   const Grid front{maps.columns, maps.frontRows, options.pitchMm, card.backHeightMm};
   View oaFront(front.columns, front.rows);
   for (size_t c = 0; c < oaFront.depth.size(); ++c) oaFront.set(c, 0, 0, 0, 1);
@@ -222,9 +241,13 @@ double frontContourPercent(const Plan& plan, const std::vector<ParallelPlane>& p
       if (d > oaFront.depth[c]) oaFront.depth[c] = d;
     });
   }
-  return contourDifferencePercent(modelContour,
-                                  contourPixels(oaFront, options.contourDepthJumpMm, options.contourCreaseDeg),
-                                  front.columns, front.rows, options.contourTolerancePixels);
+  Overlap silhouette;
+  for (size_t c = 0; c < oaFront.depth.size(); ++c)
+    silhouette.add(maps.frontDepthMm[c] > options.silhouetteDepthMm, oaFront.depth[c] > options.silhouetteDepthMm);
+  report.silhouetteAgreementFront = silhouette.agreement();
+  report.contourDifferenceFrontPercent = contourDifferencePercent(
+      modelContour, contourPixels(oaFront, options.contourDepthJumpMm, options.contourCreaseDeg), front.columns,
+      front.rows, options.contourTolerancePixels);
 }
 
 // The metrics of a plan and maps already checked against each other.
@@ -240,7 +263,7 @@ Result<FidelityReport> measureChecked(const Plan& plan, const Maps45& maps, cons
   }
   FidelityReport report;
   if (Status s = measure45(plan, planes, maps, options, model.view45, report); !s.isOk()) return s;
-  report.contourDifferenceFrontPercent = frontContourPercent(plan, planes, maps, card, options, model.front);
+  measureFront(plan, planes, maps, card, options, model.front, report);
 
   report.patchCount = plan.patches.size();
   report.foldCount = plan.folds.size();

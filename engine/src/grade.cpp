@@ -223,6 +223,14 @@ Grade gradeDesign(const DesignReport& r, const std::optional<PlacementFit>& fit)
                                          percent(f.contourDifferenceFrontPercent) + ")");
     verdict.tip("turnModel");
   }
+  const double silhouette = std::min(f.silhouetteAgreementFront, f.silhouetteAgreement45);
+  if (silhouette <= kGradeSilhouetteAgreement) {
+    const bool front = f.silhouetteAgreementFront <= f.silhouetteAgreement45;
+    verdict.reason("silhouetteDiffers", std::string("Seen ") + (front ? "from the front" : "from 45 degrees") +
+                                            ", the card's silhouette covers " + percent(100 * silhouette) +
+                                            " of what it and the model cover together (gaps filled or parts left out)");
+    verdict.tip("finerDetail");
+  }
   if (f.volumeDifferencePercent >= kGradeShapePercent) {
     verdict.reason("shapeDiffers", "The card's shape differs from the model's by " +
                                        percent(f.volumeDifferencePercent) + " of its volume");
@@ -232,7 +240,8 @@ Grade gradeDesign(const DesignReport& r, const std::optional<PlacementFit>& fit)
   const double mismatch =
       detail::weightedMismatch(std::min(f.volumeDifferencePercent, 100.0), f, r.featuresShownPercent) / detail::kMismatchWeights;
   const double onCard = fit ? fit->onCardPercent : 100;
-  const double score = std::round(std::clamp((100 - mismatch) * onCard / 100, 0.0, 100.0));
+  const double agreement = (f.silhouetteAgreementFront + f.silhouetteAgreement45) / 2;
+  const double score = std::round(std::clamp((100 - mismatch) * agreement * onCard / 100, 0.0, 100.0));
   return verdict.finish(std::isfinite(score) ? score : 0);
 }
 

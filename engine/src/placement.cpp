@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -92,11 +93,16 @@ bool hasArea(const Vec3& a, const Vec3& b, const Vec3& c) {
   return norm2(cross(ab, ac)) > 1e-24 * longest * longest;
 }
 
-}  // namespace
 
-Result<PlacedMesh> placeOnCard(const Mesh& mesh, const Card& card,
-                               const PlacementOptions& options) {
-  if (Status s = validateCard(card); !s.isOk()) return s;
+// The mesh checked and turned (yaw, then tilt), in model units, with the bounds of the
+// vertices its triangles use.
+struct Turned {
+  std::vector<Vec3> points;
+  Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  double cy = 1, sy = 0, ct = 1, st = 0;  // cos and sin of yaw and tilt
+};
+
+Result<Turned> turn(const Mesh& mesh, const PlacementOptions& options) {
   if (Status s = validateOptions(options); !s.isOk()) return s;
   const size_t vertexCount = mesh.positions.size() / 3;
   if (mesh.positions.size() % 3 != 0 || mesh.indices.size() % 3 != 0)
@@ -111,53 +117,108 @@ Result<PlacedMesh> placeOnCard(const Mesh& mesh, const Card& card,
                                                     std::to_string(mesh.indices[k]) +
                                                     " >= vertex count " + std::to_string(vertexCount));
   }
-
   // Rotate in double: yaw about +Y (right-handed), then tilt about +X; model units kept.
+  Turned t;
   const double yaw = options.yawDeg * kPi / 180, tilt = options.tiltDeg * kPi / 180;
-  const double cy = std::cos(yaw), sy = std::sin(yaw), ct = std::cos(tilt), st = std::sin(tilt);
-  std::vector<Vec3> rotated(vertexCount);
+  t.cy = std::cos(yaw), t.sy = std::sin(yaw), t.ct = std::cos(tilt), t.st = std::sin(tilt);
+  t.points.resize(vertexCount);
   for (size_t v = 0; v < vertexCount; ++v) {
     const double x = mesh.positions[3 * v], y = mesh.positions[3 * v + 1],
                  z = mesh.positions[3 * v + 2];
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
       return Status(ErrorCode::NonFiniteVertex, "vertex " + std::to_string(v) + " is not finite");
-    const double x1 = cy * x + sy * z, z1 = -sy * x + cy * z;
-    rotated[v] = {x1, ct * y - st * z1, st * y + ct * z1};
+    const double x1 = t.cy * x + t.sy * z, z1 = -t.sy * x + t.cy * z;
+    t.points[v] = {x1, t.ct * y - t.st * z1, t.st * y + t.ct * z1};
   }
-
   // Bounds over vertices that triangles use: stray unreferenced vertices must not move the fit.
-  Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (uint32_t index : mesh.indices) {
     for (size_t a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], rotated[index][a]);
-      hi[a] = std::max(hi[a], rotated[index][a]);
+      t.lo[a] = std::min(t.lo[a], t.points[index][a]);
+      t.hi[a] = std::max(t.hi[a], t.points[index][a]);
     }
   }
+  return t;
+}
+
+// The auto-fit's scale: the largest for which the closed card holds every vertex and the x
+// extent fits the width, times fitMargin. With the default anchoring y + z = scale * a + c per
+// vertex, where a is measured from the anchored minima and c holds the explicit offsets; so
+// V5 bounds the scale linearly, and the largest scale puts the worst vertex exactly on it.
+Result<double> autoScale(const Turned& t, const std::vector<uint32_t>& indices, const Card& card,
+                         const PlacementOptions& options) {
+  const bool autoY = std::isnan(options.offsetYMm), autoZ = std::isnan(options.offsetZMm);
+  const double limit = card.closedLimitMm() - (autoY ? 0 : options.offsetYMm) -
+                       (autoZ ? 0 : options.offsetZMm);
+  if (limit <= 0)
+    return Status(ErrorCode::InvalidArgument,
+                  "PlacementOptions.offsetYMm + offsetZMm leave no room under the closed-card "
+                  "limit for auto-fit");
+  double worstA = 0;
+  for (uint32_t index : indices) {
+    const Vec3& p = t.points[index];
+    worstA = std::max(worstA, (p[1] - (autoY ? t.lo[1] : 0)) + (p[2] - (autoZ ? t.lo[2] : 0)));
+  }
+  double largest = HUGE_VAL;
+  if (worstA > 0) largest = limit / worstA;
+  if (t.hi[0] > t.lo[0]) largest = std::min(largest, card.widthMm / (t.hi[0] - t.lo[0]));
+  if (!std::isfinite(largest))
+    return Status(ErrorCode::InvalidArgument,
+                  "auto-fit: the model has no extent that bounds PlacementOptions.scale");
+  return largest * options.fitMargin;
+}
+
+}  // namespace
+
+Result<double> fitScale(const Mesh& mesh, const Card& card, const PlacementOptions& options) {
+  if (Status s = validateCard(card); !s.isOk()) return s;
+  auto turned = turn(mesh, options);
+  if (!turned.isOk()) return turned.status();
+  return autoScale(turned.value(), mesh.indices, card, options);
+}
+
+Result<PresetPick> largestPreset(const Mesh& mesh, const Paper& paper, const PlacementOptions& options,
+                                 double sheetWidthMm, double sheetHeightMm) {
+  PlacementOptions fit = options;
+  fit.scale = 0;
+  auto turned = turn(mesh, fit);
+  if (!turned.isOk()) return turned.status();
+  std::optional<PresetPick> best;
+  for (const CardPreset& preset : cardPresets()) {
+    const Card card = preset.on(paper);
+    if (Status s = validateCard(card); !s.isOk()) return s;
+    if (!cardFitsSheet(card, sheetWidthMm, sheetHeightMm)) continue;
+    auto scale = autoScale(turned.value(), mesh.indices, card, fit);
+    // Explicit offsets may leave a small card no room at all: that card is not a candidate.
+    if (!scale.isOk()) continue;
+    // Equal fits (within rounding) keep the earlier preset: the table's order is the tie-break.
+    if (!best || scale.value() > best->scale * (1 + 1e-9)) best = PresetPick{preset, scale.value()};
+  }
+  if (!best)
+    return Status(ErrorCode::InvalidArgument, "no card preset prints on a " + std::to_string(sheetWidthMm) + " x " +
+                                                  std::to_string(sheetHeightMm) + " mm sheet with room for the model");
+  return *best;
+}
+
+Result<PlacedMesh> placeOnCard(const Mesh& mesh, const Card& card,
+                               const PlacementOptions& options) {
+  if (Status s = validateCard(card); !s.isOk()) return s;
+  auto turnedResult = turn(mesh, options);
+  if (!turnedResult.isOk()) return turnedResult.status();
+  const Turned& turned = turnedResult.value();
+  const std::vector<Vec3>& rotated = turned.points;
+  const Vec3& lo = turned.lo;
+  const Vec3& hi = turned.hi;
+  const double cy = turned.cy, sy = turned.sy, ct = turned.ct, st = turned.st;
+  const size_t vertexCount = rotated.size();
+  const size_t triangleCount = mesh.indices.size() / 3;
 
   const bool autoX = std::isnan(options.offsetXMm), autoY = std::isnan(options.offsetYMm),
              autoZ = std::isnan(options.offsetZMm);
   double scale = options.scale;
   if (scale == 0) {
-    // With the default anchoring y + z = scale * a + c per vertex, where a is measured from the
-    // anchored minima and c holds the explicit offsets; so V5 bounds scale linearly.
-    const double limit = card.closedLimitMm() - (autoY ? 0 : options.offsetYMm) -
-                         (autoZ ? 0 : options.offsetZMm);
-    double worstA = 0;
-    for (uint32_t index : mesh.indices) {
-      const Vec3& p = rotated[index];
-      worstA = std::max(worstA, (p[1] - (autoY ? lo[1] : 0)) + (p[2] - (autoZ ? lo[2] : 0)));
-    }
-    if (limit <= 0)
-      return Status(ErrorCode::InvalidArgument,
-                    "PlacementOptions.offsetYMm + offsetZMm leave no room under the closed-card "
-                    "limit for auto-fit");
-    double largest = HUGE_VAL;
-    if (worstA > 0) largest = limit / worstA;
-    if (hi[0] > lo[0]) largest = std::min(largest, card.widthMm / (hi[0] - lo[0]));
-    if (!std::isfinite(largest))
-      return Status(ErrorCode::InvalidArgument,
-                    "auto-fit: the model has no extent that bounds PlacementOptions.scale");
-    scale = largest * options.fitMargin;
+    auto fitted = autoScale(turned, mesh.indices, card, options);
+    if (!fitted.isOk()) return fitted.status();
+    scale = fitted.value();
   }
   const Vec3 offset{autoX ? card.widthMm / 2 - scale * (lo[0] + hi[0]) / 2 : options.offsetXMm,
                     autoY ? -scale * lo[1] : options.offsetYMm,
@@ -234,6 +295,13 @@ Result<PlacedMesh> placeOnCard(const Mesh& mesh, const Card& card,
       placed.boundsMaxMm[a] = std::max(placed.boundsMaxMm[a], placed.positions[3 * v + a]);
     }
   }
+  // The share of the closed-card bound the placed model reaches: its largest y + z against
+  // the limit, or its x extent against the width, whichever binds.
+  double reach = 0;
+  for (size_t v = 0; v < placed.positions.size() / 3; ++v)
+    reach = std::max(reach, placed.positions[3 * v + 1] + placed.positions[3 * v + 2]);
+  placed.boundUsedPercent = 100 * std::max(reach / card.closedLimitMm(),
+                                           (placed.boundsMaxMm[0] - placed.boundsMinMm[0]) / card.widthMm);
   return placed;
 }
 

@@ -2,9 +2,11 @@
 // and prints one tab-separated row per (model, pitch, stage) with the median of several runs.
 // scripts/bench runs both builds and joins their tables. Not a test: it asserts nothing.
 // With --compare FILE it also writes, per model and pitch, the fidelity metrics (fidelity.h) of
-// Popcard's design and of the naive baseline (baseline.h) as TSV rows to FILE.
+// Popcard's design and of the naive baseline (baseline.h) as TSV rows to FILE; with --placement
+// FILE, per model, the card, the bound used, the silhouettes, contours and grade of the CLI's
+// design before (a4, fitMargin 0.9) and after (the card picked for the model, the default fit).
 //
-// usage: popcard_bench [--runs N] [--pitches P,P,...] [--large] [--compare FILE] MODEL.glb...
+// usage: popcard_bench [--runs N] [--pitches P,P,...] [--large] [--compare FILE] [--placement FILE] MODEL.glb...
 //   --large adds a generated model of over a million triangles (a bumpy sphere).
 #include <algorithm>
 #include <chrono>
@@ -82,14 +84,40 @@ void compareRow(std::FILE* out, const std::string& model, double pitch, const ch
     return;
   }
   const popcard::FidelityReport& f = r.value();
-  std::fprintf(out, "%s\t%g\t%s\t%zu\t%zu\t%zu\t%.2f\t%.2f\t%.3f\t%.2f\t%.2f\n", model.c_str(), pitch, design,
+  std::fprintf(out, "%s\t%g\t%s\t%zu\t%zu\t%zu\t%.2f\t%.2f\t%.3f\t%.2f\t%.2f\t%.3f\t%.3f\n", model.c_str(), pitch, design,
                f.cutCount, f.foldCount, f.patchCount, f.volumeDifferencePercent, f.surfaceDifferencePercent,
-               f.meanDepthErrorMm, f.contourDifferenceFrontPercent, f.contourDifference45Percent);
+               f.meanDepthErrorMm, f.contourDifferenceFrontPercent, f.contourDifference45Percent,
+               f.silhouetteAgreementFront, f.silhouetteAgreement45);
   std::fflush(out);
 }
 
+// One placement row per model and fit: designFromMesh at the default pitch, as the CLI designs
+// it, "before" on the old default (the a4 card at fitMargin 0.9) and "after" (the card picked
+// for the model, the default fit).
+void placementRows(std::FILE* out, const std::string& name, const popcard::Mesh& mesh) {
+  if (!out) return;
+  for (const bool before : {true, false}) {
+    popcard::DesignFromMeshOptions options;
+    options.cardPreset = before ? "a4" : "auto";
+    if (before) options.placement.fitMargin = 0.9;
+    auto design = popcard::designFromMesh(mesh, popcard::Card{}, options);
+    if (!design.isOk()) {
+      std::fprintf(out, "%s\t%s\terror: %s\n", name.c_str(), before ? "before" : "after", design.status().message().c_str());
+      continue;
+    }
+    const popcard::DesignReport& r = design.value().report;
+    const popcard::FidelityReport& f = r.fidelity;
+    std::fprintf(out, "%s\t%s\t%s%s\t%.1f\t%.3f\t%.3f\t%.1f\t%.1f\t%zu\t%s\t%.0f\t%s\n", name.c_str(),
+                 before ? "before" : "after", r.cardPreset.c_str(), r.cardPresetAuto ? "*" : "", r.boundUsedPercent,
+                 f.silhouetteAgreementFront, f.silhouetteAgreement45, f.contourDifferenceFrontPercent,
+                 f.contourDifference45Percent, f.cutCount, popcard::gradeLevelName(r.grade.level), r.grade.score,
+                 r.foldable && r.stable ? "yes" : "NO");
+    std::fflush(out);
+  }
+}
+
 void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popcard::Mesh mesh,
-                const std::vector<double>& pitches, int runs, std::FILE* compare) {
+                const std::vector<double>& pitches, int runs, std::FILE* compare, std::FILE* placement) {
   if (bytes) {
     const double loadMs = medianMs(runs, [&] { (void)popcard::loadGltf(*bytes); });
     auto loaded = popcard::loadGltf(*bytes);
@@ -99,6 +127,7 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
     }
     mesh = std::move(loaded).value().mesh;
     row(name, mesh.indices.size() / 3, 0, "load", 0, loadMs);
+    placementRows(placement, name, mesh);
   }
   const size_t triangles = mesh.indices.size() / 3;
   const popcard::Card card;
@@ -184,6 +213,7 @@ int main(int argc, char** argv) {
   std::vector<double> pitches{1, 0.5, 0.25};
   std::vector<std::string> files;
   std::FILE* compare = nullptr;
+  std::FILE* placement = nullptr;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "--runs" && k + 1 < argc) {
@@ -200,7 +230,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "cannot write %s\n", argv[k]);
         return 1;
       }
-      std::fprintf(compare, "model\tpitch_mm\tdesign\tcuts\tfolds\tpatches\tvolume_pct\tsurface_pct\tmean_ds_mm\tcontour_front_pct\tcontour_45_pct\n");
+      std::fprintf(compare, "model\tpitch_mm\tdesign\tcuts\tfolds\tpatches\tvolume_pct\tsurface_pct\tmean_ds_mm\tcontour_front_pct\tcontour_45_pct\tsilhouette_front\tsilhouette_45\n");
+    } else if (arg == "--placement" && k + 1 < argc) {
+      placement = std::fopen(argv[++k], "w");
+      if (!placement) {
+        std::fprintf(stderr, "cannot write %s\n", argv[k]);
+        return 1;
+      }
+      std::fprintf(placement, "model\tfit\tcard\tbound_pct\tsilhouette_front\tsilhouette_45\tcontour_front_pct\tcontour_45_pct\tcuts\tgrade\tlikeness\tchecks\n");
     } else if (arg == "--large") {
       large = true;
     } else {
@@ -212,15 +249,16 @@ int main(int argc, char** argv) {
     std::ifstream in(file, std::ios::binary);
     const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const std::string name = file.substr(file.find_last_of('/') + 1);
-    benchModel(name, &bytes, {}, pitches, runs, compare);
+    benchModel(name, &bytes, {}, pitches, runs, compare, placement);
   }
   if (large) {
     const auto start = Clock::now();
     popcard::Mesh mesh = bumpySphere(750, 720);
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     row("bumpy-sphere", mesh.indices.size() / 3, 0, "generate", 0, ms);
-    benchModel("bumpy-sphere", nullptr, std::move(mesh), pitches, std::max(1, runs / 2), compare);
+    benchModel("bumpy-sphere", nullptr, std::move(mesh), pitches, std::max(1, runs / 2), compare, nullptr);
   }
   if (compare) std::fclose(compare);
+  if (placement) std::fclose(placement);
   return 0;
 }

@@ -141,7 +141,7 @@ test('malformed messages get a popcard:error naming the field, and the frame kee
     [{ type: 'popcard:design', id: 1, model: 'not bytes' }, 'InvalidArgument', /model must be an ArrayBuffer/],
     [{ type: 'popcard:paint', id: 2 }, 'InvalidArgument', /type must be 'popcard:design'/],
     [{ type: 'popcard:design', id: 3, model: 'bunny', options: { placement: { yawDeg: 'left' } } }, 'InvalidArgument', /options\.placement\.yawDeg must be a finite number/],
-    [{ type: 'popcard:design', id: 4, model: 'bunny', options: { card: 'postcard' } }, 'InvalidArgument', /options\.card must be one of a4, letter, small/],
+    [{ type: 'popcard:design', id: 4, model: 'bunny', options: { card: 'postcard' } }, 'InvalidArgument', /options\.card: unknown card preset "postcard"; known: a4, a4-short, a5/],
     [{ type: 'popcard:design', id: 5, model: 'bunny', options: { maps: { pitchMm: -1 } } }, 'InvalidArgument', /pitchMm/],
     [{ type: 'popcard:design', id: 6, model: 'garbage', name: 'broken.glb' }, 'BadMagic', /./],
     [{ type: 'popcard:design', id: 7, model: 'bunny', name: 42 }, 'InvalidArgument', /name must be a string/],
@@ -257,7 +257,7 @@ test('the <popcard-designer> example renders the card and fires design events', 
 
   await page.evaluate(() => document.getElementById('designer').setAttribute('card', 'postcard'));
   await page.waitForFunction(() => document.body.dataset.status === 'error');
-  assert.match(await page.locator('#log').textContent(), /InvalidArgument.*card attribute must be one of a4, letter, small, got 'postcard'/);
+  assert.match(await page.locator('#log').textContent(), /InvalidArgument.*unknown card preset "postcard"; known: a4, a4-short/);
   await page.evaluate(() => document.getElementById('designer').setAttribute('src', 'missing.glb'));
   await page.waitForFunction(() => /FetchFailed/.test(document.getElementById('log').textContent));
   assert.match(await page.locator('#log').textContent(), /HTTP 404/);

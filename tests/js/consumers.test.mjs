@@ -14,11 +14,11 @@ const modelDir = path.join(repoRoot, 'tests', 'data', 'models');
 // The shared models (../shared/models, copied here) and the assimp conversions.
 const models = ['house', 'stairs', 'sphere', 'torus', 'bunny', 'assimp/duck', 'assimp/teapots', 'assimp/spider'];
 
-/** Designs a model with the CLI's defaults; its FOLD path, parsed report and summary. */
-function design(model) {
+/** Designs a model with the CLI's defaults (and `extra` options); its FOLD path, parsed report and summary. */
+function design(model, ...extra) {
   const name = model.replace('/', '-');
   const fold = path.join(out, `${name}.fold`), report = path.join(out, `${name}.json`);
-  const run = popcard('design', path.join(modelDir, `${model}.glb`), '--fold', fold, '--report', report);
+  const run = popcard('design', path.join(modelDir, `${model}.glb`), '--fold', fold, '--report', report, ...extra);
   assert.equal(run.status, 0, `design ${model}: ${run.stderr}`);
   return { fold, report: JSON.parse(fs.readFileSync(report, 'utf8')), stdout: run.stdout };
 }
@@ -54,7 +54,8 @@ for (const model of models) {
     assert.match(stdout, new RegExp(`^foldable ${fields.foldable}\nstable ${fields.stable}\n`));
     assert.deepEqual([fields.patches, fields.folds, fields.cuts].map(Number), [report.patchCount, report.foldCount, report.cutCount]);
     // The placement in the report and the FOLD file takes the model's bounds (popcard info) to
-    // where the fit puts them: on the floor, against the back, centred on the card's width.
+    // where the fit puts them: on the floor, against the back, centred on the width of the card
+    // picked for the model.
     const matrix = report.placement.modelToCardMm;
     assert.deepEqual(JSON.parse(fs.readFileSync(fold, 'utf8'))['popcard:modelToCardMm'], matrix);
     const info = popcard('info', path.join(modelDir, `${model}.glb`)).stdout;
@@ -64,7 +65,11 @@ for (const model of models) {
     // popcard info prints 6 significant digits: 1e-6 of the card.
     assert.ok(Math.abs(card(lo, 1)) < 1e-3, `${model} stands on the floor`);
     assert.ok(Math.abs(card(lo, 2)) < 1e-3, `${model} touches the back`);
-    assert.ok(Math.abs((card(lo, 0) + card(hi, 0)) / 2 - 277 / 2) < 1e-3, `${model} is centred`);
+    assert.ok(report.placement.cardPresetAuto, `${model}: the card is picked for the model`);
+    assert.match(stdout, new RegExp(`\ncard ${report.placement.cardPreset} \\(picked for the model\\): ${report.card.widthMm.toFixed(1)} x `));
+    assert.ok(Math.abs((card(lo, 0) + card(hi, 0)) / 2 - report.card.widthMm / 2) < 1e-3, `${model} is centred`);
+    // The fit takes the model to 90 % of the closed card's bound (or of its width).
+    assert.ok(Math.abs(report.placement.boundUsedPercent - 90) < 1e-6, `${model}: ${report.placement.boundUsedPercent}`);
     // The summary prints the report's construction and fidelity.
     assert.match(stdout, new RegExp(`\nconstruction ${report.construction}\n`));
     const f = report.fidelity;
@@ -99,12 +104,13 @@ const earClippedWorstRatio = { house: 80.2, stairs: 160.3, sphere: 1853.0, torus
 // What a patch's own outline forces: a strip w wide between two outline edges L long has no
 // triangulation less thin than about L / w without vertices on its outline, which it shares with
 // its neighbours (the worst triangles left, e.g. the stairs' 1 x 89.5 mm strip, are such strips).
-// The designer's strips on these cards are at least 1 mm wide and under 100 mm long.
+// The designer's strips on these cards (the a4 card, 95 mm a half) are at least 1 mm wide and
+// under 100 mm long.
 const worstRatioBound = 100;
 
 for (const model of ['house', 'stairs', 'sphere', 'torus', 'bunny']) {
   test(`${model}: FOLD faces are well-shaped triangles, vertices list their edges, split cuts check the same`, () => {
-    const { fold } = design(model);
+    const { fold } = design(model, '--card', 'a4');
     const doc = JSON.parse(fs.readFileSync(fold, 'utf8'));
     assert.ok(doc.faces_vertices.every((f) => f.length === 3), 'every face is a triangle');
     const worst = worstTriangleRatio(doc.vertices_coords, doc.faces_vertices);
@@ -213,8 +219,10 @@ test('the grade: the stairs good, the duck at true size on a blank card, in the 
   assert.deepEqual(grade.tips, []);
   assert.ok(stairs.stdout.split('\n').includes(gradeLine(grade)), stairs.stdout);
 
-  // The 1.65 m duck at 1000 mm per metre: a sliver of it on the card, no cuts.
-  const duck = designWith('assimp/duck', 'duck-true-size', '--scale', '1000');
+  // The 1.65 m duck at 1000 mm per metre on the A4 card: a sliver of it on the card, no cuts.
+  // (An explicit scale keeps the card picked for the model's shape: the tall A4 card, on which
+  // a larger sliver pops up with cuts.)
+  const duck = designWith('assimp/duck', 'duck-true-size', '--scale', '1000', '--card', 'a4');
   const blank = duck.report.grade;
   assert.equal(blank.level, 'blank');
   assert.equal(blank.score, 0);

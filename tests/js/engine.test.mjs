@@ -82,9 +82,12 @@ test('analyse returns the 45-degree maps and segments of a placed model', () => 
   assert.equal(maps.pitchMm, 1);
   assert.equal(maps.depthMm.length, maps.columns * maps.rows);
   assert.ok(maps.depthMm instanceof Float32Array && maps.segmentOfCell instanceof Int32Array);
-  // The default card (277 x 95 + 95 mm) at 1 mm pitch.
-  assert.equal(maps.columns, 277);
-  assert.equal(maps.rows, 190);
+  // By default on the card picked for the model: the stairs are about as high as deep as wide,
+  // so the tall A4 card (190 x 138 + 138 mm); here at 1 mm pitch.
+  assert.equal(maps.columns, 190);
+  assert.equal(maps.rows, 276);
+  const onA4 = engine.analyse(bytes, { card: 'a4', maps: { pitchMm: 1 } });
+  assert.deepEqual([onA4.columns, onA4.rows], [277, 190]);
   const facings = new Set(maps.segments.filter((s) => !s.isBase).map((s) => s.facing));
   assert.ok(facings.has('front') && facings.has('up'), `stairs show ${[...facings]}`);
   for (const id of maps.segmentOfCell) assert.ok(id >= 0 && id < maps.segments.length);
@@ -137,7 +140,7 @@ test('the report names the construction kept and measures the card against the m
   };
   const scores = {};
   for (const construction of ['stairs', 'boxes']) {
-    const { report } = engine.design(bytes, { maps: { pitchMm: 1 }, design: { construction } });
+    const { report } = engine.design(bytes, { card: 'a4', maps: { pitchMm: 1 }, design: { construction } });
     assert.equal(report.construction, construction);
     const f = report.fidelity;
     for (const value of Object.values(f)) assert.ok(Number.isFinite(value) && value >= 0, JSON.stringify(f));
@@ -146,7 +149,7 @@ test('the report names the construction kept and measures the card against the m
     scores[construction] = score(report);
   }
   // Auto also fits each construction surface first, and keeps the best of the four cards.
-  const { report } = engine.design(bytes, { maps: { pitchMm: 1 } });
+  const { report } = engine.design(bytes, { card: 'a4', maps: { pitchMm: 1 } });
   const chosen = score(report);
   assert.ok(chosen <= Math.min(scores.stairs, scores.boxes), JSON.stringify({ chosen, ...scores }));
   const fit = [report.surfaceMissCostMm, report.frontWeight].join();
@@ -160,18 +163,19 @@ test('the report names the construction kept and measures the card against the m
 
 test('the report says whether the card beats the naive one, and the torus gets a sill to', () => {
   const read = (file) => fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', file));
-  const bunny = engine.design(read('bunny.glb'), { maps: { pitchMm: 1 } }).report;
+  // On the A4 card, where the designer's defaults were chosen (design.h).
+  const bunny = engine.design(read('bunny.glb'), { card: 'a4', maps: { pitchMm: 1 } }).report;
   assert.equal(bunny.beatsBaseline, true);
   assert.equal(bunny.stripGapMm, 3);
   assert.ok(!bunny.changes.some((c) => c.kind === 'sill'), JSON.stringify(bunny.changes));
   // No default fit shows the ring's inner bottom through its hole: the extra fits do.
-  const torus = engine.design(read('torus.glb'), { maps: { pitchMm: 1 } }).report;
+  const torus = engine.design(read('torus.glb'), { card: 'a4', maps: { pitchMm: 1 } }).report;
   assert.equal(torus.beatsBaseline, true);
   assert.equal(torus.stripGapMm, 10);
   const sill = torus.changes.find((c) => c.kind === 'sill');
   assert.ok(sill, JSON.stringify(torus.changes));
   assert.match(sill.reason, /flap folded back from under an opening/);
   assert.ok(sill.xMinMm > 100 && sill.xMaxMm < 180, JSON.stringify(sill));
-  const stairsAlone = engine.design(read('torus.glb'), { maps: { pitchMm: 1 }, design: { construction: 'stairs' } }).report;
+  const stairsAlone = engine.design(read('torus.glb'), { card: 'a4', maps: { pitchMm: 1 }, design: { construction: 'stairs' } }).report;
   assert.equal(stairsAlone.beatsBaseline, false);
 });

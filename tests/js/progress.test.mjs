@@ -13,7 +13,8 @@ const { createPopcard } = await import(pathToFileURL(path.join(wasmDir, 'index.m
 const engine = await createPopcard();
 const model = (file) => fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', file));
 const STAGES = ['load', 'place', 'maps', 'segment', 'slice', 'stabilise', 'checks', 'strength', 'refit', 'compare', 'done'];
-const coarse = { maps: { pitchMm: 1 } };
+// On the A4 card, where every card of the house beats the naive one (no 'rescue' stage).
+const coarse = { card: 'a4', maps: { pitchMm: 1 } };
 
 function assertInOrder(reports) {
   assert.deepEqual(reports.map((r) => r.stage), STAGES);

@@ -44,4 +44,33 @@ struct Card {
 /// non-finite).
 Status validateCard(const Card& card);
 
+/// A card size by name: the open card at 90 degrees inside a 10 mm print margin on the sheet
+/// it is cut from (as the default Card: A4, 297 x 210 mm, folded along its long side gives
+/// 297 - 20 = 277 along the fold and (210 - 20) / 2 = 95 for each half). Back and floor are
+/// whole millimetres (rounded down), so that every pitch the page offers (1, 0.5, 0.25 mm)
+/// puts the central fold on the grid.
+struct CardPreset {
+  std::string name;   ///< the key of the CLI's --card and the wasm API's options.card: "a4", ...
+  std::string label;  ///< plain English for a visitor: "A4 folded along its long side"
+  double widthMm = 0, backHeightMm = 0, floorDepthMm = 0;
+  /// The card with these dimensions on `paper`.
+  Card on(const Paper& paper) const;
+};
+
+/// The presets, the default first: "a4" (A4 folded along its long side, 277 x 95 + 95),
+/// "a4-short" (along its short side, 190 x 138 + 138), "a5" (190 x 64 + 64), "a5-short"
+/// (128 x 95 + 95), "letter" (US Letter along its long side, 257 x 97 + 97), "letter-short"
+/// (195 x 129 + 129), "square" (a card that is square when closed, 129 x 129 + 129: it prints on
+/// A4 and on Letter) and "small" (150 x 75 + 75). The CLI, the page, the custom element and the
+/// iframe all offer these (the wasm API's cardPresets()).
+const std::vector<CardPreset>& cardPresets();
+
+/// The preset with this name, or InvalidArgument listing the known names.
+Result<CardPreset> cardPreset(const std::string& name);
+
+/// Whether the open card (widthMm by backHeightMm + floorDepthMm) fits inside a sheet of
+/// sheetWidthMm x sheetHeightMm less marginMm on every side, upright or turned: the rule by
+/// which the PDF and print SVG place a card on their page (exports.h).
+bool cardFitsSheet(const Card& card, double sheetWidthMm, double sheetHeightMm, double marginMm = 10);
+
 }  // namespace popcard

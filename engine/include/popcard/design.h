@@ -277,6 +277,14 @@ struct DesignReport {
   /// column-major, model scene units to card mm at 90 degrees), so that anyone can measure the
   /// card against its model; empty for a design made from maps.
   std::vector<double> modelToCardMm;
+  /// designFromMesh's PlacedMesh::boundUsedPercent: how much of the closed card's bound (or of
+  /// its width, where that binds) the placed model reaches, percent; 0 for a design from maps.
+  double boundUsedPercent = 0;
+  /// The preset the card was designed on (CardPreset::name), empty for a card given by its
+  /// dimensions; cardPresetAuto when designFromMesh picked it (DesignFromMeshOptions::cardPreset
+  /// "auto").
+  std::string cardPreset;
+  bool cardPresetAuto = false;
   /// The spec-5 metrics of the returned plan against the model as the maps show it
   /// (measureFidelity on the maps, at their pitch and the default tolerances).
   FidelityReport fidelity;
@@ -319,6 +327,13 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
 
 /// Every stage's options for designFromMesh.
 struct DesignFromMeshOptions {
+  /// Which card: empty (default) designs on the card passed as it is; a preset's name
+  /// (cardPresets()) designs on that preset; "auto" on largestPreset's pick for the model among
+  /// the presets that print on a sheet of sheetWidthMm x sheetHeightMm. Either keeps the
+  /// passed card's paper. An unknown name is InvalidArgument listing the known ones.
+  std::string cardPreset;
+  double sheetWidthMm = 210;   ///< the sheet "auto" picks for, mm: A4 by default (Letter 215.9)
+  double sheetHeightMm = 297;  ///< (Letter 279.4)
   PlacementOptions placement;
   MapOptions maps;
   SegmentOptions segment;
@@ -329,8 +344,18 @@ struct DesignFromMeshOptions {
   DesignProgress progress;
 };
 
-/// placeOnCard -> render45 -> segment -> designParallel, returning the first failing stage's
-/// Status.
+/// The card designFromMesh designs on, as options.cardPreset chooses it, and that preset's
+/// name (empty for the card as given).
+struct CardChoice {
+  Card card;
+  std::string preset;
+};
+/// InvalidArgument for an unknown preset or when "auto" finds none (largestPreset); the
+/// placement's errors for a malformed mesh under "auto".
+Result<CardChoice> chooseCard(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options);
+
+/// (the card: chooseCard) -> placeOnCard -> render45 -> segment -> designParallel,
+/// returning the first failing stage's Status.
 Result<Design> designFromMesh(const Mesh& mesh, const Card& card, const DesignFromMeshOptions& options = {});
 
 }  // namespace popcard

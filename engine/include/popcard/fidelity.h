@@ -41,6 +41,11 @@ struct FidelityOptions {
   /// r: a contour pixel is matched when one of the other image is within this distance, in
   /// pixels (chamfer tolerance); 0..20. Default 2 (spec 5).
   double contourTolerancePixels = 2;
+  /// A cell belongs to a silhouette (FidelityReport::silhouetteAgreementFront, ...45) where the
+  /// model, or the card, stands more than this out of the base: front view, z above the back;
+  /// 45-degree view, s off the base's; mm, 0..100. Default 1, tau_s: less is a surface lying on
+  /// the back or floor, which shows no outline of its own.
+  double silhouetteDepthMm = 1;
 };
 
 /// The metrics, in percent where named so (0 is a perfect reproduction), plus the plan's size.
@@ -57,6 +62,13 @@ struct FidelityReport {
   /// view. Two empty contour images agree (0); one empty against a non-empty one is 100.
   double contourDifferenceFrontPercent = 0;
   double contourDifference45Percent = 0;
+  /// Intersection over union of the model's and the card's silhouettes (the cells where each
+  /// stands out of the base, FidelityOptions::silhouetteDepthMm), front view and 45-degree
+  /// view, in [0, 1]: 1 when they cover the same cells (or both none). A gap between parts that
+  /// the card fills (a colonnade cut as a wall with windows), a part it leaves out or a blurred
+  /// outline lowers it, whatever the depths inside.
+  double silhouetteAgreementFront = 1;
+  double silhouetteAgreement45 = 1;
   size_t visibleModelCells = 0;  ///< cells of the 45-degree grid that show the model
   size_t patchCount = 0;         ///< including B and F
   size_t foldCount = 0;          ///< fold segments of the plan

@@ -96,6 +96,9 @@ inline constexpr double kGradeOutlinePercent = 50;
 inline constexpr double kGradeShapePercent = 50;
 /// "partsShownBadly": featuresShownPercent at or below this (above the blank one); percent.
 inline constexpr double kGradeFeaturesPercent = 50;
+/// "silhouetteDiffers": fidelity silhouetteAgreementFront or silhouetteAgreement45 at or
+/// below this (the card fills gaps of the model, or leaves parts of its outline out); [0, 1].
+inline constexpr double kGradeSilhouetteAgreement = 0.8;
 /// "partsLeftOut": this many Dropped changes or more; >= 1.
 inline constexpr size_t kGradeDroppedParts = 1;
 
@@ -103,10 +106,13 @@ inline constexpr size_t kGradeDroppedParts = 1;
 /// passes it; a design made from maps alone is graded without it, as if the whole model were on
 /// the card at its full size). Deterministic; never fails.
 ///
-/// Likeness = (100 - m) x onCardPercent / 100, rounded, where m is the mean mismatch of
+/// Likeness = (100 - m) x a x onCardPercent / 100, rounded, where m is the mean mismatch of
 /// (min(volume, 100) + surface + 2 x front contour + 45-degree contour + 2 x (100 -
 /// featuresShownPercent)) / 7: the weights by which the designer picks the closest card
-/// (Construction::Auto), without its price per cut. A Blank card scores 0.
+/// (Construction::Auto), without its price per cut; and a the mean of the two silhouette
+/// agreements (fidelity.h), which the mismatch misses: a card that fills the gaps of a
+/// colonnade with wall has contours near the model's and a likeness to match, but not its
+/// outline. A Blank card scores 0.
 ///
 /// Reasons, in this order (those up to weakPieces set the level; the others explain the score):
 /// - "blankCard": no structure patch, no cut, or featuresShownPercent <= kGradeBlankFeaturesPercent
@@ -119,7 +125,8 @@ inline constexpr size_t kGradeDroppedParts = 1;
 /// - "partsLeftOut" (Dropped changes >= kGradeDroppedParts), "partsShownBadly"
 ///   (featuresShownPercent <= kGradeFeaturesPercent), "curvedSurfacesStepped"
 ///   (surface >= kGradeSteppedSurfacePercent), "outlineDiffers" (front contour >=
-///   kGradeOutlinePercent), "shapeDiffers" (volume >= kGradeShapePercent).
+///   kGradeOutlinePercent), "silhouetteDiffers" (either silhouette agreement <=
+///   kGradeSilhouetteAgreement), "shapeDiffers" (volume >= kGradeShapePercent).
 /// Otherwise the level is Good from kGradeGoodScore, Fair from kGradeFairScore, else Poor.
 /// Tips (codes): "fitCard" (let the model fit: it is too large), "largerScale", "largerCard",
 /// "turnModel", "finerDetail", "heavierPaper".
