@@ -253,11 +253,11 @@ TEST_CASE("the levels follow the likeness score, capped by the checks and the fi
   CHECK(offCard.reasons.front().text == "The model does not fit the card: 40 % of it is on the card");
   CHECK(std::string(gradeLevelName(GradeLevel::Blank)) == "blank");
 
-  // The silhouettes scale the likeness by their mean agreement: a card that fills a quarter of
-  // the gaps around its model's outline loses that share of its score.
+  // Half the likeness rides on the silhouettes' mean agreement: a card whose silhouettes agree
+  // with the model's on 80 % of what they cover loses a tenth of its score.
   DesignReport filled = perfectReport();
   filled.fidelity.silhouetteAgreementFront = 0.7;
   filled.fidelity.silhouetteAgreement45 = 0.9;
-  CHECK(gradeDesign(filled).score == 80);
+  CHECK(gradeDesign(filled).score == 90);
   CHECK(hasReason(gradeDesign(filled), "silhouetteDiffers"));
 }

@@ -240,8 +240,9 @@ Grade gradeDesign(const DesignReport& r, const std::optional<PlacementFit>& fit)
   const double mismatch =
       detail::weightedMismatch(std::min(f.volumeDifferencePercent, 100.0), f, r.featuresShownPercent) / detail::kMismatchWeights;
   const double onCard = fit ? fit->onCardPercent : 100;
+  // Half the likeness rides on the silhouettes: the calibration of docs/grade.md.
   const double agreement = (f.silhouetteAgreementFront + f.silhouetteAgreement45) / 2;
-  const double score = std::round(std::clamp((100 - mismatch) * agreement * onCard / 100, 0.0, 100.0));
+  const double score = std::round(std::clamp((100 - mismatch) * (1 + agreement) / 2 * onCard / 100, 0.0, 100.0));
   return verdict.finish(std::isfinite(score) ? score : 0);
 }
 

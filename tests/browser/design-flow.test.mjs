@@ -139,7 +139,10 @@ test('the views turn to 45°, the Fold button pauses, the canvases orbit by keyb
   await page.waitForFunction(() => document.getElementById('template-dialog').open);
   const width = () => page.evaluate(() => document.getElementById('template-large').getBoundingClientRect().width);
   const fitted = await width();
-  assert.ok(fitted > 600, `the large template is ${fitted} px wide`);
+  // The bunny's card picked for it is upright (A4 folded along its short side): its template
+  // fills the dialog's height.
+  const height = await page.evaluate(() => document.getElementById('template-large').getBoundingClientRect().height);
+  assert.ok(Math.max(fitted, height) > 600, `the large template is ${fitted} x ${height} px`);
   await page.click('#zoom-in');
   await page.keyboard.press('+');
   assert.ok(await width() > fitted * 1.5, 'zoomed in');

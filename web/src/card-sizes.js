@@ -1,7 +1,11 @@
-// The card sizes offered by name: the open card inside a 10 mm print margin on A4, US Letter,
-// or a small card. Lengths in mm, as the engine's options.card takes them.
-export const CARD_SIZES = {
-  a4: { widthMm: 277, backHeightMm: 95, floorDepthMm: 95 },
-  letter: { widthMm: 257, backHeightMm: 97, floorDepthMm: 97 },
-  small: { widthMm: 150, backHeightMm: 75, floorDepthMm: 75 },
-};
+// The card the page's size control names: "auto" (the engine picks the preset in which the
+// model is largest), a preset of the engine's table (engine/src/card.cpp, cardPresets(); the
+// engine resolves the name, so its sizes live in one place), or "custom" with the visitor's own
+// size. Lengths in mm, as the engine's options.card takes them.
+export const AUTO_CARD = 'auto';
+
+/** options.card for a size choice and, for "custom", the open card's width and height. */
+export function cardOption(size, widthMm, heightMm) {
+  if (size !== 'custom') return { preset: size };
+  return { widthMm, backHeightMm: heightMm / 2, floorDepthMm: heightMm / 2 };
+}

@@ -129,6 +129,21 @@ function differences(fidelity) {
     + `${percent(fidelity.contourDifference45Percent)} at 45°; surface ${percent(fidelity.surfaceDifferencePercent)}`;
 }
 
+// Intersection over union of the silhouettes (1 = the same outline), as a percentage.
+function silhouettes(fidelity) {
+  const percent = (value) => `${(100 * value).toFixed(0)} %`;
+  return `${percent(fidelity.silhouetteAgreementFront)} from in front, ${percent(fidelity.silhouetteAgreement45)} at 45°`;
+}
+
+// Which card, whether the engine picked it, and how much of what the closed card holds the
+// model fills. A preset's option text names its size.
+function cardUsed(report, plan) {
+  const { cardPreset, cardPresetAuto, boundUsedPercent } = report.placement;
+  const option = cardPreset === null ? null : $('card-size').querySelector(`option[value="${cardPreset}"]`);
+  const card = option?.textContent ?? `${cardPreset ?? 'custom'} (${plan.widthMm} × ${plan.backHeightMm} + ${plan.floorDepthMm} mm)`;
+  return `${card}${cardPresetAuto ? ', best for the model' : ''}; the model fills ${boundUsedPercent.toFixed(0)} % of what the closed card holds`;
+}
+
 // Specks are segments smaller than the narrowest piece of card: the report counts them apart
 // from the parts it lists as left out.
 function partsShown(report) {
@@ -137,7 +152,7 @@ function partsShown(report) {
   return `${shown}; ${report.specksNotShown} specks (${report.specksNotShownMm2.toFixed(0)} mm²) too small to show`;
 }
 
-function showReport(report) {
+function showReport(report, plan) {
   renderVerdict($('verdict'), report);
   const supports = report.legCount + report.beamCount;
   fillList($('report'), [
@@ -148,7 +163,9 @@ function showReport(report) {
     ['Pieces', String(report.patchCount)],
     ['Supports added', String(supports)],
     ['Built from', report.construction === 'boxes' ? 'boxes' : 'steps'],
+    ['Card', cardUsed(report, plan)],
     ['Differs from the model', differences(report.fidelity)],
+    ['Silhouette agreement', silhouettes(report.fidelity)],
     ['Parts shown', partsShown(report)],
     ['By hand', `about ${craftMinutes(report)} min to cut and fold`],
   ]);
@@ -227,7 +244,7 @@ async function design() {
     shownModel = model;
     shownOptions = state;
     cardView.show(result.plan);
-    showReport(result.report);
+    showReport(result.report, result.plan);
     $('card-name').textContent = `Card of ${model.name}`;
     findings.show(result);
     showStats(result.stats);
@@ -360,7 +377,7 @@ async function showMaps() {
 
 async function download(format) {
   const [type, suffix] = FILE_TYPES[format];
-  const page = $('card-size').value === 'letter' ? 'letter' : 'a4';
+  const page = $('card-size').value.startsWith('letter') ? 'letter' : 'a4';
   const bytes = await engine.call('exportFile', [format, { title: templateTitle(), page }]);
   const link = document.createElement('a');
   link.href = URL.createObjectURL(new Blob([bytes], { type }));

@@ -1,10 +1,10 @@
 // The options panel: reads and writes its controls as one plain state object (what undo, redo
 // and the saved work hold), checks it with messages that say what to change, and turns it into
 // the engine's options.
-import { CARD_SIZES } from './card-sizes.js';
+import { AUTO_CARD, cardOption } from './card-sizes.js';
 
 export const DEFAULT_OPTIONS = {
-  size: 'a4', widthMm: 277, heightMm: 190, paper: 'cardstock-250', yawDeg: 0,
+  size: AUTO_CARD, widthMm: 277, heightMm: 190, paper: 'cardstock-250', yawDeg: 0,
   autoScale: true, scale: 1000, minPatchWidthMm: 2, pitchMm: 0.5, construction: 'auto',
 };
 
@@ -56,10 +56,9 @@ function syncDependents() {
 
 const isMultiple = (value, step) => Math.abs(value / step - Math.round(value / step)) < 1e-9;
 
-/** The card's size in the engine's terms: the open card, back and floor each half the height. */
+/** The card in the engine's terms: a preset or 'auto', or the open card, back and floor each half the height. */
 function cardSize(state) {
-  if (state.size !== 'custom') return CARD_SIZES[state.size];
-  return { widthMm: state.widthMm, backHeightMm: state.heightMm / 2, floorDepthMm: state.heightMm / 2 };
+  return cardOption(state.size, state.widthMm, state.heightMm);
 }
 
 /** What is wrong with a state, in words that say what to enter, or null when it is usable. */

@@ -1,10 +1,10 @@
-// <popcard-designer src="model.glb" card="a4|letter|small">: the card designer as a custom
+// <popcard-designer src="model.glb" card="auto|a4|a4-short|...">: the card designer as a custom
 // element for other pages. It designs the model in its own engine worker and shows the card in
 // 3D with an opening slider and the engine's verdict; `design` and `error` events tell the
 // host page the outcome. The worker and the wasm are found relative to this module's URL, so
 // the element works from whatever path the host serves it.
 import { CardView } from './card-view.js';
-import { CARD_SIZES } from './card-sizes.js';
+import { AUTO_CARD } from './card-sizes.js';
 import { EngineClient } from './engine-client.js';
 import { renderVerdict } from './verdict.js';
 
@@ -21,15 +21,17 @@ function invalid(message) {
   return { code: 'InvalidArgument', message };
 }
 
+// A card preset's name or 'auto'; the engine knows the presets and refuses an unknown name,
+// listing the known ones (cardPresets() of the engine).
 function checkCardName(name, where) {
-  if (!Object.hasOwn(CARD_SIZES, name))
-    throw invalid(`${where} must be one of ${Object.keys(CARD_SIZES).join(', ')}, got '${name}'`);
-  return CARD_SIZES[name];
+  if (typeof name !== 'string' || !/^[a-z0-9-]+$/.test(name))
+    throw invalid(`${where} must be 'auto' or a card preset's name such as 'a4', got '${name}'`);
+  return name;
 }
 
 /**
  * Checks design options and returns them as the engine takes them: the sections of
- * OPTION_FIELDS with finite numbers, where `card` may also be a size name ('a4', ...).
+ * OPTION_FIELDS with finite numbers, where `card` may also be a preset's name ('a4', ...) or 'auto'.
  * Throws {code: 'InvalidArgument', message} naming the first bad field.
  */
 export function engineOptions(options) {
@@ -147,7 +149,7 @@ export class PopcardDesigner extends HTMLElement {
 
   /**
    * Designs a model given as GLB/glTF bytes and shows it. options: the engine's design options
-   * (card may be 'a4', 'letter' or 'small'; without it the card attribute decides); exports:
+   * (card may be 'auto' or a preset's name; without it the card attribute decides); exports:
    * formats ('svg', 'fold', ...) to export from this very design, with exportOptions; onProgress
    * receives {stage, fraction}. Resolves to {report, plan, stats, files: {format: Uint8Array}};
    * rejects with {code, message}. Requests run in order, each with its exports.
@@ -206,7 +208,7 @@ export class PopcardDesigner extends HTMLElement {
   // attribute re-designs, as the page keeps the last good model.
   async #design(model, onProgress, exports = [], exportOptions = {}) {
     try {
-      const cardName = this.getAttribute('card') ?? 'a4';
+      const cardName = this.getAttribute('card') ?? AUTO_CARD;
       const options = { card: checkCardName(cardName, 'the card attribute'), ...model.options };
       this.#setStatus('designing', 'Designing the card…');
       const engine = this.#engineClient();

@@ -106,13 +106,14 @@ inline constexpr size_t kGradeDroppedParts = 1;
 /// passes it; a design made from maps alone is graded without it, as if the whole model were on
 /// the card at its full size). Deterministic; never fails.
 ///
-/// Likeness = (100 - m) x a x onCardPercent / 100, rounded, where m is the mean mismatch of
-/// (min(volume, 100) + surface + 2 x front contour + 45-degree contour + 2 x (100 -
+/// Likeness = (100 - m) x (1 + a) / 2 x onCardPercent / 100, rounded, where m is the mean
+/// mismatch of (min(volume, 100) + surface + 2 x front contour + 45-degree contour + 2 x (100 -
 /// featuresShownPercent)) / 7: the weights by which the designer picks the closest card
 /// (Construction::Auto), without its price per cut; and a the mean of the two silhouette
 /// agreements (fidelity.h), which the mismatch misses: a card that fills the gaps of a
 /// colonnade with wall has contours near the model's and a likeness to match, but not its
-/// outline. A Blank card scores 0.
+/// outline. Half the likeness rides on a: with all of it the sphere and the torus, which a
+/// visitor calls fair, grade poor (docs/grade.md). A Blank card scores 0.
 ///
 /// Reasons, in this order (those up to weakPieces set the level; the others explain the score):
 /// - "blankCard": no structure patch, no cut, or featuresShownPercent <= kGradeBlankFeaturesPercent

@@ -34,10 +34,10 @@ struct PlacementOptions {
   /// top and front: a box over a sphere needs height + depth = 4 r where the sphere itself
   /// reaches only 3.41 r, and V5 forbids whatever stands past the bound, so near the bound the
   /// cards of rounded models lose their best planes. Measured with designFromMesh on the a4
-  /// card at 0.5 mm (docs/grade.md, "Placement"): at 0.9 the card of every shared and assimp
-  /// model beats designBaseline's; at 0.95 the sphere's and the duck's no longer do (their box
-  /// cards show under 1 % of the sphere's surface where they showed 10 %), at 1 neither, and the
-  /// likeness falls on four of the eight models (by 1 to 12 points).
+  /// card at 0.5 mm (docs/grade.md, "Placement and card"): at 0.9 the card of every shared and assimp
+  /// model beats designBaseline's; at 0.95, 0.98 and 1 the sphere's and the duck's no longer do
+  /// (the sphere's box card shows under 1 % of its surface within tolerance where it showed
+  /// 10 %). The exact fit stays one option away.
   double fitMargin = 0.9;
   /// Explicit offsets in mm added after scaling (card = scale * rotated model + offset). By
   /// default (NaN) the model stands on the floor (min y = 0), touches the back (min z = 0) and
