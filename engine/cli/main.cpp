@@ -407,8 +407,9 @@ int runExport(const std::vector<std::string>& args) {
 
 const char* kDesignUsage =
     "usage: popcard design MODEL [--pdf F] [--svg F] [--cut-svg F] [--dxf F] [--fold F] [--gltf F]\n"
-    "                      [--report F.json] [--yaw DEG] [--scale S] [--width-mm W] [--back-mm H]\n"
-    "                      [--floor-mm D] [--paper PRESET] [--pitch MM] [--min-patch-mm W]\n"
+    "                      [--report F.json] [--yaw DEG] [--scale S] [--fit-margin M]\n"
+    "                      [--card auto|PRESET] [--width-mm W] [--back-mm H] [--floor-mm D]\n"
+    "                      [--paper PRESET] [--pitch MM] [--min-patch-mm W]\n"
     "                      [--weak correct|warn] [--construction auto|stairs|boxes]\n"
     "                      [--angle DEG] [--page a4|letter] [--fold-cuts c|split]\n"
     "                      [--marks on|off] [--cut-layout card|page] [--colour auto|on|off]\n"
@@ -416,16 +417,23 @@ const char* kDesignUsage =
     "\n"
     "Turns a glTF/GLB model into a parallel OA pop-up card and writes the requested files (see\n"
     "'export'); --report writes the design report as JSON. The model is turned by --yaw degrees\n"
-    "about the vertical and scaled by --scale model units to mm (default: fit the card). The card\n"
-    "is --width-mm along the central fold (default 277), --back-mm high (95) and --floor-mm deep\n"
-    "(95), of card stock --paper (default cardstock-250). --pitch is the plan grid in mm\n"
+    "about the vertical and scaled by --scale model units to mm (default: fit the card, the\n"
+    "model's height + depth or width at --fit-margin of what the closed card holds, 0.1..1,\n"
+    "default 0.9). The card is a preset: --card a4 (A4 folded along its long side, 277 x 95 +\n"
+    "95 mm), a4-short (190 x 138 + 138), a5 (190 x 64 + 64), a5-short (128 x 95 + 95), letter\n"
+    "(257 x 97 + 97), letter-short (195 x 129 + 129), square (129 x 129 + 129) or small (150 x\n"
+    "75 + 75); by default (--card auto) the one that prints on the --page sheet in which the\n"
+    "model is largest. Or it is --width-mm along the central fold, --back-mm high and\n"
+    "--floor-mm deep (277, 95 and 95 for those not given). Card stock --paper (default\n"
+    "cardstock-250). --pitch is the plan grid in mm\n"
     "(default 0.5); --min-patch-mm the narrowest patch band (default 2). Patches that bend more\n"
     "than the weak threshold under their own weight get supports (--weak correct, default) or are\n"
     "only reported (--weak warn). Strips are staircases or boxes, or both are designed, each also\n"
     "fitted surface first, and the card closest to the model is kept (--construction auto,\n"
     "default). Prints a summary, with the card's fidelity metrics against the model (percent,\n"
-    "0 = exact) and its grade: good, fair or poor (\"blank\" when nothing of the model pops up),\n"
-    "a likeness score (0..100), the reasons and what to try.\n"
+    "0 = exact; the silhouette agreements 0..1, 1 = the same outline), the card used and how\n"
+    "much of the closed card's bound the model fills, and its grade: good, fair or poor (\"blank\"\n"
+    "when nothing of the model pops up), a likeness score (0..100), the reasons and what to try.\n"
     "The model's colours (glTF base colour, PNG/JPEG textures, vertex colours) are printed under\n"
     "the lines of the PDF and print SVG and on the GLB's printed side: --colour auto (default)\n"
     "when the model has colour, on always (white where it has none), off never. --colour-pitch\n"
@@ -508,8 +516,8 @@ std::string colourJson(const popcard::ColourMap* map, const popcard::ColourSourc
   return text;
 }
 
-std::string reportJson(const popcard::DesignReport& r, const std::string& colour) {
-  char numbers[1024];
+std::string reportJson(const popcard::DesignReport& r, const popcard::Plan& plan, const std::string& colour) {
+  char numbers[1536];
   std::snprintf(numbers, sizeof numbers,
                 "\"foldable\": %s, \"stable\": %s, \"patchCount\": %zu, \"foldCount\": %zu, \"cutCount\": %zu,\n"
                 " \"totalCutLengthMm\": %.4f, \"totalFoldLengthMm\": %.4f, \"narrowestPatchMm\": %.4f,\n"
@@ -518,15 +526,20 @@ std::string reportJson(const popcard::DesignReport& r, const std::string& colour
                 " \"specksNotShownMm2\": %.4f, \"construction\": \"%s\", \"surfaceMissCostMm\": %.4f,"
                 " \"frontWeight\": %.4f, \"stripGapMm\": %.4f, \"beatsBaseline\": %s,\n"
                 " \"fidelity\": {\"volumeDifferencePercent\": %.4f, \"surfaceDifferencePercent\": %.4f,"
-                " \"meanDepthErrorMm\": %.4f, \"contourDifferenceFrontPercent\": %.4f, \"contourDifference45Percent\": %.4f}",
+                " \"meanDepthErrorMm\": %.4f, \"contourDifferenceFrontPercent\": %.4f, \"contourDifference45Percent\": %.4f,"
+                " \"silhouetteAgreementFront\": %.4f, \"silhouetteAgreement45\": %.4f}",
                 r.foldable ? "true" : "false", r.stable ? "true" : "false", r.patchCount, r.foldCount, r.cutCount,
                 r.totalCutLengthMm, r.totalFoldLengthMm, r.narrowestPatchMm, r.shortestFoldMm, r.stripCount,
                 r.legCount, r.beamCount, r.fallbackStripCount, r.featuresShownPercent, r.specksNotShown, r.specksNotShownMm2,
                 popcard::constructionName(r.construction), r.surfaceMissCostMm, r.frontWeight,
                 r.stripGapMm, r.beatsBaseline ? "true" : "false",
                 r.fidelity.volumeDifferencePercent, r.fidelity.surfaceDifferencePercent, r.fidelity.meanDepthErrorMm,
-                r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent);
-  std::string out = std::string("{") + numbers + ",\n \"grade\": " + gradeJson(r.grade) + ",\n \"colour\": " + colour +
+                r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent,
+                r.fidelity.silhouetteAgreementFront, r.fidelity.silhouetteAgreement45);
+  char sheet[160];
+  std::snprintf(sheet, sizeof sheet, ",\n \"card\": {\"widthMm\": %.4f, \"backHeightMm\": %.4f, \"floorDepthMm\": %.4f}",
+                plan.widthMm, plan.backHeightMm, plan.floorDepthMm);
+  std::string out = std::string("{") + numbers + sheet + ",\n \"grade\": " + gradeJson(r.grade) + ",\n \"colour\": " + colour +
                     ",\n \"changes\": [";
   for (size_t i = 0; i < r.changes.size(); ++i) {
     const auto& c = r.changes[i];
@@ -542,7 +555,11 @@ std::string reportJson(const popcard::DesignReport& r, const std::string& colour
     std::snprintf(number, sizeof number, "%s%.17g", i ? ", " : "", r.modelToCardMm[i]);
     out += number;
   }
-  out += "]},\n \"strength\": {";
+  char fit[128];
+  std::snprintf(fit, sizeof fit, "], \"boundUsedPercent\": %.4f, \"cardPreset\": ", r.boundUsedPercent);
+  out += std::string(fit) + (r.cardPreset.empty() ? "null" : jsonString(r.cardPreset)) +
+         ", \"cardPresetAuto\": " + (r.cardPresetAuto ? "true" : "false");
+  out += "},\n \"strength\": {";
   char head[160];
   std::snprintf(head, sizeof head,
                 "\"weakThresholdMm\": %.4f, \"weakCount\": %zu, \"weakBeforeCorrection\": %zu, "
@@ -564,12 +581,12 @@ int runDesign(const std::vector<std::string>& args) {
     std::fputs(kDesignUsage, stdout);
     return 0;
   }
-  std::string model, error, reportPath, paperName, weakMode, colourMode = "auto", background;
+  std::string model, error, reportPath, paperName, weakMode, cardName, colourMode = "auto", background;
   std::optional<popcard::Construction> construction;
   ExportRequest request;
   std::map<std::string, double> numbers;
-  const std::vector<std::string> numeric{"--yaw",   "--scale",        "--width-mm",     "--back-mm", "--floor-mm",
-                                         "--pitch", "--min-patch-mm", "--colour-pitch", "--shading"};
+  const std::vector<std::string> numeric{"--yaw",     "--scale",   "--fit-margin",   "--width-mm",     "--back-mm",
+                                         "--floor-mm", "--pitch",  "--min-patch-mm", "--colour-pitch", "--shading"};
   for (size_t k = 0; k < args.size() && error.empty(); ++k) {
     const std::string& arg = args[k];
     if (parseExportOption(args, k, request, error)) continue;
@@ -579,11 +596,12 @@ int runDesign(const std::vector<std::string>& args) {
       continue;
     }
     const bool known = arg == "--report" || arg == "--paper" || arg == "--weak" || arg == "--construction" ||
-                       arg == "--colour" || arg == "--background" ||
+                       arg == "--colour" || arg == "--background" || arg == "--card" ||
                        std::find(numeric.begin(), numeric.end(), arg) != numeric.end();
     if (!known) error = "unknown option " + arg;
     else if (k + 1 >= args.size()) error = arg + " needs a value";
     else if (arg == "--report") reportPath = args[++k];
+    else if (arg == "--card") cardName = args[++k];
     else if (arg == "--colour") {
       colourMode = args[++k];
       if (colourMode != "auto" && colourMode != "on" && colourMode != "off")
@@ -604,6 +622,11 @@ int runDesign(const std::vector<std::string>& args) {
     else ++k;
   }
   if (error.empty() && model.empty()) error = "no model given";
+  const bool dimensions = numbers.count("--width-mm") || numbers.count("--back-mm") || numbers.count("--floor-mm");
+  if (error.empty() && dimensions && !cardName.empty())
+    error = "give the card as --card or as --width-mm, --back-mm and --floor-mm, not both";
+  if (error.empty() && !cardName.empty() && cardName != "auto" && !popcard::cardPreset(cardName).isOk())
+    error = "--card: " + popcard::cardPreset(cardName).status().message();
   if (!error.empty()) {
     std::fprintf(stderr, "popcard design: %s\n\n%s", error.c_str(), kDesignUsage);
     return kExitBadInput;
@@ -618,8 +641,11 @@ int runDesign(const std::vector<std::string>& args) {
   if (numbers.count("--back-mm")) card.backHeightMm = numbers["--back-mm"];
   if (numbers.count("--floor-mm")) card.floorDepthMm = numbers["--floor-mm"];
   popcard::DesignFromMeshOptions options;
+  if (!dimensions) options.cardPreset = cardName.empty() ? "auto" : cardName;
+  if (request.pdf.page == popcard::PageSize::Letter) options.sheetWidthMm = 215.9, options.sheetHeightMm = 279.4;
   if (numbers.count("--yaw")) options.placement.yawDeg = numbers["--yaw"];
   if (numbers.count("--scale")) options.placement.scale = numbers["--scale"];
+  if (numbers.count("--fit-margin")) options.placement.fitMargin = numbers["--fit-margin"];
   if (numbers.count("--pitch")) options.maps.pitchMm = numbers["--pitch"];
   if (numbers.count("--min-patch-mm")) options.design.minPatchWidthMm = numbers["--min-patch-mm"];
   if (weakMode == "warn") options.design.weakPatches = popcard::WeakPatchMode::WarnOnly;
@@ -639,9 +665,15 @@ int runDesign(const std::vector<std::string>& args) {
               report.cutCount, report.legCount, report.beamCount, report.fallbackStripCount);
   const popcard::FidelityReport& f = report.fidelity;
   std::printf("construction %s\nfidelity: volume %.1f %%, surface %.1f %%, contour front %.1f %%, contour 45 %.1f %%, "
-              "mean depth error %.2f mm\n",
+              "mean depth error %.2f mm, silhouette front %.3f, silhouette 45 %.3f\n",
               popcard::constructionName(report.construction), f.volumeDifferencePercent, f.surfaceDifferencePercent,
-              f.contourDifferenceFrontPercent, f.contourDifference45Percent, f.meanDepthErrorMm);
+              f.contourDifferenceFrontPercent, f.contourDifference45Percent, f.meanDepthErrorMm,
+              f.silhouetteAgreementFront, f.silhouetteAgreement45);
+  const popcard::Plan& sheet = design.value().plan;
+  std::printf("card %s%s: %.1f x %.1f + %.1f mm, bound used %.1f %%\n",
+              report.cardPreset.empty() ? "custom" : report.cardPreset.c_str(),
+              report.cardPresetAuto ? " (picked for the model)" : "", sheet.widthMm, sheet.backHeightMm,
+              sheet.floorDepthMm, report.boundUsedPercent);
   double worst = 0;
   for (const auto& p : report.strength) worst = std::max({worst, p.standingMaxMm, p.lyingMaxMm});
   std::printf("strength: worst %.2f mm, threshold %.2f mm, %zu weak (%zu before correction), %zu supports added\n",
@@ -672,7 +704,7 @@ int runDesign(const std::vector<std::string>& args) {
     if (used) std::printf("%s%s", separator, name), separator = ", ";
   std::printf("%s\n", sources.any() ? ")" : "");
   if (!reportPath.empty()) {
-    const popcard::Status written = writeFile(reportPath, reportJson(report, colourJson(colour ? &*colour : nullptr, sources)));
+    const popcard::Status written = writeFile(reportPath, reportJson(report, design.value().plan, colourJson(colour ? &*colour : nullptr, sources)));
     if (!written.isOk()) return printError(written);
   }
   request.title = model.substr(model.find_last_of('/') + 1);

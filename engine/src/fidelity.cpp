@@ -52,7 +52,8 @@ Status validateOptions(const Card& card, const FidelityOptions& o) {
                           checkRange("surfaceNormalDeg", o.surfaceNormalDeg, 0, 180),
                           checkRange("contourDepthJumpMm", o.contourDepthJumpMm, 0.01, 100),
                           checkRange("contourCreaseDeg", o.contourCreaseDeg, 0, 180),
-                          checkRange("contourTolerancePixels", o.contourTolerancePixels, 0, 20)})
+                          checkRange("contourTolerancePixels", o.contourTolerancePixels, 0, 20),
+                          checkRange("silhouetteDepthMm", o.silhouetteDepthMm, 0, 100)})
     if (!s.isOk()) return s;
   return Status::ok();
 }
@@ -151,6 +152,19 @@ double contourDifferencePercent(const std::vector<uint8_t>& model, const std::ve
   return 100 * (1 - f1);
 }
 
+// Intersection over union of two silhouettes, counted cell by cell; 1 when both are empty.
+class Overlap {
+ public:
+  void add(bool model, bool card) {
+    both_ += model && card;
+    either_ += model || card;
+  }
+  double agreement() const { return either_ == 0 ? 1.0 : double(both_) / double(either_); }
+
+ private:
+  size_t both_ = 0, either_ = 0;
+};
+
 // The 45-degree metrics: volume, surface, mean depth error and contours. The OA's image of each
 // view lives only while its metric is computed, so a fine grid holds one at a time.
 // The OA in the 45-degree view: s and the printed normal per cell. With V/H patches only
@@ -190,10 +204,14 @@ Status measure45(const detail::OaImage& image, const Maps45& maps, const Fidelit
   size_t surfaceMisses = 0;
   const double normalCos = std::cos(options.surfaceNormalDeg * kPi / 180);
   View oa45(maps.columns, maps.rows);
+  Overlap silhouette;
   for (size_t c = 0; c < cells; ++c) {
     const int j = int(c / size_t(maps.columns));
     const double u = maps.cellU(j);
     const double sModel = maps.depthMm[c];
+    const double base = maps.baseDepthMm(j);
+    silhouette.add(std::fabs(sModel - base) > options.silhouetteDepthMm,
+                   std::fabs(sOA[c] - base) > options.silhouetteDepthMm);
     const double error = std::fabs(sOA[c] - sModel);
     volumeDiff += error;
     modelVolume += sModel - maps.baseDepthMm(j);
@@ -214,17 +232,18 @@ Status measure45(const detail::OaImage& image, const Maps45& maps, const Fidelit
   report.volumeDifferencePercent = 100 * volumeDiff / modelVolume;
   report.surfaceDifferencePercent = 100 * double(surfaceMisses) / double(report.visibleModelCells);
   report.meanDepthErrorMm = depthErrorSum / double(report.visibleModelCells);
+  report.silhouetteAgreement45 = silhouette.agreement();
   report.contourDifference45Percent = contourDifferencePercent(
       modelContour, contourPixels(oa45, options.contourDepthJumpMm, options.contourCreaseDeg), maps.columns,
       maps.rows, options.contourTolerancePixels);
   return Status::ok();
 }
 
-// The contour metric of the front view.
+// The metrics of the front view: contours and silhouettes.
 // With V/H patches only (planes given) the front view shows each V patch's polygon shifted up by
 // its depth; otherwise every patch is z-buffered (v-folds spec 8).
-Result<double> frontContourPercent(const Plan& plan, const std::vector<ParallelPlane>* planes, const Maps45& maps,
-                                   const Card& card, const FidelityOptions& options, const std::vector<uint8_t>& modelContour) {
+Status measureFront(const Plan& plan, const std::vector<ParallelPlane>* planes, const Maps45& maps, const Card& card,
+                    const FidelityOptions& options, const std::vector<uint8_t>& modelContour, FidelityReport& report) {
   const Grid front{maps.columns, maps.frontRows, options.pitchMm, card.backHeightMm};
   View oaFront(front.columns, front.rows);
   for (size_t c = 0; c < oaFront.depth.size(); ++c) oaFront.set(c, 0, 0, 0, 1);
@@ -245,9 +264,14 @@ Result<double> frontContourPercent(const Plan& plan, const std::vector<ParallelP
       if (d > oaFront.depth[c]) oaFront.depth[c] = d;
     });
   }
-  return contourDifferencePercent(modelContour,
-                                  contourPixels(oaFront, options.contourDepthJumpMm, options.contourCreaseDeg),
-                                  front.columns, front.rows, options.contourTolerancePixels);
+  Overlap silhouette;
+  for (size_t c = 0; c < oaFront.depth.size(); ++c)
+    silhouette.add(maps.frontDepthMm[c] > options.silhouetteDepthMm, oaFront.depth[c] > options.silhouetteDepthMm);
+  report.silhouetteAgreementFront = silhouette.agreement();
+  report.contourDifferenceFrontPercent = contourDifferencePercent(
+      modelContour, contourPixels(oaFront, options.contourDepthJumpMm, options.contourCreaseDeg), front.columns,
+      front.rows, options.contourTolerancePixels);
+  return Status::ok();
 }
 
 // The metrics of a plan and maps already checked against each other.
@@ -267,9 +291,7 @@ Result<FidelityReport> measureChecked(const Plan& plan, const Maps45& maps, cons
     if (!image.isOk()) return image.status();
     if (Status s = measure45(image.value(), maps, options, model.view45, report); !s.isOk()) return s;
   }
-  auto front = frontContourPercent(plan, parallel, maps, card, options, model.front);
-  if (!front.isOk()) return front.status();
-  report.contourDifferenceFrontPercent = front.value();
+  if (Status s = measureFront(plan, parallel, maps, card, options, model.front, report); !s.isOk()) return s;
 
   report.patchCount = plan.patches.size();
   report.foldCount = plan.folds.size();

@@ -132,6 +132,21 @@ function differences(fidelity) {
     + `${percent(fidelity.contourDifference45Percent)} at 45°; surface ${percent(fidelity.surfaceDifferencePercent)}`;
 }
 
+// Intersection over union of the silhouettes (1 = the same outline), as a percentage.
+function silhouettes(fidelity) {
+  const percent = (value) => `${(100 * value).toFixed(0)} %`;
+  return `${percent(fidelity.silhouetteAgreementFront)} from in front, ${percent(fidelity.silhouetteAgreement45)} at 45°`;
+}
+
+// Which card, whether the engine picked it, and how much of what the closed card holds the
+// model fills. A preset's option text names its size.
+function cardUsed(report, plan) {
+  const { cardPreset, cardPresetAuto, boundUsedPercent } = report.placement;
+  const option = cardPreset === null ? null : $('card-size').querySelector(`option[value="${cardPreset}"]`);
+  const card = option?.textContent ?? `${cardPreset ?? 'custom'} (${plan.widthMm} × ${plan.backHeightMm} + ${plan.floorDepthMm} mm)`;
+  return `${card}${cardPresetAuto ? ', best for the model' : ''}; the model fills ${boundUsedPercent.toFixed(0)} % of what the closed card holds`;
+}
+
 // Specks are segments smaller than the narrowest piece of card: the report counts them apart
 // from the parts it lists as left out.
 function partsShown(report) {
@@ -148,7 +163,7 @@ function colourSummary(colour) {
   return showsColour() ? `printed, from ${sources.join(' and ') || 'the model'}` : 'off (plain card)';
 }
 
-function showReport(report) {
+function showReport(report, plan) {
   shownReport = report;
   renderVerdict($('verdict'), report);
   const supports = report.legCount + report.beamCount;
@@ -160,7 +175,9 @@ function showReport(report) {
     ['Pieces', String(report.patchCount)],
     ['Supports added', String(supports)],
     ['Built from', report.construction === 'boxes' ? 'boxes' : 'steps'],
+    ['Card', cardUsed(report, plan)],
     ['Differs from the model', differences(report.fidelity)],
+    ['Silhouette agreement', silhouettes(report.fidelity)],
     ['Parts shown', partsShown(report)],
     ['By hand', `about ${craftMinutes(report)} min to cut and fold`],
     ['Colours', colourSummary(report.colour)],
@@ -256,7 +273,7 @@ async function design() {
     shownColour = { plan: result.plan, map: await engine.call('colourMap', []) };
     if (run !== designRun) return false;
     cardView.setColour(showsColour() ? colourCanvas(result.plan, shownColour.map) : null);
-    showReport(result.report);
+    showReport(result.report, result.plan);
     $('card-name').textContent = `Card of ${model.name}`;
     findings.show(result);
     showStats(result.stats);
@@ -389,7 +406,7 @@ async function showMaps() {
 
 async function download(format) {
   const [type, suffix] = FILE_TYPES[format];
-  const page = $('card-size').value === 'letter' ? 'letter' : 'a4';
+  const page = $('card-size').value.startsWith('letter') ? 'letter' : 'a4';
   const bytes = await engine.call('exportFile', [format, { title: templateTitle(), page, colour: showsColour() }]);
   const link = document.createElement('a');
   link.href = URL.createObjectURL(new Blob([bytes], { type }));
