@@ -11,7 +11,7 @@ add_library(popcard_engine
   src/plan.cpp src/plan_geometry.cpp src/foldability.cpp src/stability.cpp src/plan_from_grid.cpp
   src/export_graph.cpp src/export_fold.cpp src/export_svg.cpp src/export_pdf.cpp src/export_dxf.cpp src/export_gltf.cpp
   src/slice.cpp src/connect.cpp src/contour_image.cpp src/stabilise.cpp src/strengthen.cpp src/smooth_holes.cpp src/sills.cpp src/extend.cpp src/design.cpp
-  src/fidelity.cpp src/baseline.cpp src/grade.cpp
+  src/fidelity.cpp src/baseline.cpp src/grade.cpp src/vstage.cpp
 )
 target_include_directories(popcard_engine
   PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"

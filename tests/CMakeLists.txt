@@ -18,6 +18,7 @@ set(POPCARD_TEST_SUITES
   progress
   fidelity
   grade
+  vstage
 )
 
 set(test_sources test_main.cpp)

@@ -1,0 +1,135 @@
+// The v-stage of the designer (v-folds spec 5): slanted model faces that meet the back and the
+// floor become v-structures, two patches on the central fold joined by a ridge, each in its own
+// plane (never a V or an H), designed from the model and merged into the parallel card.
+//
+// Only single v-structures on the central fold are built (spec 5.5: n = 1 needs no
+// stabilisation; a concurrent pair on B and F is rigid). Longer paths are averaged and read as
+// nested stacks by the helpers below (spec 3.4, 5.3) but not yet turned into restored-ridge
+// plans; the stage reports them as not built.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "popcard/card.h"
+#include "popcard/maps.h"
+#include "popcard/plan.h"
+#include "popcard/segment.h"
+#include "popcard/status.h"
+
+namespace popcard::detail {
+
+/// The angles of a v-path of n structures at one vertex (spec 2.1, 3.4): the base angles and
+/// the patch angles alpha_i (patches q_1, q_3, ..., next to the back) and beta_i (q_2, q_4, ...),
+/// degrees, all plan angles between fold lines at the vertex.
+struct VPathAngles {
+  double omegaAlphaDeg = 0, omegaBetaDeg = 0;
+  std::vector<double> alphaDeg, betaDeg;  ///< n each
+};
+
+/// Spec 5.3, the corrected averaging: the least-squares change of the 2n + 2 angles that meets
+/// Prop. 4.1 (omega_alpha = sum beta, omega_beta = sum alpha), each angle of a constraint moving
+/// by the same amount. Keeps the tiling whatever the input. alphaDeg and betaDeg must have the
+/// same, non-zero length.
+VPathAngles averageVPath(const VPathAngles& measured);
+
+/// The plan rays rho_0 = omega_alpha > rho_1 > ... > rho_2n = -omega_beta of a path (degrees
+/// from the base direction): rho_k = omega_alpha - (sum of the first k patch angles in the
+/// order alpha_1, beta_1, alpha_2, ...).
+std::vector<double> vPathRaysDeg(const VPathAngles& path);
+
+/// Spec 3.4, the nested reading: the virtual ridges psi_1..psi_n, psi_1 = omega_alpha -
+/// omega_beta, psi_k = rho_(k-1) + rho_(2n+1-k) - psi_(k-1). Kawasaki at the vertex holds iff
+/// psi_n = rho_n; the stack is a witness of foldability when every psi_k (k < n) lies strictly
+/// inside (rho_(2n-k), rho_k).
+std::vector<double> nestedRidgesDeg(const VPathAngles& path);
+
+/// One v-structure on the central fold (spec 2.1, 2.2), in plan coordinates of the card: vertex
+/// O = (xOMm, 0); side fold a into the back at plan angle omegaAlpha from the heading, side fold
+/// b into the floor at -omegaBeta, ridge c at omegaAlpha - omegaBeta (the angle condition).
+/// heading +1 builds it towards +x from O, -1 towards -x (mirror image).
+struct VStructure {
+  double xOMm = 0;
+  int heading = 1;
+  double omegaAlphaDeg = 45, omegaBetaDeg = 45;
+  double sideALengthMm = 0, ridgeLengthMm = 0, sideBLengthMm = 0;
+  int32_t segmentA = -1, segmentB = -1;  ///< the segmentation's segments it shows (-1: none)
+  int32_t faceA = -1, faceB = -1;        ///< the stage's own faces (split by full normal) it shows
+  double largestChangeDeg = 0;           ///< the largest angle change of the averaging
+  /// The x-interval it reserves on the card (spec 5.6), plus w_min, within the sheet: where its
+  /// paper can go while the card folds, bounded as by sweptXRange (tighter than the ball of
+  /// spec 3.6 about O, and as safe).
+  double reservedMinMm = 0, reservedMaxMm = 0;
+};
+
+/// The plan points of a structure: O, the ends of a, c and b.
+struct VCorners {
+  PlanPoint o, aEnd, cEnd, bEnd;
+};
+VCorners vCorners(const VStructure& v);
+
+/// The x-range any point of the structure can reach while its patches turn about their side
+/// folds by any angle (the floor turns about the x axis, which moves nothing along x): a bound
+/// of its paper over the whole motion that needs no kinematics, mm.
+std::pair<double, double> sweptXRange(const VStructure& v);
+
+/// The 90-degree frames of its two patches: A (between a and c, hinged to the back) and B
+/// (between c and b, hinged to the floor), by Theorem V1 (the half-turn about the bisector of
+/// the side folds' 3D directions) and the frame of two hinge directions (spec 2.2).
+struct VFrames {
+  PlaneFrame a, b;
+};
+VFrames vFrames(const VStructure& v);
+
+/// Why a model region did not become a v-structure.
+struct VRejection {
+  int32_t segmentId = -1;
+  double xMinMm = 0, xMaxMm = 0;
+  std::string reason;
+};
+
+struct VStageSettings {
+  double gapMm = 1.5;           ///< G: a v patch must be planar within it (rms), spec 5.2.3
+  double minPatchWidthMm = 2;   ///< w_min: the reservation margin and the shortest boundary / 3
+  double minFoldLengthMm = 2;   ///< l_min: the shortest fold
+  double minAngleDeg = 8;       ///< alpha_min, spec 3.3
+  double maxChangeDeg = 10;     ///< the largest angle change the averaging may make (5.3)
+  double parallelDeg = 5;       ///< a fold line within this of the x axis is parallel (5.2.1)
+};
+
+struct VStage {
+  std::vector<VStructure> structures;  ///< accepted, by x; reservations pairwise disjoint
+  /// Every model segment of at least (3 w_min)^2 not used whose mean normal is more than the
+  /// surface metric's 20 degrees from both a V's and an H's (no parallel patch shows it well).
+  std::vector<VRejection> rejected;
+};
+
+/// Spec 5.2-5.3 on the 45-degree maps: a slanted segment that meets the back along a crease
+/// (and not the floor), next to one that meets the floor (and not the back) along a crease,
+/// both planar within G, with nothing standing on them, gives a single v-structure: its side
+/// folds are where the two faces' planes cut the back and the floor, its patch angles the 3D
+/// angles between those lines and the faces' common line, then averaged (5.3). Candidates
+/// whose reservations overlap keep the larger (5.2.4). Deterministic.
+VStage findVStructures(const Maps45& maps, const Segmentation& segmentation, const Card& card,
+                       const VStageSettings& settings);
+
+/// The plan with the structure added: its two patches, the folds a (B|A, valley), b (F|B,
+/// valley) and the ridge c (A|B, mountain), the cut a-end -> c-end -> b-end, the back and floor
+/// notched and the central fold interrupted where the structure's paper lies. `plan` must have
+/// nothing but the back and the floor over the structure's reserved interval (an Internal
+/// error names what is there otherwise).
+Result<Plan> insertVStructure(const Plan& plan, const VStructure& v);
+
+/// For the plan cell centres of `maps` that a structure's paper shows in the 45-degree view at
+/// 90 degrees (ray cast along (0,-1,-1), spec 8), the depth s it shows there, else NaN; and the
+/// exposed-hole area: the plan area of its paper (the cut-out of back and floor) whose 45-degree
+/// pixels no patch of it covers, mm^2 (spec 8).
+struct VView {
+  std::vector<float> shownDepthMm;  ///< per cell of maps; NaN where the structure is not seen
+  double exposedHoleAreaMm2 = 0;
+};
+VView viewVStructure(const VStructure& v, const Maps45& maps);
+
+}  // namespace popcard::detail

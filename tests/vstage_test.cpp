@@ -1,0 +1,312 @@
+// The v-stage (engine/src/vstage.h): the averaging and nested reading of v-folds spec 5.3 and
+// 3.4 with the spec's numbers, the 90-degree frames of Theorem V1 against spec 2.2's table, the
+// ray-cast depth of spec 9.3, plan construction, and candidate detection on procedural slanted
+// models (tests/support/slanted_models.h).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numeric>
+
+#include "popcard/maps.h"
+#include "popcard/placement.h"
+#include "popcard/plan_from_grid.h"
+#include "popcard/segment.h"
+#include "support/slanted_models.h"
+#include "vstage.h"
+
+using namespace popcard;
+using detail::VPathAngles;
+using detail::VStructure;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+
+Point3 minus(Point3 a, Point3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+double norm(Point3 a) { return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z); }
+double dot(Point3 a, Point3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+void requireNear(Point3 a, Point3 b, double tol) {
+  INFO("(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z << ")");
+  REQUIRE(norm(minus(a, b)) < tol);
+}
+
+VStructure structure(double xO, double omegaAlpha, double omegaBeta, double length, int heading = 1) {
+  VStructure v;
+  v.xOMm = xO;
+  v.heading = heading;
+  v.omegaAlphaDeg = omegaAlpha;
+  v.omegaBetaDeg = omegaBeta;
+  v.sideALengthMm = v.sideBLengthMm = v.ridgeLengthMm = length;
+  return v;
+}
+
+Point3 onBack(PlanPoint p) { return {p.x, p.u, 0}; }
+Point3 onFloor(PlanPoint p) { return {p.x, 0, -p.u}; }
+
+// The bare default card at 0.5 mm: back and floor only.
+Plan bareCard() {
+  const Card card;
+  LabelGrid grid;
+  grid.pitchMm = 0.5;
+  grid.columns = int(card.widthMm / grid.pitchMm);
+  grid.rows = int((card.backHeightMm + card.floorDepthMm) / grid.pitchMm);
+  grid.uTopMm = card.backHeightMm;
+  for (int j = 0; j < grid.rows; ++j)
+    for (int i = 0; i < grid.columns; ++i) grid.labels.push_back(grid.uTopMm - (j + 0.5) * grid.pitchMm > 0 ? 0 : 1);
+  auto plan = planFromGrid(grid, {{0, PatchRole::Back, {Orientation::V, 0}}, {1, PatchRole::Floor, {Orientation::H, 0}}});
+  REQUIRE(plan.isOk());
+  return std::move(plan).value();
+}
+
+struct Segmented {
+  Maps45 maps;
+  Segmentation segmentation;
+};
+Segmented segmentedModel(const Mesh& mesh, const PlacementOptions& placement) {
+  const Card card;
+  auto placed = placeOnCard(mesh, card, placement);
+  REQUIRE(placed.isOk());
+  auto maps = render45(placed.value(), card);
+  REQUIRE(maps.isOk());
+  auto seg = segment(maps.value());
+  REQUIRE(seg.isOk());
+  return {std::move(maps).value(), std::move(seg).value()};
+}
+
+detail::VStage stageOf(const Mesh& mesh, const PlacementOptions& placement = test::asIs()) {
+  const Segmented s = segmentedModel(mesh, placement);
+  return detail::findVStructures(s.maps, s.segmentation, Card{}, detail::VStageSettings{});
+}
+
+}  // namespace
+
+TEST_CASE("v-stage: the corrected averaging meets Prop. 4.1 with the spec's numbers", "[vstage]") {
+  SECTION("a single structure (spec 5.3)") {
+    const VPathAngles out = detail::averageVPath({62, 27, {31}, {58}});
+    CHECK(out.omegaAlphaDeg == Approx(60));
+    CHECK(out.betaDeg[0] == Approx(60));
+    CHECK(out.omegaBetaDeg == Approx(29));
+    CHECK(out.alphaDeg[0] == Approx(29));
+    // The ridge runs at omega_alpha - omega_beta from the base fold.
+    CHECK(out.omegaAlphaDeg - out.omegaBetaDeg == Approx(31));
+  }
+  SECTION("a path of two (spec 5.3), and the printed pairing fails it") {
+    const VPathAngles in{50, 28, {15, 15}, {20, 25}};
+    const VPathAngles out = detail::averageVPath(in);
+    CHECK(out.omegaAlphaDeg == Approx(48.3333).epsilon(1e-5));
+    CHECK(out.betaDeg[0] == Approx(21.6667).epsilon(1e-5));
+    CHECK(out.betaDeg[1] == Approx(26.6667).epsilon(1e-5));
+    CHECK(out.omegaBetaDeg == Approx(28.6667).epsilon(1e-5));
+    CHECK(out.alphaDeg[0] == Approx(14.3333).epsilon(1e-5));
+    CHECK(out.alphaDeg[1] == Approx(14.3333).epsilon(1e-5));
+    CHECK(out.omegaAlphaDeg == Approx(sum(out.betaDeg)));
+    CHECK(out.omegaBetaDeg == Approx(sum(out.alphaDeg)));
+    CHECK(sum(out.alphaDeg) + sum(out.betaDeg) == Approx(out.omegaAlphaDeg + out.omegaBetaDeg));
+    // The thesis' pairing: omega_alpha - Delta_beta, alpha_i + Delta_alpha, ...
+    const double dAlpha = (in.omegaAlphaDeg - sum(in.betaDeg)) / 3, dBeta = (in.omegaBetaDeg - sum(in.alphaDeg)) / 3;
+    const double printedOmegaAlpha = in.omegaAlphaDeg - dBeta, printedSumBeta = sum(in.betaDeg) + 2 * dBeta;
+    const double printedOmegaBeta = in.omegaBetaDeg - dAlpha, printedSumAlpha = sum(in.alphaDeg) + 2 * dAlpha;
+    CHECK(printedOmegaAlpha == Approx(50.6667).epsilon(1e-5));
+    CHECK(printedSumBeta == Approx(43.6667).epsilon(1e-5));
+    CHECK(printedOmegaBeta == Approx(26.3333).epsilon(1e-5));
+    CHECK(printedSumAlpha == Approx(33.3333).epsilon(1e-5));
+    CHECK(std::fabs(printedOmegaAlpha - printedSumBeta) > 5);
+  }
+}
+
+TEST_CASE("v-stage: the nested reading of a path (spec 3.4, 9.3)", "[vstage]") {
+  SECTION("alpha (15, 15), beta (20, 25): Kawasaki holds") {
+    const VPathAngles path{45, 30, {15, 15}, {20, 25}};
+    const std::vector<double> rays = detail::vPathRaysDeg(path);
+    REQUIRE(rays.size() == 5);
+    CHECK(rays[0] == Approx(45));
+    CHECK(rays[1] == Approx(30));
+    CHECK(rays[2] == Approx(10));
+    CHECK(rays[3] == Approx(-5));
+    CHECK(rays[4] == Approx(-30));
+    const std::vector<double> psi = detail::nestedRidgesDeg(path);
+    REQUIRE(psi.size() == 2);
+    CHECK(psi[0] == Approx(15));
+    CHECK(psi[1] == Approx(10));
+    CHECK(psi[1] == Approx(rays[2]));
+  }
+  SECTION("after the n = 2 averaging example") {
+    const VPathAngles path = detail::averageVPath({50, 28, {15, 15}, {20, 25}});
+    const std::vector<double> rays = detail::vPathRaysDeg(path);
+    CHECK(rays[0] == Approx(48.333).margin(1e-3));
+    CHECK(rays[1] == Approx(34.0).margin(1e-3));
+    CHECK(rays[2] == Approx(12.333).margin(1e-3));
+    CHECK(rays[3] == Approx(-2.0).margin(1e-3));
+    CHECK(rays[4] == Approx(-28.667).margin(1e-3));
+    const std::vector<double> psi = detail::nestedRidgesDeg(path);
+    CHECK(psi[0] == Approx(19.667).margin(1e-3));
+    CHECK(psi[0] > rays[3]);
+    CHECK(psi[0] < rays[1]);
+    CHECK(psi[1] == Approx(rays[2]));  // the averaged path meets Kawasaki
+  }
+}
+
+TEST_CASE("v-stage: 90-degree frames of Theorem V1 (spec 2.2's table)", "[vstage]") {
+  struct Row {
+    double omegaAlpha, omegaBeta;
+    Point3 tip;  // O + 40 r at 90 degrees, from O
+  };
+  const Row rows[] = {{45, 45, {13.333, 26.667, 26.667}},
+                      {60, 30, {12.087, 33.022, 19.065}},
+                      {20, 50, {22.449, 13.497, 30.230}},
+                      {80, 10, {5.841, 38.970, 6.871}}};
+  for (const Row& row : rows)
+    for (const int heading : {1, -1}) {
+      INFO(row.omegaAlpha << "/" << row.omegaBeta << " heading " << heading);
+      const VStructure v = structure(100, row.omegaAlpha, row.omegaBeta, 40, heading);
+      const detail::VFrames f = detail::vFrames(v);
+      const detail::VCorners k = detail::vCorners(v);
+      for (const PlaneFrame* frame : {&f.a, &f.b}) {
+        CHECK(std::fabs(norm(frame->xAxis) - 1) < 1e-12);
+        CHECK(std::fabs(norm(frame->uAxis) - 1) < 1e-12);
+        CHECK(std::fabs(dot(frame->xAxis, frame->uAxis)) < 1e-12);
+        // The printed side faces the 45-degree viewer, and no v patch is a V or an H (2.2).
+        const Point3 n = frame->printedNormal();
+        CHECK(n.y + n.z > 0);
+        CHECK(std::fabs(n.y) < 0.999);
+        CHECK(std::fabs(n.z) < 0.999);
+      }
+      // Every hinge's two patches put its ends at the same place.
+      requireNear(f.a.map(k.o), {100, 0, 0}, 1e-9);
+      requireNear(f.b.map(k.o), {100, 0, 0}, 1e-9);
+      requireNear(f.a.map(k.aEnd), onBack(k.aEnd), 1e-9);
+      requireNear(f.b.map(k.bEnd), onFloor(k.bEnd), 1e-9);
+      requireNear(f.a.map(k.cEnd), f.b.map(k.cEnd), 1e-9);
+      const Point3 tip = minus(f.a.map(k.cEnd), {100, 0, 0});
+      requireNear({heading * tip.x, tip.y, tip.z}, row.tip, 2e-3);
+    }
+  // The printed normals of the spec: classic A (-2/3, 2/3, -1/3), B (-2/3, -1/3, 2/3).
+  const detail::VFrames classic = detail::vFrames(structure(40, 45, 45, 40));
+  requireNear(classic.a.printedNormal(), {-2.0 / 3, 2.0 / 3, -1.0 / 3}, 1e-12);
+  requireNear(classic.b.printedNormal(), {-2.0 / 3, -1.0 / 3, 2.0 / 3}, 1e-12);
+  const detail::VFrames block = detail::vFrames(structure(40, 60, 30, 40));
+  requireNear(block.a.printedNormal(), {-0.8255, 0.4766, -0.3022}, 2e-4);
+  requireNear(block.b.printedNormal(), {-0.4766, -0.3022, 0.8255}, 2e-4);
+}
+
+TEST_CASE("v-stage: the 45-degree ray cast of a slanted patch (spec 9.3) and the exposed hole", "[vstage]") {
+  // A grid with a row centre on the central fold, so plan pixel (x_O + 10, 0) is a cell centre.
+  Maps45 maps;
+  maps.pitchMm = 0.5;
+  maps.columns = 554;
+  maps.rows = 381;
+  maps.uTopMm = 95.25;
+  const VStructure v = structure(40.25, 45, 45, 40);
+  const detail::VView view = detail::viewVStructure(v, maps);
+  const size_t cell = size_t(190) * size_t(maps.columns) + size_t(100);
+  REQUIRE(maps.cellX(100) == Approx(50.25));
+  REQUIRE(maps.cellU(190) == Approx(0).margin(1e-12));
+  // The ridge point (x_O + 10, 20, 20): s = 20, not the plan shortcut's 6.667.
+  CHECK(view.shownDepthMm[cell] == Approx(20).margin(1e-4));
+  // The image covers about a third of the classic v's plan area (spec 5.6).
+  const double area = 2 * 0.5 * 40 * 40 * std::sin(45 * kPi / 180);
+  CHECK(view.exposedHoleAreaMm2 / area == Approx(2.0 / 3).margin(0.03));
+}
+
+TEST_CASE("v-stage: a structure inserted into the bare card", "[vstage]") {
+  const Plan bare = bareCard();
+  for (const int heading : {1, -1})
+    for (const auto& [omegaAlpha, omegaBeta] : {std::pair{45.0, 45.0}, {60.0, 30.0}, {20.0, 50.0}}) {
+      INFO(omegaAlpha << "/" << omegaBeta << " heading " << heading);
+      VStructure v = structure(138, omegaAlpha, omegaBeta, 40, heading);
+      const auto [lo, hi] = detail::sweptXRange(v);
+      v.reservedMinMm = lo - 2, v.reservedMaxMm = hi + 2;
+      // Nothing leaves the ball about O, and the paper itself lies inside the swept range.
+      CHECK(lo >= 138 - 40 - 1e-9);
+      CHECK(hi <= 138 + 40 + 1e-9);
+      const detail::VCorners k = detail::vCorners(v);
+      for (const PlanPoint& q : {k.aEnd, k.bEnd, k.cEnd}) CHECK((q.x >= lo - 1e-9 && q.x <= hi + 1e-9));
+      auto plan = detail::insertVStructure(bare, v);
+      INFO(plan.status().message());
+      REQUIRE(plan.isOk());
+      const Plan& p = plan.value();
+      REQUIRE(p.patches.size() == 4);
+      double total = 0;
+      for (const Patch& patch : p.patches) {
+        CHECK(polygonAreaMm2(patch.polygon) > 0);
+        total += polygonAreaMm2(patch.polygon);
+      }
+      CHECK(total == Approx(polygonAreaMm2({bare.sheet, {}})).epsilon(1e-9));
+      // Folds: the two pieces of the central fold, then a, b (valley) and the ridge (mountain).
+      REQUIRE(p.folds.size() == 5);
+      double central = 0;
+      for (size_t f = 0; f < 2; ++f) central += std::fabs(p.folds[f].b.x - p.folds[f].a.x);
+      CHECK(central < 277 - 1);
+      CHECK(p.folds[2].kind == FoldKind::Valley);
+      CHECK(p.folds[3].kind == FoldKind::Valley);
+      CHECK(p.folds[4].kind == FoldKind::Mountain);
+      REQUIRE(p.cuts.size() == 1);
+      CHECK(p.cuts[0].points.size() == 3);
+    }
+  VStructure inTheWay = structure(10, 60, 30, 40);
+  inTheWay.reservedMinMm = 0, inTheWay.reservedMaxMm = 60;
+  Plan busy = bare;
+  busy.patches.push_back({7, PatchRole::Structure, {}, {{{30, 10}, {40, 10}, {40, 20}, {30, 20}}, {}}});
+  const auto refused = detail::insertVStructure(busy, inTheWay);
+  REQUIRE(!refused.isOk());
+  CHECK(refused.status().message().find("patch 7") != std::string::npos);
+}
+
+TEST_CASE("v-stage: triangular blocks become v-structures with their own angles", "[vstage]") {
+  SECTION("exact blocks, either heading") {
+    for (const int heading : {1, -1}) {
+      INFO("heading " << heading);
+      test::TriangularBlock block{138, heading, 40, 30, 45, 45, 45, {0, 0, 0}};
+      const detail::VStage stage = stageOf(test::triangularBlocksMesh({block}));
+      REQUIRE(stage.structures.size() == 1);
+      const VStructure& v = stage.structures[0];
+      CHECK(v.heading == heading);
+      CHECK(v.xOMm == Approx(138).margin(0.5));
+      CHECK(v.omegaAlphaDeg == Approx(40).margin(1));
+      CHECK(v.omegaBetaDeg == Approx(30).margin(1));
+      CHECK(v.largestChangeDeg < 1);
+      CHECK(v.sideALengthMm == Approx(45).margin(1.5));
+      CHECK(v.sideBLengthMm == Approx(45).margin(1.5));
+      CHECK(v.ridgeLengthMm == Approx(45).margin(1.5));
+      CHECK(v.reservedMinMm < 138);
+      CHECK(v.reservedMaxMm > 138);
+    }
+  }
+  SECTION("a block whose tip is off its v: the averaging moves its angles") {
+    test::TriangularBlock block{138, 1, 35, 35, 40, 40, 40, {0, 3, -3}};
+    const detail::VStage stage = stageOf(test::triangularBlocksMesh({block}));
+    for (const detail::VRejection& r : stage.rejected) UNSCOPED_INFO("segment " << r.segmentId << ": " << r.reason);
+    REQUIRE(stage.structures.size() == 1);
+    CHECK(stage.structures[0].largestChangeDeg > 1);
+    CHECK(stage.structures[0].largestChangeDeg <= 10);
+  }
+  SECTION("the series of blocks and the tree") {
+    for (const test::SlantedModel& model : test::slantedModels()) {
+      if (model.name != "blocks" && model.name != "tree") continue;
+      INFO(model.name);
+      const detail::VStage stage = stageOf(model.mesh, model.placement);
+      for (const detail::VRejection& r : stage.rejected) UNSCOPED_INFO("segment " << r.segmentId << ": " << r.reason);
+      CHECK(stage.structures.size() >= 2);
+      for (size_t k = 1; k < stage.structures.size(); ++k)
+        CHECK(stage.structures[k - 1].reservedMaxMm <= stage.structures[k].reservedMinMm);
+    }
+  }
+}
+
+TEST_CASE("v-stage: houses give no v-structure, and the report says why (spec 9.3)", "[vstage]") {
+  for (const test::SlantedModel& model : test::slantedModels()) {
+    if (model.name != "gable-house" && model.name != "house-turned-30") continue;
+    INFO(model.name);
+    const detail::VStage stage = stageOf(model.mesh, model.placement);
+    CHECK(stage.structures.empty());
+    REQUIRE(!stage.rejected.empty());
+    for (const detail::VRejection& r : stage.rejected) {
+      INFO("segment " << r.segmentId << ": " << r.reason);
+      CHECK(!r.reason.empty());
+      CHECK(r.xMaxMm > r.xMinMm);
+    }
+  }
+}
