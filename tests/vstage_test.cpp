@@ -7,11 +7,14 @@
 #include <cmath>
 #include <numeric>
 
+#include "popcard/checks.h"
 #include "popcard/maps.h"
 #include "popcard/placement.h"
 #include "popcard/plan_from_grid.h"
 #include "popcard/segment.h"
 #include "support/slanted_models.h"
+#include "design_stages.h"
+#include "popcard/design.h"
 #include "vstage.h"
 
 using namespace popcard;
@@ -245,6 +248,14 @@ TEST_CASE("v-stage: a structure inserted into the bare card", "[vstage]") {
       CHECK(p.folds[4].kind == FoldKind::Mountain);
       REQUIRE(p.cuts.size() == 1);
       CHECK(p.cuts[0].points.size() == 3);
+      // The plan geometry is sound: the parallel checks object only to what is not parallel.
+      auto verdict = checkFoldability(p);
+      REQUIRE(verdict.isOk());
+      for (const Violation& violation : verdict.value().violations) {
+        INFO(violationKindName(violation.kind) << ": " << violation.message);
+        CHECK((violation.kind == ViolationKind::NotParallel || violation.kind == ViolationKind::NonParallelFold));
+      }
+      CHECK(verdict.value().count(ViolationKind::NotParallel) == 2);
     }
   VStructure inTheWay = structure(10, 60, 30, 40);
   inTheWay.reservedMinMm = 0, inTheWay.reservedMaxMm = 60;
@@ -307,6 +318,76 @@ TEST_CASE("v-stage: houses give no v-structure, and the report says why (spec 9.
       INFO("segment " << r.segmentId << ": " << r.reason);
       CHECK(!r.reason.empty());
       CHECK(r.xMaxMm > r.xMinMm);
+    }
+  }
+}
+
+namespace {
+
+double score(const DesignReport& r) {
+  return detail::weightedMismatch(r.fidelity.volumeDifferencePercent, r.fidelity, r.featuresShownPercent) +
+         detail::kScorePerCut * double(r.fidelity.cutCount);
+}
+
+bool samePlan(const Plan& a, const Plan& b) {
+  if (a.patches.size() != b.patches.size() || a.folds.size() != b.folds.size() || a.cuts.size() != b.cuts.size())
+    return false;
+  for (size_t k = 0; k < a.folds.size(); ++k)
+    if (a.folds[k].a.x != b.folds[k].a.x || a.folds[k].a.u != b.folds[k].a.u || a.folds[k].b.x != b.folds[k].b.x ||
+        a.folds[k].b.u != b.folds[k].b.u || a.folds[k].kind != b.folds[k].kind)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("v-stage: vFolds Auto returns only checked cards, never worse than Off", "[vstage]") {
+  const Card card;
+  for (const test::SlantedModel& model : test::slantedModels()) {
+    INFO(model.name);
+    DesignFromMeshOptions options;
+    options.placement = model.placement;
+    auto off = designFromMesh(model.mesh, card, options);
+    REQUIRE(off.isOk());
+    options.design.vFolds = VFolds::Auto;
+    auto on = designFromMesh(model.mesh, card, options);
+    INFO(on.status().message());
+    REQUIRE(on.isOk());
+    const DesignReport& r = on.value().report;
+    CHECK(off.value().report.vCandidates.empty());
+    CHECK(r.foldable);
+    CHECK(r.stable);
+    CheckOptions checks;
+    checks.minHingeLengthMm = options.design.minFoldLengthMm;
+    auto fold = checkFoldability(on.value().plan, checks);
+    REQUIRE(fold.isOk());
+    CHECK(fold.value().foldable());
+    auto stab = checkStability(on.value().plan, checks);
+    REQUIRE(stab.isOk());
+    CHECK(stab.value().stable);
+    CHECK(score(r) <= score(off.value().report) + 1e-9);
+    size_t structures = 0;
+    for (const DesignChange& ch : r.changes) structures += ch.kind == DesignChange::Kind::VStructure;
+    CHECK(structures == r.vStructureCount);
+    // Every region is accounted for: kept, or a note with where and why.
+    for (const DesignChange& ch : r.vCandidates) {
+      INFO(ch.reason);
+      CHECK(ch.kind == DesignChange::Kind::VStructure);
+      CHECK(ch.xMaxMm > ch.xMinMm);
+      CHECK(!ch.reason.empty());
+    }
+    if (model.name == "blocks" || model.name == "tree" || model.name.rfind("block-", 0) == 0) {
+      // Each block is a v candidate; those not kept say why.
+      size_t tried = 0;
+      for (const DesignChange& ch : r.vCandidates) tried += ch.reason.rfind("v-structure at x", 0) == 0;
+      CHECK(tried + r.vStructureCount >= (model.name == "blocks" ? 4u : model.name == "tree" ? 3u : 1u));
+    }
+    if (model.name == "gable-house") {
+      // Spec 9.3: a ridge along the fold selects nothing, and the card is the Off card.
+      CHECK(r.vStructureCount == 0);
+      for (const DesignChange& ch : r.vCandidates) CHECK(ch.reason.rfind("not a v candidate", 0) == 0);
+      CHECK(samePlan(on.value().plan, off.value().plan));
+      CHECK(r.fidelity.surfaceDifferencePercent == off.value().report.fidelity.surfaceDifferencePercent);
     }
   }
 }

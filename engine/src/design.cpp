@@ -19,6 +19,7 @@
 
 #include "design_stages.h"
 #include "plan_geometry.h"
+#include "vstage.h"
 #include "popcard/baseline.h"
 #include "popcard/checks.h"
 #include "popcard/fidelity.h"
@@ -97,6 +98,7 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
     return invalid("DesignOptions.strength.weakThresholdMm must be >= 0 mm");
   if (o.maxCorrectionRounds < 0 || o.maxCorrectionRounds > 1000)
     return invalid("DesignOptions.maxCorrectionRounds must be in [0, 1000]");
+  if (o.vFolds != VFolds::Off && o.vFolds != VFolds::Auto) return invalid("DesignOptions.vFolds must be Off or Auto");
   if (o.construction != Construction::Auto && o.construction != Construction::Staircase &&
       o.construction != Construction::Box)
     return invalid("DesignOptions.construction must be Auto, Staircase or Box");
@@ -172,16 +174,19 @@ void describe(const Plan& plan, const PlaneGrid& grid, const detail::Patches& pa
 // within the gap of the model's depth, each as a change when it has at least featureCells
 // cells, else counted in r's specks. Sets r.featuresShownPercent over the segments of at least
 // featureCells cells.
+// Where shownDepthMm (empty: nowhere) is not NaN, a cell shows that depth instead (the
+// v-structures' paper, vstage.h).
 void segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid& grid, double gapMm,
-                   size_t featureCells, DesignReport& r) {
+                   size_t featureCells, DesignReport& r, const std::vector<float>& shownDepthMm = {}) {
   const GridShape& g = grid.shape;
   std::vector<size_t> kept(seg.segments.size(), 0);
   for (int j = 0; j < g.rows; ++j)
     for (int i = 0; i < g.columns; ++i) {
       const size_t c = g.cell(i, j);
       // A hole shows the base behind it.
-      const double shown = grid.keys[c] == detail::kHoleKey ? std::max(0.0, (j + 0.5 - g.topRows) * g.pitchMm)
-                                                            : detail::cellDepthMm(g, grid.keys[c], j);
+      const double shown = !shownDepthMm.empty() && !std::isnan(shownDepthMm[c]) ? double(shownDepthMm[c])
+                           : grid.keys[c] == detail::kHoleKey ? std::max(0.0, (j + 0.5 - g.topRows) * g.pitchMm)
+                                                              : detail::cellDepthMm(g, grid.keys[c], j);
       if (std::fabs(shown - double(maps.depthMm[c])) <= gapMm)
         ++kept[size_t(seg.segmentOfCell[c])];
     }
@@ -206,6 +211,20 @@ void segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid&
     r.changes.push_back(ch);
   }
   r.featuresShownPercent = features > 0 ? 100 * shownShares / double(features) : 100;
+}
+
+// Strips cut where reservedColumns (empty: none) starts or stops, so a reserved interval
+// takes whole strips.
+std::vector<Strip> splitAtReservations(const std::vector<Strip>& strips, const std::vector<bool>& reservedColumns) {
+  if (reservedColumns.empty()) return strips;
+  std::vector<Strip> out;
+  for (const Strip& strip : strips) {
+    int first = strip.first;
+    for (int i = strip.first + 1; i <= strip.last; ++i)
+      if (reservedColumns[size_t(i)] != reservedColumns[size_t(i - 1)]) out.push_back({first, i - 1}), first = i;
+    out.push_back({first, strip.last});
+  }
+  return out;
 }
 
 }  // namespace
@@ -236,12 +255,15 @@ namespace {
 
 // One construction, start to finish (validated options): its stages go to `reached` with
 // fractions of its own run. The strips over any of carryColumns (empty: none) carry floating
-// parts (sliceStrips). withSills adds sills (detail::addSills) to the openings.
+// parts (sliceStrips). withSills adds sills (detail::addSills) to the openings. The columns of
+// reserved.columns (empty: none) are plain back and floor, for v-structures (vstage.h), whose
+// paper shows reserved.shownDepthMm to the report's segment losses.
 Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides& guides,
                                   const detail::OpeningGuides& openingGuides, const Segmentation& segmentation,
                                   const Card& card, const DesignOptions& options, Construction construction,
                                   bool withSills, const DesignProgress& reached,
-                                  const std::vector<bool>& carryColumns = {}) {
+                                  const std::vector<bool>& carryColumns = {},
+                                  const detail::Reservation& reserved = {}) {
   reached("slice", 0);
   const double p = maps.pitchMm;
   GridShape shape;
@@ -258,7 +280,8 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
   detail::SupportSettings support{cellsFor(options.supportWidthMm, p),
                                   options.minFoldLengthMm > 0 ? cellsFor(options.minFoldLengthMm, p) : 0,
                                   options.maxSupportRounds};
-  const std::vector<Strip> strips = detail::chooseStrips(maps, segmentation, shape, slice);
+  const std::vector<Strip> strips =
+      splitAtReservations(detail::chooseStrips(maps, segmentation, shape, slice), reserved.columns);
   const bool boxesChosen = construction == Construction::Box;
   std::vector<bool> box(strips.size(), boxesChosen);
   std::vector<bool> carry;
@@ -271,6 +294,9 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
 
   for (int attempt = 0; attempt < 3; ++attempt) {
     PlaneGrid grid = detail::sliceStrips(maps, guides, shape, strips, box, slice, carry);
+    for (int i = 0; i < int(reserved.columns.size()); ++i)
+      if (reserved.columns[size_t(i)])
+        for (int j = 0; j < shape.rows; ++j) grid.keys[shape.cell(i, j)] = j < shape.topRows ? detail::kBackKey : detail::kFloorKey;
     reached("stabilise", kSlicedShare);
     const detail::StabiliseOutcome outcome = detail::stabilise(grid, strips, support);
     if (!outcome.proven && attempt < 2) {
@@ -365,7 +391,8 @@ Result<Design> designConstruction(const Maps45& maps, const detail::SliceGuides&
     r.stable = true;
     r.stripCount = strips.size();
     describe(plan, grid, patches, r);
-    segmentLosses(maps, segmentation, grid, options.gapMm, size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r);
+    segmentLosses(maps, segmentation, grid, options.gapMm, size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r,
+                  reserved.shownDepthMm);
     for (const detail::CellRegion& t : thin)
       r.changes.push_back(changeOverColumns(
           DesignChange::Kind::Dropped, t.first, t.last, p,
@@ -523,6 +550,14 @@ const char* constructionName(Construction construction) {
   return "unknown";
 }
 
+const char* vFoldsName(VFolds vFolds) { return vFolds == VFolds::Auto ? "auto" : "off"; }
+
+std::optional<VFolds> vFoldsNamed(std::string_view name) {
+  for (const VFolds v : {VFolds::Off, VFolds::Auto})
+    if (name == vFoldsName(v)) return v;
+  return std::nullopt;
+}
+
 std::optional<Construction> constructionNamed(std::string_view name) {
   for (const Construction c : {Construction::Auto, Construction::Staircase, Construction::Box})
     if (name == constructionName(c)) return c;
@@ -545,9 +580,9 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   const detail::OpeningGuides openingGuides = detail::openingGuides(maps);
   const DesignProgress silent = [](std::string_view, double) {};
   const auto measured = [&](const DesignOptions& fit, Construction construction, const DesignProgress& progress,
-                            bool withSills = false) -> Result<Design> {
-    auto design =
-        designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, withSills, progress);
+                            bool withSills = false, const detail::Reservation& reserved = {}) -> Result<Design> {
+    auto design = designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, withSills,
+                                     progress, {}, reserved);
     if (!design.isOk()) return design;
     if (Status s = measure(design.value(), maps, model, card, metrics); !s.isOk()) return s;
     // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
@@ -556,15 +591,131 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     const std::vector<bool> carried = droppedColumns(design.value().report, segmentation, maps);
     if (carried.empty()) return design;
     auto again = designConstruction(maps, guides, openingGuides, segmentation, card, fit, construction, withSills, silent,
-                                    carried);
+                                    carried, reserved);
     if (!again.isOk()) return again.status();
     if (Status s = measure(again.value(), maps, model, card, metrics); !s.isOk()) return s;
     if (mismatchScore(again.value().report) < mismatchScore(design.value().report)) return again;
     return design;
   };
+  // VFolds::Auto: each v-structure the v-stage finds is tried on the card kept, with the same
+  // fit and construction, and stays only if that card passes the checks and scores better.
+  const auto withVStructures = [&](Design& kept) -> Status {
+    if (options.vFolds != VFolds::Auto) return Status::ok();
+    reached("v-folds", 0.97);
+    detail::VStageSettings settings;
+    settings.gapMm = options.gapMm;
+    settings.minPatchWidthMm = options.minPatchWidthMm;
+    settings.minFoldLengthMm = options.minFoldLengthMm;
+    const detail::VStage stage = detail::findVStructures(maps, segmentation, card, settings);
+    DesignReport& report = kept.report;
+    const auto note = [&report](int32_t segmentId, double x0, double x1, std::string reason) {
+      DesignChange ch;
+      ch.kind = DesignChange::Kind::VStructure;
+      ch.segmentId = segmentId;
+      ch.xMinMm = x0, ch.xMaxMm = x1;
+      ch.reason = std::move(reason);
+      report.vCandidates.push_back(std::move(ch));
+    };
+    for (const detail::VRejection& r : stage.rejected) note(r.segmentId, r.xMinMm, r.xMaxMm, "not a v candidate: " + r.reason);
+    DesignOptions fit = options;
+    fit.surfaceMissCostMm = report.surfaceMissCostMm;
+    fit.frontWeight = report.frontWeight;
+    fit.stripGapMm = report.stripGapMm;
+    std::vector<detail::VStructure> built;
+    detail::Reservation reserved;
+    reserved.columns.assign(size_t(maps.columns), false);
+    reserved.shownDepthMm.assign(maps.depthMm.size(), std::nanf(""));
+    for (const detail::VStructure& v : stage.structures) {
+      const std::string where = "v-structure at x " + detail::mm(v.xOMm) + " mm (base angles " + detail::mm(v.omegaAlphaDeg) +
+                                "/" + detail::mm(v.omegaBetaDeg) + " deg, heading " + (v.heading > 0 ? "+x" : "-x") + ")";
+      detail::Reservation trial = reserved;
+      const int i0 = std::max(0, int(std::floor(v.reservedMinMm / maps.pitchMm)));
+      const int i1 = std::min(maps.columns - 1, int(std::ceil(v.reservedMaxMm / maps.pitchMm)) - 1);
+      for (int i = i0; i <= i1; ++i) trial.columns[size_t(i)] = true;
+      const detail::VView view = detail::viewVStructure(v, maps);
+      for (size_t c = 0; c < view.shownDepthMm.size(); ++c)
+        if (!std::isnan(view.shownDepthMm[c]) && !(view.shownDepthMm[c] <= trial.shownDepthMm[c]))
+          trial.shownDepthMm[c] = view.shownDepthMm[c];
+      // Only the rescue cards (beatBaselineStripGapMm) have their own strip gap, and sills.
+      auto card2 = measured(fit, report.construction, silent, fit.stripGapMm != options.stripGapMm, trial);
+      if (!card2.isOk()) return card2.status();
+      Plan plan = card2.value().plan;
+      std::string why;
+      for (const detail::VStructure& w : built) {
+        auto placed = detail::insertVStructure(plan, w);
+        if (!placed.isOk()) why = placed.status().message();
+        else plan = std::move(placed).value();
+      }
+      if (why.empty()) {
+        auto placed = detail::insertVStructure(plan, v);
+        if (!placed.isOk()) why = "the parallel card reaches into its interval (" + placed.status().message() + ")";
+        else plan = std::move(placed).value();
+      }
+      CheckOptions checks;
+      checks.minHingeLengthMm = options.minFoldLengthMm;
+      if (why.empty()) {
+        auto fold = checkFoldability(plan, checks);
+        if (!fold.isOk()) return fold.status();
+        if (!fold.value().foldable())
+          why = "the checks reject the card with it: " + fold.value().violations.front().message;
+      }
+      if (why.empty()) {
+        auto stab = checkStability(plan, checks);
+        if (!stab.isOk()) why = "the stability test cannot judge it: " + stab.status().message();
+        else if (!stab.value().stable) why = std::to_string(stab.value().degreesOfFreedom) + " degrees of freedom left";
+      }
+      Design candidate = std::move(card2).value();
+      candidate.plan = std::move(plan);
+      candidate.report.patchCount = candidate.plan.patches.size();
+      candidate.report.foldCount = candidate.plan.folds.size();
+      candidate.report.cutCount = candidate.plan.cuts.size();
+      if (why.empty()) {
+        auto fidelity = detail::measureFidelity(candidate.plan, maps, card, metrics, model);
+        if (!fidelity.isOk()) why = "its fidelity cannot be measured: " + fidelity.status().message();
+        else candidate.report.fidelity = fidelity.value();
+      }
+      if (why.empty()) {
+        auto strength = analyseStrength(candidate.plan, card.paper, options.strength);
+        if (!strength.isOk()) why = "its strength cannot be analysed: " + strength.status().message();
+        else candidate.strength = std::move(strength).value();
+      }
+      if (why.empty() && !(mismatchScore(candidate.report) <= mismatchScore(report) - 1))
+        why = "the card scores no better with it (" + detail::mm(mismatchScore(candidate.report)) + " against " +
+              detail::mm(mismatchScore(report)) + ")";
+      if (!why.empty()) {
+        note(v.segmentA, v.reservedMinMm, v.reservedMaxMm, where + " not kept: " + why);
+        continue;
+      }
+      // Kept: the card is the candidate, with the structures so far.
+      std::vector<DesignChange> candidates = std::move(report.vCandidates);
+      const size_t count = report.vStructureCount + 1;
+      const double exposed = report.exposedHoleAreaMm2 + view.exposedHoleAreaMm2;
+      std::vector<DesignChange> structures;
+      for (const DesignChange& ch : report.changes)
+        if (ch.kind == DesignChange::Kind::VStructure) structures.push_back(ch);
+      kept = std::move(candidate);
+      report.vCandidates = std::move(candidates);
+      report.vStructureCount = count;
+      report.exposedHoleAreaMm2 = exposed;
+      DesignChange ch;
+      ch.kind = DesignChange::Kind::VStructure;
+      ch.segmentId = v.segmentA;
+      ch.xMinMm = v.reservedMinMm, ch.xMaxMm = v.reservedMaxMm;
+      ch.reason = where + ", averaged by at most " + detail::mm(v.largestChangeDeg) + " deg, shows segments " +
+                  std::to_string(v.segmentA) + " and " + std::to_string(v.segmentB) + "; " +
+                  detail::mm(view.exposedHoleAreaMm2) + " mm^2 of its cut-out is see-through at 45 deg";
+      structures.push_back(ch);
+      report.changes.insert(report.changes.end(), structures.begin(), structures.end());
+      report.foldable = report.stable = true;
+      reserved = std::move(trial);
+      built.push_back(v);
+    }
+    return Status::ok();
+  };
   if (options.construction != Construction::Auto) {
     auto one = measured(options, options.construction, share(0, 1));
     if (!one.isOk()) return one;
+    if (Status s = withVStructures(one.value()); !s.isOk()) return s;
     one.value().report.grade = gradeDesign(one.value().report);
     reached("done", 1);
     return one;
@@ -628,7 +779,6 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     }
     for (Result<Design>& candidate : cards) candidate.value().report.beatsBaseline = clears(candidate);
   }
-  reached("done", 1);
   // The closest card, of those that clear the bar when any does.
   size_t best = 0;
   for (size_t k = 1; k < cards.size(); ++k) {
@@ -636,6 +786,8 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     const DesignReport& b = cards[best].value().report;
     if (r.beatsBaseline != b.beatsBaseline ? r.beatsBaseline : mismatchScore(r) < mismatchScore(b)) best = k;
   }
+  if (Status s = withVStructures(cards[best].value()); !s.isOk()) return s;
+  reached("done", 1);
   cards[best].value().report.grade = gradeDesign(cards[best].value().report);
   return std::move(cards[best]);
 }

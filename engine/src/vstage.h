@@ -122,6 +122,13 @@ VStage findVStructures(const Maps45& maps, const Segmentation& segmentation, con
 /// error names what is there otherwise).
 Result<Plan> insertVStructure(const Plan& plan, const VStructure& v);
 
+/// What the parallel designer leaves to v-structures: columns of the maps kept plain back and
+/// floor (empty: none), and per cell the depth their paper shows (NaN: none; empty: nowhere).
+struct Reservation {
+  std::vector<bool> columns;
+  std::vector<float> shownDepthMm;
+};
+
 /// For the plan cell centres of `maps` that a structure's paper shows in the 45-degree view at
 /// 90 degrees (ray cast along (0,-1,-1), spec 8), the depth s it shows there, else NaN; and the
 /// exposed-hole area: the plan area of its paper (the cut-out of back and floor) whose 45-degree

@@ -83,6 +83,26 @@ const char* constructionName(Construction construction);
 /// The construction of that name; nullopt for any other text.
 std::optional<Construction> constructionNamed(std::string_view name);
 
+/// Whether the designer tries v-structures (thesis Ch. 4, v-folds spec 5): two patches on the
+/// central fold joined by a ridge at an angle to it, each in its own slanted plane, for model
+/// faces that meet the back and the floor and that no V or H patch shows.
+enum class VFolds : uint8_t {
+  Off,   ///< parallel OA only (default, until the bench shows Auto never makes a card worse)
+  /// The v-stage finds single v-structures from the segmented maps (faces meeting the back and
+  /// the floor along creases, planar within gapMm, angles averaged to meet Prop. 4.1 within
+  /// 10 degrees, each at least 8 degrees); each one reserves the x-interval its paper can
+  /// sweep while the card folds, where the parallel card keeps plain back and floor. One at a
+  /// time, the card with it is kept only when it passes the general checks (checks.h for any
+  /// fold direction) and its score (Construction::Auto's) improves by at least 1 point. While
+  /// the engine has no general check for non-parallel folds, no structure is kept: the card is
+  /// the Off card, and the report says so for each candidate (DesignReport::vCandidates).
+  Auto,
+};
+/// "off" or "auto": the names of the CLI's --vfolds and the wasm API's design.vFolds.
+const char* vFoldsName(VFolds vFolds);
+/// The mode of that name; nullopt for any other text.
+std::optional<VFolds> vFoldsNamed(std::string_view name);
+
 /// Told when a stage of a design starts: its name and the share of a typical run's time spent
 /// before it, in [0, 1]. Within one run the fractions only grow; the last call is ("done", 1).
 /// Called on the designing thread; it must not throw.
@@ -179,6 +199,8 @@ struct DesignOptions {
   int maxCorrectionRounds = 20;
   /// Staircases, boxes, or both, each fitted twice, and keep the best card (Auto, default).
   Construction construction = Construction::Auto;
+  /// Non-parallel folds: Off (default) or Auto (see VFolds).
+  VFolds vFolds = VFolds::Off;
   /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength" (of the
   /// staircase construction's default fit, under Auto), "refit" (Auto with a surface-first
   /// fit: the cards are fitted again, surface first), "compare" (Auto only: the last cards are
@@ -208,6 +230,10 @@ struct DesignChange {
     /// up that the opening shows behind that V (a ring's inner bottom), held by a post: a V
     /// strip w_min wide rising from the flap's back edge through the opening to the H above
     Sill,
+    /// A v-structure (VFolds::Auto): two slanted patches on the central fold from x_O along
+    /// the x-range, which is the interval it reserves; the reason gives its angles and faces.
+    /// In DesignReport::vCandidates: a model region that did not become one, and why.
+    VStructure,
   };
   Kind kind = Kind::Dropped;
   double xMinMm = 0, xMaxMm = 0;
@@ -273,6 +299,16 @@ struct DesignReport {
   /// than designBaseline's card on the same maps. False otherwise, and always for Staircase or
   /// Box alone.
   bool beatsBaseline = false;
+  /// VFolds::Auto: the v-structures on the card (DesignChange::VStructure entries in changes),
+  /// and the exposed-hole area: the plan area of their paper (cut out of back and floor)
+  /// whose 45-degree pixels none of their patches covers, mm^2 (see-through at 45 degrees).
+  size_t vStructureCount = 0;
+  double exposedHoleAreaMm2 = 0;
+  /// VFolds::Auto: the slanted model regions (normal more than 20 degrees from V and H) that
+  /// did not become v-structures, each a DesignChange::VStructure with its x-range, segment
+  /// and why (not a v candidate, rejected by the checks, or no better by the score). Empty
+  /// with VFolds::Off.
+  std::vector<DesignChange> vCandidates;
   /// designFromMesh's placement of the model (PlacedMesh::modelToCardMm: 16 numbers, 4 x 4
   /// column-major, model scene units to card mm at 90 degrees), so that anyone can measure the
   /// card against its model; empty for a design made from maps.
