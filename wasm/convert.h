@@ -78,7 +78,8 @@ val copyToJs(const std::vector<T>& values) {
 
 namespace popcard::wasm {
 
-/// design.construction: 'auto' (default), 'stairs' or 'boxes'; InvalidArgument for another value.
+/// design.construction: 'auto' (default), 'stairs' or 'boxes'; design.vFolds: 'off' (default)
+/// or 'auto'; InvalidArgument naming the field for another value.
 inline Result<DesignFromMeshOptions> readDesignOptions(const val& options) {
   DesignFromMeshOptions out;
   out.placement = readPlacement(options);
@@ -88,12 +89,24 @@ inline Result<DesignFromMeshOptions> readDesignOptions(const val& options) {
   readNumber(d, "gapMm", out.design.gapMm);
   readNumber(d, "minFoldLengthMm", out.design.minFoldLengthMm);
   readNumber(d, "supportWidthMm", out.design.supportWidthMm);
-  if (d.isUndefined() || d.isNull() || d["construction"].isUndefined()) return out;
-  const val name = d["construction"];
-  const auto construction =
-      name.typeOf().as<std::string>() == "string" ? constructionNamed(name.as<std::string>()) : std::nullopt;
-  if (!construction) return Status(ErrorCode::InvalidArgument, "design.construction must be 'auto', 'stairs' or 'boxes'");
-  out.design.construction = *construction;
+  if (d.isUndefined() || d.isNull()) return out;
+  const auto text = [&d](const char* key) -> std::optional<std::string> {
+    const val v = d[key];
+    if (v.typeOf().as<std::string>() != "string") return std::nullopt;
+    return v.as<std::string>();
+  };
+  if (!d["construction"].isUndefined()) {
+    const auto name = text("construction");
+    const auto construction = name ? constructionNamed(*name) : std::nullopt;
+    if (!construction) return Status(ErrorCode::InvalidArgument, "design.construction must be 'auto', 'stairs' or 'boxes'");
+    out.design.construction = *construction;
+  }
+  if (!d["vFolds"].isUndefined()) {
+    const auto name = text("vFolds");
+    const auto vFolds = name ? vFoldsNamed(*name) : std::nullopt;
+    if (!vFolds) return Status(ErrorCode::InvalidArgument, "design.vFolds must be 'off' or 'auto'");
+    out.design.vFolds = *vFolds;
+  }
   return out;
 }
 
@@ -186,6 +199,7 @@ inline const char* changeKindName(DesignChange::Kind kind) {
     case DesignChange::Kind::Hole: return "hole";
     case DesignChange::Kind::Strengthened: return "strengthened";
     case DesignChange::Kind::Sill: return "sill";
+    case DesignChange::Kind::VStructure: return "vStructure";
   }
   return "other";
 }
@@ -301,6 +315,9 @@ inline val reportValue(const DesignReport& report) {
   out.set("placement", placement);
   out.set("fidelity", fidelityValue(report.fidelity));
   out.set("changes", changesValue(report.changes));
+  out.set("vStructureCount", double(report.vStructureCount));
+  out.set("exposedHoleAreaMm2", report.exposedHoleAreaMm2);
+  out.set("vCandidates", changesValue(report.vCandidates));
   return out;
 }
 

@@ -32,6 +32,9 @@ export interface Options {
     minFoldLengthMm?: number;
     supportWidthMm?: number;
     construction?: 'auto' | 'stairs' | 'boxes';
+    /** 'auto' also tries v-structures (non-parallel folds) for slanted faces meeting back and
+     *  floor, each kept only when the card passes the checks and scores better; default 'off' */
+    vFolds?: 'off' | 'auto';
   };
 }
 
@@ -147,6 +150,12 @@ export interface DesignReport {
     contourDifference45Percent: number;
   };
   changes: { kind: string; xMinMm: number; xMaxMm: number; reason: string }[];
+  /** design.vFolds 'auto': the v-structures on the card (changes of kind 'vStructure') and the
+   *  plan area of their cut-outs that is see-through at 45 degrees, mm² */
+  vStructureCount: number;
+  exposedHoleAreaMm2: number;
+  /** design.vFolds 'auto': slanted regions that did not become v-structures, with why */
+  vCandidates: { kind: string; xMinMm: number; xMaxMm: number; reason: string }[];
 }
 
 export interface Paper {

@@ -100,7 +100,7 @@ class Popcard {
    * patches ({id, role, frame: {origin, xAxis, uAxis}, outer: Float64Array of x,u pairs in mm,
    * holes}), folds ({a, b, patchA, patchB, kind}) and cuts. options as for analyse, plus
    * design: {minPatchWidthMm, gapMm, minFoldLengthMm, supportWidthMm, construction: 'auto' |
-   * 'stairs' | 'boxes'}. The design is kept for exportFile(). onProgress({stage, fraction}), if
+   * 'stairs' | 'boxes', vFolds: 'off' | 'auto'}. The design is kept for exportFile(). onProgress({stage, fraction}), if
    * given, is called as each stage starts (load, place, maps, segment, slice, stabilise, checks,
    * strength, refit and compare (construction 'auto' only), done) with the share of the run
    * before it, growing from 0 to 1.

@@ -375,7 +375,7 @@ const char* kDesignUsage =
     "usage: popcard design MODEL [--pdf F] [--svg F] [--cut-svg F] [--dxf F] [--fold F] [--gltf F]\n"
     "                      [--report F.json] [--yaw DEG] [--scale S] [--width-mm W] [--back-mm H]\n"
     "                      [--floor-mm D] [--paper PRESET] [--pitch MM] [--min-patch-mm W]\n"
-    "                      [--weak correct|warn] [--construction auto|stairs|boxes]\n"
+    "                      [--weak correct|warn] [--construction auto|stairs|boxes] [--vfolds off|auto]\n"
     "                      [--angle DEG] [--page a4|letter] [--fold-cuts c|split]\n"
     "\n"
     "Turns a glTF/GLB model into a parallel OA pop-up card and writes the requested files (see\n"
@@ -387,7 +387,9 @@ const char* kDesignUsage =
     "than the weak threshold under their own weight get supports (--weak correct, default) or are\n"
     "only reported (--weak warn). Strips are staircases or boxes, or both are designed, each also\n"
     "fitted surface first, and the card closest to the model is kept (--construction auto,\n"
-    "default). Prints a summary, with the card's fidelity metrics against the model (percent,\n"
+    "default). --vfolds auto also tries v-structures (non-parallel folds) for slanted faces\n"
+    "that meet the back and the floor, keeping each only when the card with it passes the checks\n"
+    "and scores better (default off). Prints a summary, with the card's fidelity metrics against the model (percent,\n"
     "0 = exact) and its grade: good, fair or poor (\"blank\" when nothing of the model pops up),\n"
     "a likeness score (0..100), the reasons and what to try.\n"
     "Exit status 2 for bad input or a failed design or export.\n";
@@ -412,6 +414,7 @@ const char* changeKindName(popcard::DesignChange::Kind kind) {
     case popcard::DesignChange::Kind::Hole: return "Hole";
     case popcard::DesignChange::Kind::Strengthened: return "Strengthened";
     case popcard::DesignChange::Kind::Sill: return "Sill";
+    case popcard::DesignChange::Kind::VStructure: return "VStructure";
   }
   return "Unknown";
 }
@@ -469,6 +472,17 @@ std::string reportJson(const popcard::DesignReport& r) {
     out += std::string(i ? ",\n  " : "\n  ") + "{\"kind\": \"" + changeKindName(c.kind) + "\", " + range +
            ", \"reason\": " + jsonString(c.reason) + "}";
   }
+  char vNumbers[128];
+  std::snprintf(vNumbers, sizeof vNumbers, "],\n \"vStructureCount\": %zu, \"exposedHoleAreaMm2\": %.4f, \"vCandidates\": [",
+                r.vStructureCount, r.exposedHoleAreaMm2);
+  out += vNumbers;
+  for (size_t i = 0; i < r.vCandidates.size(); ++i) {
+    const auto& c = r.vCandidates[i];
+    char range[128];
+    std::snprintf(range, sizeof range, "\"xMinMm\": %.4f, \"xMaxMm\": %.4f, \"segmentId\": %d", c.xMinMm, c.xMaxMm,
+                  int(c.segmentId));
+    out += std::string(i ? ",\n  " : "\n  ") + "{" + range + ", \"reason\": " + jsonString(c.reason) + "}";
+  }
   out += "],\n \"placement\": {\"modelToCardMm\": [";
   for (size_t i = 0; i < r.modelToCardMm.size(); ++i) {
     char number[32];
@@ -499,6 +513,7 @@ int runDesign(const std::vector<std::string>& args) {
   }
   std::string model, error, reportPath, paperName, weakMode;
   std::optional<popcard::Construction> construction;
+  std::optional<popcard::VFolds> vFolds;
   ExportRequest request;
   std::map<std::string, double> numbers;
   const std::vector<std::string> numeric{"--yaw", "--scale", "--width-mm", "--back-mm", "--floor-mm", "--pitch", "--min-patch-mm"};
@@ -510,7 +525,7 @@ int runDesign(const std::vector<std::string>& args) {
       model = arg;
       continue;
     }
-    const bool known = arg == "--report" || arg == "--paper" || arg == "--weak" || arg == "--construction" ||
+    const bool known = arg == "--report" || arg == "--paper" || arg == "--weak" || arg == "--construction" || arg == "--vfolds" ||
                        std::find(numeric.begin(), numeric.end(), arg) != numeric.end();
     if (!known) error = "unknown option " + arg;
     else if (k + 1 >= args.size()) error = arg + " needs a value";
@@ -522,6 +537,9 @@ int runDesign(const std::vector<std::string>& args) {
     } else if (arg == "--construction") {
       construction = popcard::constructionNamed(args[++k]);
       if (!construction) error = "--construction must be auto, stairs or boxes, not '" + args[k] + "'";
+    } else if (arg == "--vfolds") {
+      vFolds = popcard::vFoldsNamed(args[++k]);
+      if (!vFolds) error = "--vfolds must be off or auto, not '" + args[k] + "'";
     }
     else if (!parseNumber(args[k + 1], numbers[arg])) error = arg + " '" + args[k + 1] + "' is not a finite number";
     else ++k;
@@ -547,6 +565,7 @@ int runDesign(const std::vector<std::string>& args) {
   if (numbers.count("--min-patch-mm")) options.design.minPatchWidthMm = numbers["--min-patch-mm"];
   if (weakMode == "warn") options.design.weakPatches = popcard::WeakPatchMode::WarnOnly;
   if (construction) options.design.construction = *construction;
+  if (vFolds) options.design.vFolds = *vFolds;
   auto loaded = loadModel(model);
   if (!loaded.isOk()) return printError(loaded.status());
   auto design = popcard::designFromMesh(loaded.value().mesh, card, options);
@@ -564,6 +583,9 @@ int runDesign(const std::vector<std::string>& args) {
   for (const auto& p : report.strength) worst = std::max({worst, p.standingMaxMm, p.lyingMaxMm});
   std::printf("strength: worst %.2f mm, threshold %.2f mm, %zu weak (%zu before correction), %zu supports added\n",
               worst, report.weakThresholdMm, report.weakCount, report.weakBeforeCorrection, report.strengthenedCount);
+  if (options.design.vFolds == popcard::VFolds::Auto)
+    std::printf("v-structures %zu (exposed hole %.1f mm^2), %zu slanted regions not made v-structures (see --report)\n",
+                report.vStructureCount, report.exposedHoleAreaMm2, report.vCandidates.size());
   printGrade(report.grade);
   if (report.weakCount > 0)
     std::fprintf(stderr, "popcard design: warning: %zu patches bend more than %.2f mm under their own weight\n",

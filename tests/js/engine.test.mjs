@@ -175,3 +175,32 @@ test('the report says whether the card beats the naive one, and the torus gets a
   const stairsAlone = engine.design(read('torus.glb'), { maps: { pitchMm: 1 }, design: { construction: 'stairs' } }).report;
   assert.equal(stairsAlone.beatsBaseline, false);
 });
+
+test('design.vFolds: auto lists the v candidates of a triangular block and keeps only checked cards', () => {
+  // A tetrahedron in the corner of back and floor (tests/support/slanted_models.h's block): O on
+  // the fold, one edge up the back at 40 degrees, one out along the floor at 30 degrees, and the
+  // tip where a v-structure's ridge points for those angles; glTF frame (+Y up, +Z front).
+  const rad = Math.PI / 180;
+  const ea = [Math.cos(40 * rad), Math.sin(40 * rad), 0], eb = [Math.cos(30 * rad), 0, Math.sin(30 * rad)];
+  const m = ea.map((v, k) => v + eb[k]);
+  const norm = Math.hypot(...m);
+  const r = m.map((v, k) => 2 * (m[0] / norm) * (v / norm) - (k === 0 ? 1 : 0));
+  const o = [0, 0, 0], a = ea.map((v) => 0.045 * v), b = eb.map((v) => 0.045 * v), t = r.map((v) => 0.045 * v);
+  const positions = new Float32Array([...o, ...a, ...t, ...o, ...t, ...b, ...a, ...b, ...t, ...o, ...b, ...a]);
+  const indices = new Uint32Array([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]);
+  const off = engine.designArrays(positions, indices, { maps: { pitchMm: 1 } }).report;
+  assert.equal(off.vStructureCount, 0);
+  assert.deepEqual(off.vCandidates, []);
+  const { report } = engine.designArrays(positions, indices, { maps: { pitchMm: 1 }, design: { vFolds: 'auto' } });
+  assert.equal(report.foldable, true);
+  assert.equal(report.stable, true);
+  const tried = report.vCandidates.filter((c) => c.reason.startsWith('v-structure at x'));
+  assert.equal(tried.length + report.vStructureCount, 1, JSON.stringify(report.vCandidates));
+  for (const c of report.vCandidates) {
+    assert.equal(c.kind, 'vStructure');
+    assert.ok(c.xMaxMm > c.xMinMm, JSON.stringify(c));
+  }
+  assert.equal(report.changes.filter((c) => c.kind === 'vStructure').length, report.vStructureCount);
+  assert.throws(() => engine.designArrays(positions, indices, { design: { vFolds: 'on' } }),
+    { code: 'InvalidArgument', message: /design\.vFolds must be 'off' or 'auto'/ });
+});
