@@ -55,6 +55,8 @@ endforeach()
 # not part of the test builds.
 add_executable(popcard_bench EXCLUDE_FROM_ALL bench/bench.cpp)
 target_link_libraries(popcard_bench PRIVATE popcard_engine popcard_compile_options)
+# The v-folds mode (--vfolds) measures the v-stage's structures and the tests' slanted models.
+target_include_directories(popcard_bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/engine/src")
 if(EMSCRIPTEN)
   target_link_options(popcard_bench PRIVATE -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB)
 endif()

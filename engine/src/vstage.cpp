@@ -381,13 +381,14 @@ VView viewVStructure(const VStructure& v, const Maps45& maps) {
   VView out;
   const size_t cells = size_t(maps.columns) * size_t(maps.rows);
   out.shownDepthMm.assign(cells, std::nanf(""));
+  out.shownPatch.assign(cells, -1);
   const VFrames frames = vFrames(v);
   const VCorners k = vCorners(v);
-  struct Face {
+  struct Sheet {
     const PlaneFrame* frame;
     PlanPoint p, q, r;
   };
-  const Face faces[2] = {{&frames.a, k.o, k.cEnd, k.aEnd}, {&frames.b, k.o, k.bEnd, k.cEnd}};
+  const Sheet sheets[2] = {{&frames.a, k.o, k.cEnd, k.aEnd}, {&frames.b, k.o, k.bEnd, k.cEnd}};
   const double xLo = std::min({k.o.x, k.aEnd.x, k.bEnd.x, k.cEnd.x}) - maps.pitchMm;
   const double xHi = std::max({k.o.x, k.aEnd.x, k.bEnd.x, k.cEnd.x}) + maps.pitchMm;
   const int iLo = std::max(0, int(std::floor(xLo / maps.pitchMm)));
@@ -396,7 +397,8 @@ VView viewVStructure(const VStructure& v, const Maps45& maps) {
     for (int i = iLo; i <= iHi; ++i) {
       const double x = maps.cellX(i), u = maps.cellU(j);
       double best = std::nan("");
-      for (const Face& f : faces) {
+      int8_t which = -1;
+      for (const Sheet& f : sheets) {
         const PlaneFrame& fr = *f.frame;
         const Vec3 n(fr.printedNormal().x, fr.printedNormal().y, fr.printedNormal().z);
         const Vec3 o(fr.originMm.x, fr.originMm.y, fr.originMm.z);
@@ -406,17 +408,19 @@ VView viewVStructure(const VStructure& v, const Maps45& maps) {
         const double s = (n.dot(o) - n.x() * x - n.y() * u) / along;
         const Vec3 hit = Vec3(x, u + s, s) - o;
         const PlanPoint plan{hit.dot(Vec3(fr.xAxis.x, fr.xAxis.y, fr.xAxis.z)), hit.dot(Vec3(fr.uAxis.x, fr.uAxis.y, fr.uAxis.z))};
-        if (insideTriangle(plan, f.p, f.q, f.r) && !(s <= best)) best = s;
+        if (insideTriangle(plan, f.p, f.q, f.r) && !(s <= best)) best = s, which = int8_t(&f - sheets);
       }
-      if (!std::isnan(best)) out.shownDepthMm[size_t(j) * size_t(maps.columns) + size_t(i)] = float(best);
+      if (std::isnan(best)) continue;
+      out.shownDepthMm[size_t(j) * size_t(maps.columns) + size_t(i)] = float(best);
+      out.shownPatch[size_t(j) * size_t(maps.columns) + size_t(i)] = which;
     }
   // The paper that left the back and the floor: the cells inside the structure's two patches.
   size_t exposed = 0;
   for (int j = 0; j < maps.rows; ++j)
     for (int i = iLo; i <= iHi; ++i) {
       const PlanPoint c{maps.cellX(i), maps.cellU(j)};
-      const bool paper = insideTriangle(c, faces[0].p, faces[0].q, faces[0].r) ||
-                         insideTriangle(c, faces[1].p, faces[1].q, faces[1].r);
+      const bool paper = insideTriangle(c, sheets[0].p, sheets[0].q, sheets[0].r) ||
+                         insideTriangle(c, sheets[1].p, sheets[1].q, sheets[1].r);
       if (paper && std::isnan(out.shownDepthMm[size_t(j) * size_t(maps.columns) + size_t(i)])) ++exposed;
     }
   out.exposedHoleAreaMm2 = double(exposed) * maps.pitchMm * maps.pitchMm;

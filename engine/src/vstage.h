@@ -135,6 +135,7 @@ struct Reservation {
 /// pixels no patch of it covers, mm^2 (spec 8).
 struct VView {
   std::vector<float> shownDepthMm;  ///< per cell of maps; NaN where the structure is not seen
+  std::vector<int8_t> shownPatch;   ///< per cell: 0 patch A, 1 patch B, -1 neither
   double exposedHoleAreaMm2 = 0;
 };
 VView viewVStructure(const VStructure& v, const Maps45& maps);

@@ -4,7 +4,14 @@
 // With --compare FILE it also writes, per model and pitch, the fidelity metrics (fidelity.h) of
 // Popcard's design and of the naive baseline (baseline.h) as TSV rows to FILE.
 //
-// usage: popcard_bench [--runs N] [--pitches P,P,...] [--large] [--compare FILE] MODEL.glb...
+// With --vfolds FILE it writes instead, per model (the slanted models of
+// tests/support/slanted_models.h, then the files given) at the first pitch, the card of
+// DesignOptions::vFolds Off against Auto: design time, v-structures kept and found, the
+// fidelity metrics, cuts, and the surface difference on the slanted cells (model cells whose
+// normal is more than the surface metric's 20 degrees from both V and H: no parallel patch
+// shows them) for the card and for the v-stage's structures, were they all kept.
+//
+// usage: popcard_bench [--runs N] [--pitches P,P,...] [--large] [--compare FILE] [--vfolds FILE] MODEL.glb...
 //   --large adds a generated model of over a million triangles (a bumpy sphere).
 #include <algorithm>
 #include <chrono>
@@ -26,6 +33,8 @@
 #include "popcard/placement.h"
 #include "popcard/segment.h"
 #include "popcard/strength.h"
+#include "support/slanted_models.h"
+#include "vstage.h"
 
 namespace {
 
@@ -178,12 +187,77 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
 
 }  // namespace
 
+// Percent of the slanted cells of `maps` that the structures do not show: no structure paper
+// within 1 mm of the model's depth there with a normal within 20 degrees of the model's
+// (fidelity.h's surface tolerances). 0 when the model has no slanted cell.
+double slantedSurfaceDifference(const popcard::Maps45& maps, const std::vector<popcard::detail::VStructure>& structures) {
+  const popcard::FidelityOptions tolerances;
+  const double cosAngle = std::cos(tolerances.surfaceNormalDeg * std::acos(-1.0) / 180);
+  std::vector<popcard::detail::VView> views;
+  std::vector<popcard::detail::VFrames> frames;
+  for (const auto& v : structures) views.push_back(popcard::detail::viewVStructure(v, maps)), frames.push_back(popcard::detail::vFrames(v));
+  size_t slanted = 0, shown = 0;
+  for (size_t c = 0; c < maps.depthMm.size(); ++c) {
+    if (maps.triangle[c] < 0) continue;
+    const double nx = maps.normals[3 * c], ny = maps.normals[3 * c + 1], nz = maps.normals[3 * c + 2];
+    if (std::max(std::fabs(ny), std::fabs(nz)) > cosAngle) continue;
+    ++slanted;
+    for (size_t k = 0; k < views.size(); ++k) {
+      const int8_t patch = views[k].shownPatch[c];
+      if (patch < 0 || std::fabs(views[k].shownDepthMm[c] - maps.depthMm[c]) > tolerances.surfaceToleranceMm) continue;
+      const popcard::Point3 n = (patch == 0 ? frames[k].a : frames[k].b).printedNormal();
+      if (n.x * nx + n.y * ny + n.z * nz >= cosAngle) {
+        ++shown;
+        break;
+      }
+    }
+  }
+  return slanted ? 100.0 * double(slanted - shown) / double(slanted) : 0;
+}
+
+void benchVFolds(const std::string& name, const popcard::Mesh& mesh, const popcard::PlacementOptions& placement,
+                 double pitch, int runs, std::FILE* out) {
+  const popcard::Card card;
+  popcard::DesignFromMeshOptions options;
+  options.placement = placement;
+  options.maps.pitchMm = pitch;
+  auto placed = popcard::placeOnCard(mesh, card, placement);
+  if (!placed.isOk()) return;
+  auto maps = popcard::render45(placed.value(), card, options.maps);
+  if (!maps.isOk()) return;
+  auto segments = popcard::segment(maps.value(), options.segment);
+  if (!segments.isOk()) return;
+  const popcard::detail::VStage stage =
+      popcard::detail::findVStructures(maps.value(), segments.value(), card, popcard::detail::VStageSettings{});
+  for (const popcard::VFolds mode : {popcard::VFolds::Off, popcard::VFolds::Auto}) {
+    options.design.vFolds = mode;
+    popcard::Result<popcard::Design> design = popcard::Status(popcard::ErrorCode::Internal, "not run");
+    const double ms = medianMs(runs, [&] { design = popcard::designFromMesh(mesh, card, options); });
+    if (!design.isOk()) {
+      std::fprintf(out, "%s\t%s\t%s\n", name.c_str(), popcard::vFoldsName(mode), design.status().message().c_str());
+      continue;
+    }
+    const popcard::DesignReport& r = design.value().report;
+    std::vector<popcard::detail::VStructure> kept;
+    for (const auto& v : stage.structures)
+      for (const popcard::DesignChange& ch : r.changes)
+        if (ch.kind == popcard::DesignChange::Kind::VStructure && ch.xMinMm == v.reservedMinMm) kept.push_back(v);
+    const popcard::FidelityReport& f = r.fidelity;
+    std::fprintf(out, "%s\t%s\t%.1f\t%zu\t%zu\t%.2f\t%.2f\t%.2f\t%.2f\t%.2f\t%.2f\t%zu\t%.1f\n", name.c_str(),
+                 popcard::vFoldsName(mode), ms, r.vStructureCount, stage.structures.size(), f.surfaceDifferencePercent,
+                 slantedSurfaceDifference(maps.value(), kept), slantedSurfaceDifference(maps.value(), stage.structures),
+                 f.volumeDifferencePercent, f.contourDifferenceFrontPercent, f.contourDifference45Percent, f.cutCount,
+                 r.exposedHoleAreaMm2);
+  }
+}
+
 int main(int argc, char** argv) {
   int runs = 5;
   bool large = false;
   std::vector<double> pitches{1, 0.5, 0.25};
   std::vector<std::string> files;
   std::FILE* compare = nullptr;
+  std::FILE* vfolds = nullptr;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "--runs" && k + 1 < argc) {
@@ -201,11 +275,31 @@ int main(int argc, char** argv) {
         return 1;
       }
       std::fprintf(compare, "model\tpitch_mm\tdesign\tcuts\tfolds\tpatches\tvolume_pct\tsurface_pct\tmean_ds_mm\tcontour_front_pct\tcontour_45_pct\n");
+    } else if (arg == "--vfolds" && k + 1 < argc) {
+      vfolds = std::fopen(argv[++k], "w");
+      if (!vfolds) {
+        std::fprintf(stderr, "cannot write %s\n", argv[k]);
+        return 1;
+      }
     } else if (arg == "--large") {
       large = true;
     } else {
       files.push_back(arg);
     }
+  }
+  if (vfolds) {
+    std::fprintf(vfolds, "model\tvfolds\tdesign_ms\tv_kept\tv_found\tsurface_pct\tslanted_surface_pct\t"
+                         "slanted_if_v_pct\tvolume_pct\tcontour_front_pct\tcontour_45_pct\tcuts\texposed_hole_mm2\n");
+    for (const popcard::test::SlantedModel& model : popcard::test::slantedModels())
+      benchVFolds(model.name, model.mesh, model.placement, pitches.front(), runs, vfolds);
+    for (const auto& file : files) {
+      std::ifstream in(file, std::ios::binary);
+      const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      auto loaded = popcard::loadGltf(bytes);
+      if (loaded.isOk()) benchVFolds(file.substr(file.find_last_of('/') + 1), loaded.value().mesh, {}, pitches.front(), runs, vfolds);
+    }
+    std::fclose(vfolds);
+    return 0;
   }
   std::printf("model\ttriangles\tpitch_mm\tstage\tcells\tms\n");
   for (const auto& file : files) {
