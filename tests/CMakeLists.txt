@@ -57,6 +57,10 @@ add_executable(popcard_bench EXCLUDE_FROM_ALL bench/bench.cpp)
 target_link_libraries(popcard_bench PRIVATE popcard_engine popcard_compile_options)
 # The v-folds mode (--vfolds) measures the v-stage's structures and the tests' slanted models.
 target_include_directories(popcard_bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/engine/src")
+# Pictures of the slanted models and their cards for docs/images (vfold_pictures.cpp).
+add_executable(popcard_vfold_pictures EXCLUDE_FROM_ALL bench/vfold_pictures.cpp)
+target_link_libraries(popcard_vfold_pictures PRIVATE popcard_engine popcard_compile_options)
+target_include_directories(popcard_vfold_pictures PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/engine/src")
 if(EMSCRIPTEN)
   target_link_options(popcard_bench PRIVATE -sNODERAWFS=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB)
 endif()
