@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "popcard/checks.h"
+#include "popcard/exports.h"
 #include "popcard/maps.h"
 #include "popcard/placement.h"
 #include "popcard/plan_from_grid.h"
@@ -256,6 +257,17 @@ TEST_CASE("v-stage: a structure inserted into the bare card", "[vstage]") {
         CHECK((violation.kind == ViolationKind::NotParallel || violation.kind == ViolationKind::NonParallelFold));
       }
       CHECK(verdict.value().count(ViolationKind::NotParallel) == 2);
+      // The general checks (any fold direction): foldable along the whole motion, and rigid.
+      CheckOptions general;
+      general.allowNonParallel = true;
+      auto exact = checkFoldability(p, general);
+      REQUIRE(exact.isOk());
+      for (const Violation& violation : exact.value().violations)
+        FAIL_CHECK(violationKindName(violation.kind) << ": " << violation.message);
+      auto rigid = checkStability(p, general);
+      REQUIRE(rigid.isOk());
+      CHECK(rigid.value().stable);
+      CHECK(rigid.value().degreesOfFreedom == 0);
     }
   VStructure inTheWay = structure(10, 60, 30, 40);
   inTheWay.reservedMinMm = 0, inTheWay.reservedMaxMm = 60;
@@ -389,5 +401,44 @@ TEST_CASE("v-stage: vFolds Auto returns only checked cards, never worse than Off
       CHECK(samePlan(on.value().plan, off.value().plan));
       CHECK(r.fidelity.surfaceDifferencePercent == off.value().report.fidelity.surfaceDifferencePercent);
     }
+  }
+}
+
+TEST_CASE("v-stage: the structures found on the slanted models fold side by side, and read back from FOLD", "[vstage]") {
+  // Their reserved intervals (the swept x-range of their paper) are disjoint, so the general
+  // checks find no collision between neighbours at any sampled angle.
+  CheckOptions general;
+  general.allowNonParallel = true;
+  for (const test::SlantedModel& model : test::slantedModels()) {
+    if (model.name != "blocks" && model.name != "tree") continue;
+    INFO(model.name);
+    const detail::VStage stage = stageOf(model.mesh, model.placement);
+    REQUIRE(stage.structures.size() >= 3);
+    Plan plan = bareCard();
+    for (const VStructure& v : stage.structures) {
+      auto placed = detail::insertVStructure(plan, v);
+      REQUIRE(placed.isOk());
+      plan = std::move(placed).value();
+    }
+    auto fold = checkFoldability(plan, general);
+    REQUIRE(fold.isOk());
+    for (const Violation& violation : fold.value().violations)
+      FAIL_CHECK(violationKindName(violation.kind) << ": " << violation.message);
+    auto rigid = checkStability(plan, general);
+    REQUIRE(rigid.isOk());
+    CHECK(rigid.value().stable);
+    // FOLD out and back: the same verdicts.
+    auto json = exportFold(plan);
+    REQUIRE(json.isOk());
+    auto back = planFromFold(json.value());
+    INFO(back.status().message());
+    REQUIRE(back.isOk());
+    CHECK(back.value().patches.size() == plan.patches.size());
+    auto again = checkFoldability(back.value(), general);
+    REQUIRE(again.isOk());
+    CHECK(again.value().foldable());
+    auto stillRigid = checkStability(back.value(), general);
+    REQUIRE(stillRigid.isOk());
+    CHECK(stillRigid.value().stable);
   }
 }

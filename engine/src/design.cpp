@@ -653,6 +653,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       }
       CheckOptions checks;
       checks.minHingeLengthMm = options.minFoldLengthMm;
+      checks.allowNonParallel = true;
       if (why.empty()) {
         auto fold = checkFoldability(plan, checks);
         if (!fold.isOk()) return fold.status();
