@@ -4,12 +4,14 @@
 // models (tests/support/slanted_models.h).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "popcard/checks.h"
 #include "popcard/exports.h"
 #include "popcard/maps.h"
+#include "popcard/motion.h"
 #include "popcard/placement.h"
 #include "popcard/plan_from_grid.h"
 #include "popcard/segment.h"
@@ -440,5 +442,75 @@ TEST_CASE("v-stage: the structures found on the slanted models fold side by side
     auto stillRigid = checkStability(back.value(), general);
     REQUIRE(stillRigid.isOk());
     CHECK(stillRigid.value().stable);
+  }
+}
+
+TEST_CASE("v-stage: nested paths stabilised by restored ridges (spec 4.4, 9.1)", "[vstage]") {
+  // The three doubly connected v-structures of spec 9.1: levels (50, 40), (25, 30), (15, 12)
+  // from O = (30, 0), rays 50, 35, 20, 8, -7, -20, -40, restored ridges at 10 and 5 degrees,
+  // radii 34 / 42 / 50.
+  detail::VPath path;
+  path.xOMm = 30;
+  path.angles = {50, 40, {15, 12, 13}, {15, 15, 20}};
+  path.radiiMm = {34, 42, 50};
+  const std::vector<double> psi = detail::nestedRidgesDeg(path.angles);
+  CHECK(psi[0] == Approx(10));
+  CHECK(psi[1] == Approx(5));
+  CHECK(psi[2] == Approx(8));  // = rho_3: Kawasaki
+  CheckOptions general;
+  general.allowNonParallel = true;
+  for (const int heading : {1, -1}) {
+    INFO("heading " << heading);
+    path.heading = heading;
+    path.xOMm = heading > 0 ? 30 : 247;
+    auto plan = detail::insertVPath(bareCard(), path, path.xOMm - 52, path.xOMm + 52);
+    INFO(plan.status().message());
+    REQUIRE(plan.isOk());
+    const Plan& p = plan.value();
+    REQUIRE(p.patches.size() == 8);
+    auto fold = checkFoldability(p, general);
+    REQUIRE(fold.isOk());
+    for (const Violation& violation : fold.value().violations)
+      FAIL_CHECK(violationKindName(violation.kind) << ": " << violation.message);
+    auto rigid = checkStability(p, general);
+    REQUIRE(rigid.isOk());
+    CHECK(rigid.value().stable);
+    CHECK(rigid.value().degreesOfFreedom == 0);
+    // Fold angles at 90 degrees: the side folds of levels 1-3, the ridges -+90 (spec 9.1).
+    auto pose = poseAt(p, 90);
+    REQUIRE(pose.isOk());
+    std::vector<double> sideAngles, ridgeAngles;
+    for (size_t f = 0; f < p.folds.size(); ++f) {
+      if (p.folds[f].patchA < 2 && p.folds[f].patchB < 2) continue;  // the central fold
+      auto angle = foldAngleDeg(p, pose.value(), f);
+      REQUIRE(angle.isOk());
+      const double a = angle.value();
+      (std::fabs(std::fabs(a) - 90) < 1e-6 ? ridgeAngles : sideAngles).push_back(a);
+    }
+    std::sort(sideAngles.begin(), sideAngles.end());
+    REQUIRE(sideAngles.size() == 6);
+    CHECK(sideAngles[0] == Approx(-96.799).margin(2e-3));
+    CHECK(sideAngles[1] == Approx(-96.799).margin(2e-3));
+    CHECK(sideAngles[2] == Approx(91.586).margin(2e-3));
+    CHECK(sideAngles[3] == Approx(91.586).margin(2e-3));
+    CHECK(sideAngles[4] == Approx(109.265).margin(2e-3));
+    CHECK(sideAngles[5] == Approx(109.265).margin(2e-3));
+    REQUIRE(ridgeAngles.size() == 3);
+    // Without the level-2 restored ridge, A2-A3-B3-B2 is a free 4-path: 2 degrees of freedom.
+    Plan cut = p;
+    for (size_t f = 0; f < cut.folds.size(); ++f) {
+      const Fold& fold2 = cut.folds[f];
+      const bool ring = std::hypot(fold2.a.x - path.xOMm, fold2.a.u) > 1;  // the restored ridges start off O
+      if (ring && std::hypot(fold2.b.x - path.xOMm, fold2.b.u) == Approx(42).margin(1e-9)) {
+        cut.cuts.push_back({{fold2.a, fold2.b}});
+        cut.folds.erase(cut.folds.begin() + std::ptrdiff_t(f));
+        break;
+      }
+    }
+    REQUIRE(cut.folds.size() == p.folds.size() - 1);
+    auto loose = checkStability(cut, general);
+    REQUIRE(loose.isOk());
+    CHECK(!loose.value().stable);
+    CHECK(loose.value().degreesOfFreedom == 2);
   }
 }

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <utility>
 
@@ -303,47 +304,52 @@ VFrames vFrames(const VStructure& v) {
   return {frameOfTwoHinges(o, o3, d.a, d.ea, d.c, d.r), frameOfTwoHinges(o, o3, d.b, d.eb, d.c, d.r)};
 }
 
-Result<Plan> insertVStructure(const Plan& plan, const VStructure& v) {
+namespace {
+
+// The plan with the back and the floor notched by `outline` (a convex ring with a vertex on the
+// central fold, across it) and the central fold interrupted under it; the ids the new patches
+// and folds may take. `plan` must have nothing but B and F over [lo, hi].
+struct Carved {
+  Plan plan;
+  int32_t backId = 0, floorId = 1, nextPatch = 0, nextFold = 0;
+};
+
+Result<Carved> carve(const Plan& plan, const PlanRing& outline, double lo, double hi) {
   const auto internal = [](const std::string& m) { return Status(ErrorCode::Internal, "v-structure: " + m); };
-  const double lo = v.reservedMinMm, hi = v.reservedMaxMm;
   const auto reaches = [lo, hi](const PlanRing& ring) {
     double a = 1e300, b = -1e300;
     for (const PlanPoint& p : ring) a = std::min(a, p.x), b = std::max(b, p.x);
     return !ring.empty() && b > lo && a < hi;
   };
-  const Patch* back = nullptr;
-  const Patch* floor = nullptr;
+  Carved out{plan};
+  bool back = false, floor = false;
   for (const Patch& p : plan.patches) {
-    if (p.role == PatchRole::Back) back = &p;
-    else if (p.role == PatchRole::Floor) floor = &p;
+    if (p.role == PatchRole::Back) back = true, out.backId = p.id;
+    else if (p.role == PatchRole::Floor) floor = true, out.floorId = p.id;
     else if (reaches(p.polygon.outer))
       return internal("patch " + std::to_string(p.id) + " reaches into the interval x " + mm(lo) + "-" + mm(hi) + " mm");
   }
   if (!back || !floor) return internal("the plan has no back or no floor");
   for (const PlanPolygon& h : plan.holes)
     if (reaches(h.outer)) return internal("a hole reaches into the interval x " + mm(lo) + "-" + mm(hi) + " mm");
-
-  const VCorners k = vCorners(v);
-  const PlanRing outline = counterClockwise({k.o, k.bEnd, k.cEnd, k.aEnd});
   const PlanRing upper = clipToHalf(outline, 1), lower = clipToHalf(outline, -1);
-  Plan out = plan;
-  int32_t nextPatch = 0, nextFold = 0;
-  for (const Patch& p : out.patches) nextPatch = std::max(nextPatch, p.id + 1);
-  for (const Fold& f : out.folds) nextFold = std::max(nextFold, f.id + 1);
-  for (Patch& p : out.patches) {
+  for (const Patch& p : out.plan.patches) out.nextPatch = std::max(out.nextPatch, p.id + 1);
+  for (const Fold& f : out.plan.folds) out.nextFold = std::max(out.nextFold, f.id + 1);
+  for (Patch& p : out.plan.patches) {
     if (p.role == PatchRole::Structure) continue;
     if (!spliceNotch(p.polygon.outer, p.role == PatchRole::Back ? upper : lower))
       return internal(std::string(p.role == PatchRole::Back ? "the back" : "the floor") +
-                      " has no edge on the central fold over x " + mm(k.o.x) + " mm");
+                      " has no edge on the central fold over x " + mm(lo) + "-" + mm(hi) + " mm");
   }
   // The central fold stops where the structure's paper is.
   double cutFrom = 1e300, cutTo = -1e300;
   for (const PlanPoint& p : upper)
     if (std::fabs(p.u) <= kOnAxisMm) cutFrom = std::min(cutFrom, p.x), cutTo = std::max(cutTo, p.x);
   std::vector<Fold> folds;
-  for (const Fold& f : out.folds) {
+  for (const Fold& f : out.plan.folds) {
     const bool central = std::fabs(f.a.u) <= kOnAxisMm && std::fabs(f.b.u) <= kOnAxisMm &&
-                         ((f.patchA == back->id && f.patchB == floor->id) || (f.patchA == floor->id && f.patchB == back->id));
+                         ((f.patchA == out.backId && f.patchB == out.floorId) ||
+                          (f.patchA == out.floorId && f.patchB == out.backId));
     const double fLo = std::min(f.a.x, f.b.x), fHi = std::max(f.a.x, f.b.x);
     if (!central || fHi <= cutFrom || fLo >= cutTo) {
       folds.push_back(f);
@@ -355,26 +361,135 @@ Result<Plan> insertVStructure(const Plan& plan, const VStructure& v) {
       Fold piece = f;
       piece.a = {rightwards ? from : to, 0};
       piece.b = {rightwards ? to : from, 0};
-      piece.id = folds.empty() || piece.a.x != f.a.x || piece.b.x != f.b.x ? nextFold++ : f.id;
+      piece.id = out.nextFold++;
       folds.push_back(piece);
     }
   }
-  out.folds = std::move(folds);
+  out.plan.folds = std::move(folds);
+  return out;
+}
+
+}  // namespace
+
+Result<Plan> insertVStructure(const Plan& plan, const VStructure& v) {
+  const VCorners k = vCorners(v);
+  auto carved = carve(plan, counterClockwise({k.o, k.bEnd, k.cEnd, k.aEnd}), v.reservedMinMm, v.reservedMaxMm);
+  if (!carved.isOk()) return carved.status();
+  Carved& c = carved.value();
+  Plan& out = c.plan;
   const VFrames frames = vFrames(v);
   Patch a, b;
-  a.id = nextPatch;
-  b.id = nextPatch + 1;
+  a.id = c.nextPatch;
+  b.id = c.nextPatch + 1;
   a.frame = frames.a;
   b.frame = frames.b;
   a.polygon.outer = counterClockwise({k.o, k.cEnd, k.aEnd});
   b.polygon.outer = counterClockwise({k.o, k.bEnd, k.cEnd});
   out.patches.push_back(a);
   out.patches.push_back(b);
-  out.folds.push_back({nextFold++, k.o, k.aEnd, back->id, a.id, FoldKind::Valley});
-  out.folds.push_back({nextFold++, k.o, k.bEnd, floor->id, b.id, FoldKind::Valley});
-  out.folds.push_back({nextFold++, k.o, k.cEnd, a.id, b.id, FoldKind::Mountain});
+  out.folds.push_back({c.nextFold++, k.o, k.aEnd, c.backId, a.id, FoldKind::Valley});
+  out.folds.push_back({c.nextFold++, k.o, k.bEnd, c.floorId, b.id, FoldKind::Valley});
+  out.folds.push_back({c.nextFold++, k.o, k.cEnd, a.id, b.id, FoldKind::Mountain});
   out.cuts.push_back({{k.aEnd, k.cEnd, k.bEnd}});
-  return out;
+  return std::move(out);
+}
+
+Result<Plan> insertVPath(const Plan& plan, const VPath& path, double reservedMinMm, double reservedMaxMm) {
+  const size_t n = path.angles.alphaDeg.size();
+  const std::vector<double> rho = vPathRaysDeg(path.angles);
+  const std::vector<double> psi = nestedRidgesDeg(path.angles);
+  if (n == 0 || path.angles.betaDeg.size() != n || path.radiiMm.size() != n)
+    return Status(ErrorCode::InvalidArgument, "VPath: n patch angles of each kind and n radii");
+  const double s = path.heading < 0 ? -1 : 1;
+  const PlanPoint o{path.xOMm, 0};
+  const auto dir = [s](double angleDeg) { return PlanPoint{s * std::cos(rad(angleDeg)), std::sin(rad(angleDeg))}; };
+  const auto at = [&](double angleDeg, double r) { return along(o, dir(angleDeg), r); };
+  // Every boundary at a radius has a vertex at every ray it passes, so neighbours share them.
+  std::vector<double> angles(rho.begin(), rho.end());
+  angles.insert(angles.end(), psi.begin(), psi.end() - 1);
+  std::sort(angles.begin(), angles.end());
+  const auto arc = [&](double from, double to, double r) {  // inclusive, in the order from -> to
+    std::vector<PlanPoint> out;
+    const double lo = std::min(from, to), hi = std::max(from, to);
+    std::vector<double> between{from};
+    for (double a : angles)
+      if (a > lo + 1e-9 && a < hi - 1e-9) between.push_back(a);
+    if (from > to) std::sort(between.begin() + 1, between.end(), std::greater<double>());
+    between.push_back(to);
+    for (double a : between) out.push_back(at(a, r));
+    return out;
+  };
+  const double rOut = path.radiiMm.back();
+  PlanRing outline{o};
+  for (const PlanPoint& p : arc(rho[2 * n], rho[0], rOut)) outline.push_back(p);
+  auto carved = carve(plan, counterClockwise(outline), reservedMinMm, reservedMaxMm);
+  if (!carved.isOk()) return carved.status();
+  Carved& c = carved.value();
+  Plan& out = c.plan;
+  // Frames, level by level (Theorem V3): level k stands on level k-1's ridge, its side folds on
+  // the rays rho_(k-1) and rho_(2n+1-k) of the patches below.
+  const auto linear = [](const PlaneFrame& f, PlanPoint d) {
+    return Vec3(f.xAxis.x * d.x + f.uAxis.x * d.u, f.xAxis.y * d.x + f.uAxis.y * d.u, f.xAxis.z * d.x + f.uAxis.z * d.u);
+  };
+  PlaneFrame below;  // the back
+  below.xAxis = {1, 0, 0}, below.uAxis = {0, 1, 0};
+  PlaneFrame belowB;  // the floor at 90 degrees: (x, u) -> (x, 0, -u)
+  belowB.xAxis = {1, 0, 0}, belowB.uAxis = {0, 0, -1};
+  Vec3 base(s, 0, 0);
+  std::vector<Patch> patches(2 * n);
+  const Vec3 o3(path.xOMm, 0, 0);
+  for (size_t k = 1; k <= n; ++k) {
+    const Vec3 ea = linear(below, dir(rho[k - 1])), eb = linear(belowB, dir(rho[2 * n + 1 - k]));
+    const Vec3 m = (ea + eb).normalized();
+    const Vec3 ridge = 2 * base.dot(m) * m - base;
+    Patch& qa = patches[k - 1];
+    Patch& qb = patches[2 * n - k];
+    qa.frame = frameOfTwoHinges(o, o3, dir(rho[k - 1]), ea, dir(psi[k - 1]), ridge);
+    qb.frame = frameOfTwoHinges(o, o3, dir(rho[2 * n + 1 - k]), eb, dir(psi[k - 1]), ridge);
+    below = qa.frame, belowB = qb.frame, base = ridge;
+    // Level k reaches radius r_(n-k+1); levels below n extend in their ring to meet on psi_k.
+    const double outer = path.radiiMm[n - k], inner = k < n ? path.radiiMm[n - k - 1] : 0;
+    PlanRing ra{o}, rb{o};
+    if (k == n) {
+      for (const PlanPoint& p : arc(rho[k], rho[k - 1], outer)) ra.push_back(p);
+      for (const PlanPoint& p : arc(rho[2 * n + 1 - k], rho[2 * n - k], outer)) rb.push_back(p);
+    } else {
+      for (const PlanPoint& p : arc(rho[k], psi[k - 1], inner)) ra.push_back(p);
+      for (const PlanPoint& p : arc(psi[k - 1], rho[k - 1], outer)) ra.push_back(p);
+      for (const PlanPoint& p : arc(rho[2 * n + 1 - k], psi[k - 1], outer)) rb.push_back(p);
+      for (const PlanPoint& p : arc(psi[k - 1], rho[2 * n - k], inner)) rb.push_back(p);
+    }
+    qa.polygon.outer = counterClockwise(ra);
+    qb.polygon.outer = counterClockwise(rb);
+  }
+  for (size_t k = 0; k < 2 * n; ++k) {
+    patches[k].id = c.nextPatch + int32_t(k);
+    patches[k].role = PatchRole::Structure;
+    out.patches.push_back(patches[k]);
+  }
+  const auto id = [&](size_t q) { return c.nextPatch + int32_t(q - 1); };  // q_1 .. q_2n
+  // Side folds carry their base's assignment, ridges the other (spec 2.1): level 1's sides are
+  // valleys like the central fold.
+  const auto sides = [](size_t level) { return level % 2 == 1 ? FoldKind::Valley : FoldKind::Mountain; };
+  const auto ridgeOf = [](size_t level) { return level % 2 == 1 ? FoldKind::Mountain : FoldKind::Valley; };
+  out.folds.push_back({c.nextFold++, o, at(rho[0], rOut), c.backId, id(1), FoldKind::Valley});
+  out.folds.push_back({c.nextFold++, o, at(rho[2 * n], rOut), c.floorId, id(2 * n), FoldKind::Valley});
+  for (size_t k = 1; k < n; ++k) {
+    const double r = path.radiiMm[n - k - 1];  // where level k+1 ends
+    out.folds.push_back({c.nextFold++, o, at(rho[k], r), id(k), id(k + 1), sides(k + 1)});
+    out.folds.push_back({c.nextFold++, o, at(rho[2 * n - k], r), id(2 * n + 1 - k), id(2 * n - k), sides(k + 1)});
+    // The restored ridge of level k in its ring.
+    out.folds.push_back({c.nextFold++, at(psi[k - 1], r), at(psi[k - 1], path.radiiMm[n - k]), id(k), id(2 * n + 1 - k),
+                         ridgeOf(k)});
+    Cut inner;
+    for (const PlanPoint& p : arc(rho[2 * n - k], rho[k], r)) inner.points.push_back(p);
+    out.cuts.push_back(inner);
+  }
+  out.folds.push_back({c.nextFold++, o, at(rho[n], path.radiiMm[0]), id(n), id(n + 1), ridgeOf(n)});
+  Cut outer;
+  for (const PlanPoint& p : arc(rho[0], rho[2 * n], rOut)) outer.points.push_back(p);
+  out.cuts.push_back(outer);
+  return std::move(out);
 }
 
 VView viewVStructure(const VStructure& v, const Maps45& maps) {
@@ -502,7 +617,7 @@ VStage findVStructures(const Maps45& maps, const Segmentation& segmentation, con
   };
   for (size_t sa = 0; sa < nSeg; ++sa) {
     const Face& A = faces.faces[sa];
-    if (A.base != Face::Base::None || A.cells * p * p < settings.minPatchWidthMm * settings.minPatchWidthMm) continue;
+    if (A.base != Face::Base::None || double(A.cells) * p * p < settings.minPatchWidthMm * settings.minPatchWidthMm) continue;
     const bool backA = touches(int32_t(sa), isBack), floorA = touches(int32_t(sa), isFloor);
     if (!backA && !floorA) {
       reject(int32_t(sa), "it meets neither the back nor the floor along a crease, so no v-structure on the central fold can show it");

@@ -129,6 +129,24 @@ struct Reservation {
   std::vector<float> shownDepthMm;
 };
 
+/// A v-path of n structures at one vertex O = (xOMm, 0) (spec 3.4), angles after averaging
+/// (they must meet Prop. 4.1), stabilised by restored ridges (spec 4.4, 5.5): the innermost
+/// level ends at radiiMm[0]; level n - m extends in the ring radiiMm[m - 1]..radiiMm[m] to meet
+/// its partner along its virtual ridge psi (a real fold there), the inner levels cut off at
+/// radiiMm[m - 1]. Radii increase; the outermost is the side folds' length.
+struct VPath {
+  double xOMm = 0;
+  int heading = 1;
+  VPathAngles angles;
+  std::vector<double> radiiMm;  ///< n, increasing
+};
+
+/// The plan with the path added: patches q_1..q_2n (frames level by level, Theorem V3), side
+/// folds with their base's assignment and ridges with the other (spec 2.1), the restored
+/// ridges, the cuts at each radius, back and floor notched. Same preconditions and errors as
+/// insertVStructure over [reservedMinMm, reservedMaxMm]; InvalidArgument for a malformed path.
+Result<Plan> insertVPath(const Plan& plan, const VPath& path, double reservedMinMm, double reservedMaxMm);
+
 /// For the plan cell centres of `maps` that a structure's paper shows in the 45-degree view at
 /// 90 degrees (ray cast along (0,-1,-1), spec 8), the depth s it shows there, else NaN; and the
 /// exposed-hole area: the plan area of its paper (the cut-out of back and floor) whose 45-degree
