@@ -404,8 +404,9 @@ const char* kDesignUsage =
     "fitted surface first, and the card closest to the model is kept (--construction auto,\n"
     "default). --vfolds auto also tries v-structures (non-parallel folds) for slanted faces\n"
     "that meet the back and the floor, keeping each only when the card with it passes the checks\n"
-    "and scores better (default off). Prints a summary, with the card's fidelity metrics against the model (percent,\n"
-    "0 = exact) and its grade: good, fair or poor (\"blank\" when nothing of the model pops up),\n"
+    "and scores better (default off). Prints a summary, with the card's fidelity metrics against\n"
+    "the model (percent, 0 = exact) and its grade: good, fair or poor (\"blank\" when nothing of\n"
+    "the model pops up),\n"
     "a likeness score (0..100), the reasons and what to try.\n"
     "Exit status 2 for bad input or a failed design or export.\n";
 

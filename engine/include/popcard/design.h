@@ -92,9 +92,11 @@ enum class VFolds : uint8_t {
   /// the floor along creases, planar within gapMm, angles averaged to meet Prop. 4.1 within
   /// 10 degrees, each at least 8 degrees); each one reserves the x-interval its paper can
   /// sweep while the card folds, where the parallel card keeps plain back and floor. One at a
-  /// time, the card with it is kept only when it passes the general checks (checks.h for any
-  /// fold direction) and its score (Construction::Auto's) improves by at least 1 point. While
-  /// the engine has no general check for non-parallel folds, no structure is kept: the card is
+  /// time, the card with it is kept only when it passes the general checks (checks.h with
+  /// allowNonParallel: foldable along the whole motion, and rigid) and its score
+  /// (Construction::Auto's) improves by at least 1 point. The score needs the fidelity metrics
+  /// of the card, which measureFidelity gives only for V and H patches today
+  /// (UnsupportedFeature): until it handles slanted patches no structure is kept, the card is
   /// the Off card, and the report says so for each candidate (DesignReport::vCandidates).
   Auto,
 };
@@ -205,7 +207,8 @@ struct DesignOptions {
   /// staircase construction's default fit, under Auto), "refit" (Auto with a surface-first
   /// fit: the cards are fitted again, surface first), "compare" (Auto only: the last cards are
   /// being finished, then all are compared), "rescue" (Auto, when no card beats the naive one:
-  /// see beatBaselineStripGapMm), with fractions of designParallel's own run, on the calling
+  /// see beatBaselineStripGapMm), "v-folds" (vFolds Auto: the v-stage and the cards with its
+  /// structures), with fractions of designParallel's own run, on the calling
   /// thread. Empty (default): no reports.
   DesignProgress progress;
 };
