@@ -9,7 +9,8 @@
 // DesignOptions::vFolds Off against Auto: design time, v-structures kept and found, the
 // fidelity metrics, cuts, and the surface difference on the slanted cells (model cells whose
 // normal is more than the surface metric's 20 degrees from both V and H: no parallel patch
-// shows them) for the card and for the v-stage's structures, were they all kept.
+// shows them) for the card and for the v-stage's structures, were they all kept, and the
+// exposed-hole area of the card and of those structures.
 //
 // usage: popcard_bench [--runs N] [--pitches P,P,...] [--large] [--compare FILE] [--vfolds FILE] MODEL.glb...
 //   --large adds a generated model of over a million triangles (a bumpy sphere).
@@ -229,6 +230,8 @@ void benchVFolds(const std::string& name, const popcard::Mesh& mesh, const popca
   if (!segments.isOk()) return;
   const popcard::detail::VStage stage =
       popcard::detail::findVStructures(maps.value(), segments.value(), card, popcard::detail::VStageSettings{});
+  double holeIfV = 0;
+  for (const auto& v : stage.structures) holeIfV += popcard::detail::viewVStructure(v, maps.value()).exposedHoleAreaMm2;
   for (const popcard::VFolds mode : {popcard::VFolds::Off, popcard::VFolds::Auto}) {
     options.design.vFolds = mode;
     popcard::Result<popcard::Design> design = popcard::Status(popcard::ErrorCode::Internal, "not run");
@@ -243,11 +246,11 @@ void benchVFolds(const std::string& name, const popcard::Mesh& mesh, const popca
       for (const popcard::DesignChange& ch : r.changes)
         if (ch.kind == popcard::DesignChange::Kind::VStructure && ch.xMinMm == v.reservedMinMm) kept.push_back(v);
     const popcard::FidelityReport& f = r.fidelity;
-    std::fprintf(out, "%s\t%s\t%.1f\t%zu\t%zu\t%.2f\t%.2f\t%.2f\t%.2f\t%.2f\t%.2f\t%zu\t%.1f\n", name.c_str(),
+    std::fprintf(out, "%s\t%s\t%.1f\t%zu\t%zu\t%.2f\t%.2f\t%.2f\t%.2f\t%.2f\t%.2f\t%zu\t%.1f\t%.1f\n", name.c_str(),
                  popcard::vFoldsName(mode), ms, r.vStructureCount, stage.structures.size(), f.surfaceDifferencePercent,
                  slantedSurfaceDifference(maps.value(), kept), slantedSurfaceDifference(maps.value(), stage.structures),
                  f.volumeDifferencePercent, f.contourDifferenceFrontPercent, f.contourDifference45Percent, f.cutCount,
-                 r.exposedHoleAreaMm2);
+                 r.exposedHoleAreaMm2, holeIfV);
   }
 }
 
@@ -289,7 +292,7 @@ int main(int argc, char** argv) {
   }
   if (vfolds) {
     std::fprintf(vfolds, "model\tvfolds\tdesign_ms\tv_kept\tv_found\tsurface_pct\tslanted_surface_pct\t"
-                         "slanted_if_v_pct\tvolume_pct\tcontour_front_pct\tcontour_45_pct\tcuts\texposed_hole_mm2\n");
+                         "slanted_if_v_pct\tvolume_pct\tcontour_front_pct\tcontour_45_pct\tcuts\texposed_hole_mm2\thole_if_v_mm2\n");
     for (const popcard::test::SlantedModel& model : popcard::test::slantedModels())
       benchVFolds(model.name, model.mesh, model.placement, pitches.front(), runs, vfolds);
     for (const auto& file : files) {
