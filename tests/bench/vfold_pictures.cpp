@@ -2,7 +2,8 @@
 // docs/images, seen from the 45-degree direction turned 25 degrees about the vertical, at 90
 // degrees: the model (on a bare card), its vFolds Off card, and the v-stage's structures in a
 // bare card (their 90-degree frames, vstage.h; white where the see-through cut-outs are). Needs no kinematics: every patch is drawn from its own frame.
-// Writes PNG files (RGB, stored deflate blocks: large but needing no library; the ones in
+// Also writes MODEL-vstructures.fold, that bare card with the structures (exportFold): the
+// source of tests/data/fold/vstage-tree.fold. Writes PNG files (RGB, stored deflate blocks: large but needing no library; the ones in
 // docs/images were recompressed with zlib level 9). Not a test.
 //
 // usage: popcard_vfold_pictures OUTDIR MODEL...   (MODEL: a name from slantedModels())
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "popcard/design.h"
+#include "popcard/exports.h"
 #include "popcard/maps.h"
 #include "popcard/plan.h"
 #include "popcard/plan_from_grid.h"
@@ -231,6 +233,12 @@ int main(int argc, char** argv) {
       popcard::Plan plan = bareCard(card, maps.value().pitchMm);
       for (const auto& v : stage.structures) plan = popcard::detail::insertVStructure(plan, v).value();
       render(sheetsOf(plan), dir + "/" + model.name + "-vstructures.png");
+      auto fold = popcard::exportFold(plan);
+      if (!fold.isOk()) return 1;
+      if (std::FILE* out = std::fopen((dir + "/" + model.name + "-vstructures.fold").c_str(), "wb")) {
+        std::fwrite(fold.value().data(), 1, fold.value().size(), out);
+        std::fclose(out);
+      }
       std::printf("%s: %zu v-structures\n", model.name.c_str(), stage.structures.size());
     }
   return 0;
