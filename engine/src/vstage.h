@@ -2,10 +2,11 @@
 // floor become v-structures, two patches on the central fold joined by a ridge, each in its own
 // plane (never a V or an H), designed from the model and merged into the parallel card.
 //
-// Only single v-structures on the central fold are built (spec 5.5: n = 1 needs no
-// stabilisation; a concurrent pair on B and F is rigid). Longer paths are averaged and read as
-// nested stacks by the helpers below (spec 3.4, 5.3) but not yet turned into restored-ridge
-// plans; the stage reports them as not built.
+// findVStructures finds single v-structures on the central fold (spec 5.5: n = 1 needs no
+// stabilisation; a concurrent pair on B and F is rigid). Paths of n > 1 structures have their
+// averaging, nested reading and restored-ridge plans here (averageVPath, nestedRidgesDeg,
+// insertVPath), but the stage does not yet look for chains of more than two faces, so the
+// designer never builds one; faces in such a chain are reported with why they were not used.
 #pragma once
 
 #include <cstdint>
