@@ -7,7 +7,15 @@
 // FILE, per model, the card, the bound used, the silhouettes, contours and grade of the CLI's
 // design before (a4, fitMargin 0.9) and after (the card picked for the model, the default fit).
 //
-// usage: popcard_bench [--runs N] [--pitches P,P,...] [--large] [--compare FILE] [--placement FILE] MODEL.glb...
+// With --vfolds FILE it writes instead, per model (the slanted models of
+// tests/support/slanted_models.h, then the files given) at the first pitch, the card of
+// DesignOptions::vFolds Off against Auto: design time, v-structures kept and found, the
+// fidelity metrics, cuts, and the surface difference on the slanted cells (model cells whose
+// normal is more than the surface metric's 20 degrees from both V and H: no parallel patch
+// shows them) for the card and for the v-stage's structures, were they all kept, and the
+// exposed-hole area of the card and of those structures.
+//
+// usage: popcard_bench [--runs N] [--pitches P,P,...] [--large] [--compare FILE] [--placement FILE] [--vfolds FILE] MODEL.glb...
 //   --large adds a generated model of over a million triangles (a bumpy sphere).
 #include <algorithm>
 #include <chrono>
@@ -32,6 +40,8 @@
 #include "popcard/placement.h"
 #include "popcard/segment.h"
 #include "popcard/strength.h"
+#include "support/slanted_models.h"
+#include "vstage.h"
 
 namespace {
 
@@ -250,6 +260,72 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
 
 }  // namespace
 
+// Percent of the slanted cells of `maps` that the structures do not show: no structure paper
+// within 1 mm of the model's depth there with a normal within 20 degrees of the model's
+// (fidelity.h's surface tolerances). 0 when the model has no slanted cell.
+double slantedSurfaceDifference(const popcard::Maps45& maps, const std::vector<popcard::detail::VStructure>& structures) {
+  const popcard::FidelityOptions tolerances;
+  const double cosAngle = std::cos(tolerances.surfaceNormalDeg * std::acos(-1.0) / 180);
+  std::vector<popcard::detail::VView> views;
+  std::vector<popcard::detail::VFrames> frames;
+  for (const auto& v : structures) views.push_back(popcard::detail::viewVStructure(v, maps)), frames.push_back(popcard::detail::vFrames(v));
+  size_t slanted = 0, shown = 0;
+  for (size_t c = 0; c < maps.depthMm.size(); ++c) {
+    if (maps.triangle[c] < 0) continue;
+    const double nx = maps.normals[3 * c], ny = maps.normals[3 * c + 1], nz = maps.normals[3 * c + 2];
+    if (std::max(std::fabs(ny), std::fabs(nz)) > cosAngle) continue;
+    ++slanted;
+    for (size_t k = 0; k < views.size(); ++k) {
+      const int8_t patch = views[k].shownPatch[c];
+      if (patch < 0 || std::fabs(views[k].shownDepthMm[c] - maps.depthMm[c]) > tolerances.surfaceToleranceMm) continue;
+      const popcard::Point3 n = (patch == 0 ? frames[k].a : frames[k].b).printedNormal();
+      if (n.x * nx + n.y * ny + n.z * nz >= cosAngle) {
+        ++shown;
+        break;
+      }
+    }
+  }
+  return slanted ? 100.0 * double(slanted - shown) / double(slanted) : 0;
+}
+
+void benchVFolds(const std::string& name, const popcard::Mesh& mesh, const popcard::PlacementOptions& placement,
+                 double pitch, int runs, std::FILE* out) {
+  const popcard::Card card;
+  popcard::DesignFromMeshOptions options;
+  options.placement = placement;
+  options.maps.pitchMm = pitch;
+  auto placed = popcard::placeOnCard(mesh, card, placement);
+  if (!placed.isOk()) return;
+  auto maps = popcard::render45(placed.value(), card, options.maps);
+  if (!maps.isOk()) return;
+  auto segments = popcard::segment(maps.value(), options.segment);
+  if (!segments.isOk()) return;
+  const popcard::detail::VStage stage =
+      popcard::detail::findVStructures(maps.value(), segments.value(), card, popcard::detail::VStageSettings{});
+  double holeIfV = 0;
+  for (const auto& v : stage.structures) holeIfV += popcard::detail::viewVStructure(v, maps.value()).exposedHoleAreaMm2;
+  for (const popcard::VFolds mode : {popcard::VFolds::Off, popcard::VFolds::Auto}) {
+    options.design.vFolds = mode;
+    popcard::Result<popcard::Design> design = popcard::Status(popcard::ErrorCode::Internal, "not run");
+    const double ms = medianMs(runs, [&] { design = popcard::designFromMesh(mesh, card, options); });
+    if (!design.isOk()) {
+      std::fprintf(out, "%s\t%s\t%s\n", name.c_str(), popcard::vFoldsName(mode), design.status().message().c_str());
+      continue;
+    }
+    const popcard::DesignReport& r = design.value().report;
+    std::vector<popcard::detail::VStructure> kept;
+    for (const auto& v : stage.structures)
+      for (const popcard::DesignChange& ch : r.changes)
+        if (ch.kind == popcard::DesignChange::Kind::VStructure && ch.xMinMm == v.reservedMinMm) kept.push_back(v);
+    const popcard::FidelityReport& f = r.fidelity;
+    std::fprintf(out, "%s\t%s\t%.1f\t%zu\t%zu\t%.2f\t%.2f\t%.2f\t%.2f\t%.2f\t%.2f\t%zu\t%.1f\t%.1f\n", name.c_str(),
+                 popcard::vFoldsName(mode), ms, r.vStructureCount, stage.structures.size(), f.surfaceDifferencePercent,
+                 slantedSurfaceDifference(maps.value(), kept), slantedSurfaceDifference(maps.value(), stage.structures),
+                 f.volumeDifferencePercent, f.contourDifferenceFrontPercent, f.contourDifference45Percent, f.cutCount,
+                 r.exposedHoleAreaMm2, holeIfV);
+  }
+}
+
 int main(int argc, char** argv) {
   int runs = 5;
   bool large = false;
@@ -257,6 +333,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   std::FILE* compare = nullptr;
   std::FILE* placement = nullptr;
+  std::FILE* vfolds = nullptr;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "--runs" && k + 1 < argc) {
@@ -281,11 +358,31 @@ int main(int argc, char** argv) {
         return 1;
       }
       std::fprintf(placement, "model\tfit\tcard\tbound_pct\tsilhouette_front\tsilhouette_45\tcontour_front_pct\tcontour_45_pct\tcuts\tgrade\tlikeness\tchecks\n");
+    } else if (arg == "--vfolds" && k + 1 < argc) {
+      vfolds = std::fopen(argv[++k], "w");
+      if (!vfolds) {
+        std::fprintf(stderr, "cannot write %s\n", argv[k]);
+        return 1;
+      }
     } else if (arg == "--large") {
       large = true;
     } else {
       files.push_back(arg);
     }
+  }
+  if (vfolds) {
+    std::fprintf(vfolds, "model\tvfolds\tdesign_ms\tv_kept\tv_found\tsurface_pct\tslanted_surface_pct\t"
+                         "slanted_if_v_pct\tvolume_pct\tcontour_front_pct\tcontour_45_pct\tcuts\texposed_hole_mm2\thole_if_v_mm2\n");
+    for (const popcard::test::SlantedModel& model : popcard::test::slantedModels())
+      benchVFolds(model.name, model.mesh, model.placement, pitches.front(), runs, vfolds);
+    for (const auto& file : files) {
+      std::ifstream in(file, std::ios::binary);
+      const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      auto loaded = popcard::loadGltf(bytes);
+      if (loaded.isOk()) benchVFolds(file.substr(file.find_last_of('/') + 1), loaded.value().mesh, {}, pitches.front(), runs, vfolds);
+    }
+    std::fclose(vfolds);
+    return 0;
   }
   std::printf("model\ttriangles\tpitch_mm\tstage\tcells\tms\n");
   for (const auto& file : files) {
