@@ -282,6 +282,11 @@ TEST_CASE("a single v-fold is foldable and stable; broken angles or swapped fold
     CHECK(!report.foldable());
     CHECK(report.count(ViolationKind::NoMotion) == 1);
   }
+  SECTION("the kite: sides 60 / -30 with the ridge on the central fold drives a patch through its base") {
+    const auto report = foldability(placed(singleV(60, 30, 0)));
+    INFO(describe(report));
+    CHECK(!report.foldable());
+  }
   SECTION("mountain and valley swapped") {
     Plan swapped = singleV(45, 45, 0, FoldKind::Mountain, FoldKind::Valley);
     // With the real card's frames every fold bends against its declared direction ...
