@@ -352,6 +352,19 @@ inline val gradeValue(const Grade& grade) {
   return out;
 }
 
+/// {modelToCardMm (16 numbers, column-major), boundUsedPercent, cardPreset (null: explicit
+/// sizes), cardPresetAuto}, as the CLI's --report JSON.
+inline val placementValue(const DesignReport& report) {
+  val placement = val::object();
+  val matrix = val::array();
+  for (size_t i = 0; i < report.modelToCardMm.size(); ++i) matrix.set(i, report.modelToCardMm[i]);
+  placement.set("modelToCardMm", matrix);
+  placement.set("boundUsedPercent", report.boundUsedPercent);
+  placement.set("cardPreset", report.cardPreset.empty() ? val::null() : val(report.cardPreset));
+  placement.set("cardPresetAuto", report.cardPresetAuto);
+  return placement;
+}
+
 inline val reportValue(const DesignReport& report) {
   val out = val::object();
   out.set("foldable", report.foldable);
@@ -380,14 +393,7 @@ inline val reportValue(const DesignReport& report) {
   out.set("stripGapMm", report.stripGapMm);
   out.set("beatsBaseline", report.beatsBaseline);
   out.set("grade", gradeValue(report.grade));
-  val placement = val::object();
-  val matrix = val::array();
-  for (size_t i = 0; i < report.modelToCardMm.size(); ++i) matrix.set(i, report.modelToCardMm[i]);
-  placement.set("modelToCardMm", matrix);
-  placement.set("boundUsedPercent", report.boundUsedPercent);
-  placement.set("cardPreset", report.cardPreset.empty() ? val::null() : val(report.cardPreset));
-  placement.set("cardPresetAuto", report.cardPresetAuto);
-  out.set("placement", placement);
+  out.set("placement", placementValue(report));
   out.set("fidelity", fidelityValue(report.fidelity));
   out.set("changes", changesValue(report.changes));
   out.set("vStructureCount", double(report.vStructureCount));
