@@ -371,8 +371,11 @@ TEST_CASE("v-stage: vFolds Auto returns only checked cards, never worse than Off
     CHECK(off.value().report.vCandidates.empty());
     CHECK(r.foldable);
     CHECK(r.stable);
+    // The general layer: a card with v-structures is not parallel, and the parallel rules
+    // alone refuse it.
     CheckOptions checks;
     checks.minHingeLengthMm = options.design.minFoldLengthMm;
+    checks.allowNonParallel = true;
     auto fold = checkFoldability(on.value().plan, checks);
     REQUIRE(fold.isOk());
     CHECK(fold.value().foldable());
