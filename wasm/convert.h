@@ -34,13 +34,13 @@ inline val section(const val& options, const char* name) {
 /// The card as options.card gives it: a preset name or 'auto' (the string itself, or
 /// card.preset), or its size (widthMm, backHeightMm, floorDepthMm; a missing one keeps the
 /// default card's); and, from card.paper, its paper preset (paperPresets(); default the thesis'
-/// 250 g/m^2 card). Without a size or a preset, 'auto'. `preset` receives what
+/// 250 g/m^2 card). Without a size or a preset, kDefaultCardPreset ('a4'). `preset` receives what
 /// DesignFromMeshOptions::cardPreset takes: empty for a card given by its size. InvalidArgument
 /// for a paper that is not a preset name, an unknown card preset, or a preset with a size.
 inline Result<Card> readCard(const val& options, std::string& preset) {
   Card card;
   const val c = section(options, "card");
-  preset = "auto";
+  preset = kDefaultCardPreset;
   if (c.typeOf().as<std::string>() == "string") {
     preset = c.as<std::string>();
   } else if (!c.isUndefined() && !c.isNull()) {

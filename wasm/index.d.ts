@@ -22,7 +22,7 @@ export interface MeshStats {
 /** Every field is optional; omitted fields keep the engine defaults. Lengths in mm. */
 export interface Options {
   /**
-   * A card preset's name (cardPresets()), 'auto' (the default: the preset that prints on A4 in
+   * A card preset's name (cardPresets(); default 'a4'), 'auto' (the preset that prints on A4 in
    * which the model is largest), or an object: a size (a missing length keeps the 'a4'
    * preset's) or a preset, not both, and the paper: a preset name ('cardstock-160', '-200',
    * '-250' (default), '-300')

@@ -660,7 +660,7 @@ int runDesign(const std::vector<std::string>& args) {
   if (numbers.count("--back-mm")) card.backHeightMm = numbers["--back-mm"];
   if (numbers.count("--floor-mm")) card.floorDepthMm = numbers["--floor-mm"];
   popcard::DesignFromMeshOptions options;
-  if (!dimensions) options.cardPreset = cardName.empty() ? "auto" : cardName;
+  if (!dimensions) options.cardPreset = cardName.empty() ? popcard::kDefaultCardPreset : cardName;
   if (request.pdf.page == popcard::PageSize::Letter) options.sheetWidthMm = 215.9, options.sheetHeightMm = 279.4;
   if (numbers.count("--yaw")) options.placement.yawDeg = numbers["--yaw"];
   if (numbers.count("--scale")) options.placement.scale = numbers["--scale"];

@@ -249,9 +249,6 @@ test('a large card on light paper lists the props added for strength', async () 
 
 test('the bunny\'s left-out parts show as bands, and a note highlights its region', async () => {
   const { page, errors } = await openApp(app);
-  // On the A4 card folded along its long side, where the shares below were measured.
-  await page.selectOption('#card-size', 'a4');
-  await waitReady(page);
   const dropped = page.locator('#findings li[data-kind="dropped"]');
   assert.ok(await dropped.count() >= 1);
   assert.match(await dropped.first().textContent(), /is left out: a pop-up card cannot show it/);

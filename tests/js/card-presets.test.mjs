@@ -1,5 +1,6 @@
 // The card presets live in the engine (cardPresets()); the page's size control offers them by
-// name, with "Best for the model" first, and the engine picks the preset for a model.
+// name, with "Best for the model" first (not the default: the A4 card is), and the engine picks
+// the preset for a model.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -24,6 +25,7 @@ test("the page's size control offers 'Best for the model', then every engine pre
   const select = html.slice(html.indexOf('<select id="card-size"'), html.indexOf('</select>', html.indexOf('<select id="card-size"')));
   const options = [...select.matchAll(/<option value="([^"]+)"[^>]*>([^<]+)<\/option>/g)].map((m) => [m[1], m[2]]);
   assert.deepEqual(options[0], ['auto', 'Best for the model']);
+  assert.match(select, /<option value="a4" selected>/);
   assert.equal(options.at(-1)[0], 'custom');
   const presets = engine.cardPresets();
   assert.equal(presets[0].name, 'a4');
@@ -33,15 +35,17 @@ test("the page's size control offers 'Best for the model', then every engine pre
   }
 });
 
-test('by default the engine picks the preset in which the model is largest, and says so', () => {
+test("by default the engine designs on the A4 card; 'auto' picks the preset in which the model is largest, and says so", () => {
   const pitch = { maps: { pitchMm: 1 } };
-  const tall = engine.designArrays(...block(0.02, 0.2, 0.02), pitch);
+  const plain = engine.designArrays(...block(0.02, 0.2, 0.02), pitch);
+  assert.deepEqual([plain.report.placement.cardPreset, plain.report.placement.cardPresetAuto, plain.plan.widthMm], ['a4', false, 277]);
+  const tall = engine.designArrays(...block(0.02, 0.2, 0.02), { ...pitch, card: 'auto' });
   assert.equal(tall.report.placement.cardPreset, 'a4-short');
   assert.equal(tall.report.placement.cardPresetAuto, true);
   assert.equal(tall.plan.widthMm, 190);
   assert.ok(Math.abs(tall.report.placement.boundUsedPercent - 90) < 1e-6, JSON.stringify(tall.report.placement));
-  const wide = engine.designArrays(...block(0.4, 0.02, 0.04), pitch);
-  assert.equal(wide.report.placement.cardPreset, 'a4');
+  const wide = engine.designArrays(...block(0.4, 0.02, 0.04), { ...pitch, card: 'auto' });
+  assert.deepEqual([wide.report.placement.cardPreset, wide.report.placement.cardPresetAuto], ['a4', true]);
   assert.equal(wide.plan.widthMm, 277);
   // A preset by name, as a string or as card.preset with a paper; a size is a custom card.
   const named = engine.designArrays(...block(0.02, 0.2, 0.02), { ...pitch, card: 'square' });

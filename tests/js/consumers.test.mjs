@@ -54,8 +54,8 @@ for (const model of models) {
     assert.match(stdout, new RegExp(`^foldable ${fields.foldable}\nstable ${fields.stable}\n`));
     assert.deepEqual([fields.patches, fields.folds, fields.cuts].map(Number), [report.patchCount, report.foldCount, report.cutCount]);
     // The placement in the report and the FOLD file takes the model's bounds (popcard info) to
-    // where the fit puts them: on the floor, against the back, centred on the width of the card
-    // picked for the model.
+    // where the fit puts them: on the floor, against the back, centred on the width of the
+    // default card (A4 folded along its long side).
     const matrix = report.placement.modelToCardMm;
     assert.deepEqual(JSON.parse(fs.readFileSync(fold, 'utf8'))['popcard:modelToCardMm'], matrix);
     const info = popcard('info', path.join(modelDir, `${model}.glb`)).stdout;
@@ -65,8 +65,8 @@ for (const model of models) {
     // popcard info prints 6 significant digits: 1e-6 of the card.
     assert.ok(Math.abs(card(lo, 1)) < 1e-3, `${model} stands on the floor`);
     assert.ok(Math.abs(card(lo, 2)) < 1e-3, `${model} touches the back`);
-    assert.ok(report.placement.cardPresetAuto, `${model}: the card is picked for the model`);
-    assert.match(stdout, new RegExp(`\ncard ${report.placement.cardPreset} \\(picked for the model\\): ${report.card.widthMm.toFixed(1)} x `));
+    assert.deepEqual([report.placement.cardPreset, report.placement.cardPresetAuto], ['a4', false], model);
+    assert.match(stdout, new RegExp(`\ncard a4: ${report.card.widthMm.toFixed(1)} x `));
     assert.ok(Math.abs((card(lo, 0) + card(hi, 0)) / 2 - report.card.widthMm / 2) < 1e-3, `${model} is centred`);
     // The fit takes the model to 90 % of the closed card's bound (or of its width).
     assert.ok(Math.abs(report.placement.boundUsedPercent - 90) < 1e-6, `${model}: ${report.placement.boundUsedPercent}`);

@@ -82,12 +82,12 @@ test('analyse returns the 45-degree maps and segments of a placed model', () => 
   assert.equal(maps.pitchMm, 1);
   assert.equal(maps.depthMm.length, maps.columns * maps.rows);
   assert.ok(maps.depthMm instanceof Float32Array && maps.segmentOfCell instanceof Int32Array);
-  // By default on the card picked for the model: the stairs are about as high as deep as wide,
-  // so the tall A4 card (190 x 138 + 138 mm); here at 1 mm pitch.
-  assert.equal(maps.columns, 190);
-  assert.equal(maps.rows, 276);
-  const onA4 = engine.analyse(bytes, { card: 'a4', maps: { pitchMm: 1 } });
-  assert.deepEqual([onA4.columns, onA4.rows], [277, 190]);
+  // By default on the A4 card (277 x 95 + 95 mm); on the card picked for the model, the stairs,
+  // about as high as deep as wide, get the tall A4 card (190 x 138 + 138 mm); here at 1 mm pitch.
+  assert.equal(maps.columns, 277);
+  assert.equal(maps.rows, 190);
+  const picked = engine.analyse(bytes, { card: 'auto', maps: { pitchMm: 1 } });
+  assert.deepEqual([picked.columns, picked.rows], [190, 276]);
   const facings = new Set(maps.segments.filter((s) => !s.isBase).map((s) => s.facing));
   assert.ok(facings.has('front') && facings.has('up'), `stairs show ${[...facings]}`);
   for (const id of maps.segmentOfCell) assert.ok(id >= 0 && id < maps.segments.length);

@@ -76,13 +76,14 @@ test('the a4 card lies on A4 landscape with the notes on page 2, the house\'s ow
   assert.equal(popcard('design', house, '--card', 'a4', ...args).status, 0);
   assert.equal(pageSize(paths.pdf), '841.89 x 595.28 pts (A4)');
   assert.match(execFileSync('pdfinfo', [paths.pdf], { encoding: 'utf8' }), /Pages:\s+2\n/);
-  // By default the house gets the card in which it is largest that prints on the page: A4 or
-  // US Letter folded along its short side, each upright on its sheet.
+  // By default the house gets the A4 card; --card auto the card in which it is largest that
+  // prints on the page: A4 or US Letter folded along its short side, each upright on its sheet.
+  assert.match(popcard('design', house).stdout, /\ncard a4: 277\.0 x 95\.0 \+ 95\.0 mm, bound used 90\.0 %\n/);
   const picked = path.join(out, 'picked.pdf'), pickedLetter = path.join(out, 'picked-letter.pdf');
-  const a4 = popcard('design', house, '--pdf', picked);
+  const a4 = popcard('design', house, '--card', 'auto', '--pdf', picked);
   assert.match(a4.stdout, /\ncard a4-short \(picked for the model\): 190\.0 x 138\.0 \+ 138\.0 mm, bound used 90\.0 %\n/);
   assert.equal(pageSize(picked), '595.28 x 841.89 pts (A4)');
-  const us = popcard('design', house, '--page', 'letter', '--pdf', pickedLetter);
+  const us = popcard('design', house, '--card', 'auto', '--page', 'letter', '--pdf', pickedLetter);
   assert.match(us.stdout, /\ncard letter-short \(picked for the model\): 195\.0 x 129\.0 \+ 129\.0 mm/);
   assert.match(pageSize(pickedLetter), /^612 x 792 pts/);
   assert.match(popcard('design', house, '--card', 'a4', '--width-mm', '200').stderr, /not both/);

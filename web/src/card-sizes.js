@@ -2,7 +2,8 @@
 // model is largest), a preset of the engine's table (engine/src/card.cpp, cardPresets(); the
 // engine resolves the name, so its sizes live in one place), or "custom" with the visitor's own
 // size. Lengths in mm, as the engine's options.card takes them.
-export const AUTO_CARD = 'auto';
+/** The card designed on when none is chosen: the engine's kDefaultCardPreset (card.h). */
+export const DEFAULT_CARD = 'a4';
 
 /** options.card for a size choice and, for "custom", the open card's width and height. */
 export function cardOption(size, widthMm, heightMm) {

@@ -1,10 +1,10 @@
 // The options panel: reads and writes its controls as one plain state object (what undo, redo
 // and the saved work hold), checks it with messages that say what to change, and turns it into
 // the engine's options.
-import { AUTO_CARD, cardOption } from './card-sizes.js';
+import { DEFAULT_CARD, cardOption } from './card-sizes.js';
 
 export const DEFAULT_OPTIONS = {
-  size: AUTO_CARD, widthMm: 277, heightMm: 190, paper: 'cardstock-250', yawDeg: 0,
+  size: DEFAULT_CARD, widthMm: 277, heightMm: 190, paper: 'cardstock-250', yawDeg: 0,
   autoScale: true, scale: 1000, minPatchWidthMm: 2, pitchMm: 0.5, construction: 'auto', colour: true,
 };
 

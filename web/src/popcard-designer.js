@@ -4,7 +4,7 @@
 // host page the outcome. The worker and the wasm are found relative to this module's URL, so
 // the element works from whatever path the host serves it.
 import { CardView } from './card-view.js';
-import { AUTO_CARD } from './card-sizes.js';
+import { DEFAULT_CARD } from './card-sizes.js';
 import { colourCanvas } from './colour-surface.js';
 import { EngineClient } from './engine-client.js';
 import { renderVerdict } from './verdict.js';
@@ -221,7 +221,7 @@ export class PopcardDesigner extends HTMLElement {
   // attribute re-designs, as the page keeps the last good model.
   async #design(model, onProgress, exports = [], exportOptions = {}) {
     try {
-      const cardName = this.getAttribute('card') ?? AUTO_CARD;
+      const cardName = this.getAttribute('card') ?? DEFAULT_CARD;
       const options = { card: checkCardName(cardName, 'the card attribute'), ...model.options };
       this.#setStatus('designing', 'Designing the card…');
       const engine = this.#engineClient();

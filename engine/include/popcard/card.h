@@ -65,6 +65,12 @@ struct CardPreset {
 /// iframe all offer these (the wasm API's cardPresets()).
 const std::vector<CardPreset>& cardPresets();
 
+/// The preset the CLI, the wasm API, the page, the element and the iframe design on when none is
+/// chosen: "a4". "auto" (the preset in which the model is largest, placement.h largestPreset) is
+/// a choice, not the default: the designer's costs are tuned on this card, and on the larger
+/// cards auto picks its cards measure further from their models (docs/tuning.md).
+inline constexpr const char* kDefaultCardPreset = "a4";
+
 /// The preset with this name, or InvalidArgument listing the known names.
 Result<CardPreset> cardPreset(const std::string& name);
 
