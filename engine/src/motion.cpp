@@ -265,22 +265,15 @@ Result<std::shared_ptr<PlanMotion::Impl>> buildMotion(const Plan& plan, const Mo
   m->plan = plan;
   m->tol = options.toleranceMm;
   const size_t n = plan.patches.size();
-  std::map<int32_t, size_t> indexOf;
-  std::vector<size_t> backs, floors;
-  for (size_t i = 0; i < n; ++i) {
-    const Patch& p = plan.patches[i];
-    if (!indexOf.emplace(p.id, i).second)
-      return Status(ErrorCode::InvalidArgument, "two patches have the id " + std::to_string(p.id));
+  auto index = detail::indexPatches(plan);
+  if (!index.isOk()) return index.status();
+  const std::map<int32_t, size_t>& indexOf = index.value().indexOf;
+  for (const Patch& p : plan.patches)
     for (const Point3& v : {p.frame.originMm, p.frame.xAxis, p.frame.uAxis})
       if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
         return Status(ErrorCode::InvalidArgument, "patch " + std::to_string(p.id) + " has a non-finite frame");
-    if (p.role == PatchRole::Back) backs.push_back(i);
-    if (p.role == PatchRole::Floor) floors.push_back(i);
-  }
-  if (backs.size() != 1 || floors.size() != 1)
-    return Status(ErrorCode::InvalidArgument, "the plan needs exactly one back and one floor patch");
-  m->back = backs[0];
-  m->floor = floors[0];
+  m->back = index.value().back;
+  m->floor = index.value().floor;
   m->kinds.assign(n, PoseStep::Solved);
   m->planes.assign(n, std::nullopt);
   m->sides = detail::foldSides(plan);

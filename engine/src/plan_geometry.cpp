@@ -160,4 +160,21 @@ std::vector<size_t> BoxGrid::query(const Box& box) const {
   return found;
 }
 
+Result<PatchIndex> indexPatches(const Plan& plan) {
+  PatchIndex out;
+  std::vector<size_t> backs, floors;
+  for (size_t i = 0; i < plan.patches.size(); ++i) {
+    const Patch& p = plan.patches[i];
+    if (!out.indexOf.emplace(p.id, i).second)
+      return Status(ErrorCode::InvalidArgument, "two patches have the id " + std::to_string(p.id));
+    if (p.role == PatchRole::Back) backs.push_back(i);
+    if (p.role == PatchRole::Floor) floors.push_back(i);
+  }
+  if (backs.size() != 1 || floors.size() != 1)
+    return Status(ErrorCode::InvalidArgument, "the plan needs exactly one back and one floor patch");
+  out.back = backs[0];
+  out.floor = floors[0];
+  return out;
+}
+
 }  // namespace popcard::detail

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "popcard/plan.h"
+#include "popcard/status.h"
 
 namespace popcard::detail {
 
@@ -47,6 +49,15 @@ struct Box {
 struct Edge {
   PlanPoint a, b;
 };
+
+/// Where each patch id sits in plan.patches, and the indices of the back and the floor.
+struct PatchIndex {
+  std::map<int32_t, size_t> indexOf;
+  size_t back = 0, floor = 0;
+};
+/// InvalidArgument when two patches share an id or the plan lacks exactly one back and one
+/// floor patch: what the motion and the stability tests need before they can hold B and F.
+Result<PatchIndex> indexPatches(const Plan& plan);
 
 /// The rings of a polygon oriented so the region lies left of every edge (outer
 /// counter-clockwise, holes clockwise), whatever orientation the input used.

@@ -164,13 +164,10 @@ Result<StabilityReport> checkRigidity(const Plan& plan, const CheckOptions& opti
   const double scale = std::max(plan.backHeightMm, plan.floorDepthMm);
   auto motion = planMotion(plan, {tol});
   if (!motion.isOk()) return motion.status();
-  size_t back = 0, floor = 0;
-  std::map<int32_t, size_t> indexOf;
-  for (size_t i = 0; i < plan.patches.size(); ++i) {
-    indexOf[plan.patches[i].id] = i;
-    if (plan.patches[i].role == PatchRole::Back) back = i;
-    if (plan.patches[i].role == PatchRole::Floor) floor = i;
-  }
+  auto index = detail::indexPatches(plan);
+  if (!index.isOk()) return index.status();
+  const std::map<int32_t, size_t>& indexOf = index.value().indexOf;
+  const size_t back = index.value().back, floor = index.value().floor;
   // Hinges: folds long enough whose two patches agree on where they are at 90 degrees.
   std::vector<std::pair<size_t, size_t>> folds;  // (fold index, patch a, via indexOf)
   for (size_t k = 0; k < plan.folds.size(); ++k) {

@@ -48,20 +48,13 @@ Result<StabilityReport> checkStability(const Plan& plan, const CheckOptions& opt
   if (options.allowNonParallel) return detail::checkRigidity(plan, options);
 
   const size_t n = plan.patches.size();
-  std::map<int32_t, size_t> indexOf;
-  std::vector<size_t> backs, floors;
-  for (size_t i = 0; i < n; ++i) {
-    const Patch& p = plan.patches[i];
-    if (!indexOf.emplace(p.id, i).second)
-      return Status(ErrorCode::InvalidArgument, "two patches have the id " + std::to_string(p.id));
+  auto index = detail::indexPatches(plan);
+  if (!index.isOk()) return index.status();
+  const std::map<int32_t, size_t>& indexOf = index.value().indexOf;
+  for (const Patch& p : plan.patches)
     if (!parallelPlaneOf(p.frame, tol))
       return Status(ErrorCode::UnsupportedFeature,
                     "patch " + std::to_string(p.id) + " is not on a V or H plane");
-    if (p.role == PatchRole::Back) backs.push_back(i);
-    if (p.role == PatchRole::Floor) floors.push_back(i);
-  }
-  if (backs.size() != 1 || floors.size() != 1)
-    return Status(ErrorCode::InvalidArgument, "the plan needs exactly one back and one floor patch");
 
   // Distinct pins per pair of patches, from where both patches put each fold.
   std::map<std::pair<size_t, size_t>, std::vector<Pin>> pins;
@@ -85,7 +78,7 @@ Result<StabilityReport> checkStability(const Plan& plan, const CheckOptions& opt
 
   StabilityReport report;
   std::vector<bool> held(n, false);
-  held[backs[0]] = held[floors[0]] = true;
+  held[index.value().back] = held[index.value().floor] = true;
   const auto pinsToHeld = [&](size_t p) {
     std::vector<Pin> found;
     for (const auto& [q, list] : neighbours[p])
