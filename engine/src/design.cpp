@@ -1,14 +1,12 @@
-// designParallel: slice -> connect -> stabilise -> plan -> exact checks, with fallbacks, so
-// that no plan that fails checkFoldability or checkStability is ever returned.
+// designParallel: a list of candidate fits (Fit), each built into a card (Fitter::build: slice ->
+// connect -> stabilise -> plan -> exact checks, down the fallback ladder kLadder) and measured
+// against the model, and the card kept chosen from them (choose), so that no plan that fails
+// checkFoldability or checkStability is ever returned.
 //
-// Fallback ladder: (1) the full staircases with supports; (2) strips holding a patch that
-// propagation could not prove rigid are re-sliced as boxes B - H - V - F; (3) every strip a
-// box. A box column is B - H - V - F, a 2-path with three distinct pins, so (3) is stable
-// patch by patch, and fusing equal planes across strips only adds rigidity.
-//
-// Construction::Auto runs the ladder twice, from (1) and from (3), and keeps the card the
-// metrics of fidelity.h score better: on rounded shapes the supports a staircase needs cut steps
-// out of its silhouette, and the plain boxes show the model better.
+// Construction::Auto builds staircase and box cards, each with the default costs and surface
+// first, and keeps the card the metrics of fidelity.h score better: on rounded shapes the
+// supports a staircase needs cut steps out of its silhouette, and the plain boxes show the
+// model better.
 #include "popcard/design.h"
 
 #include <algorithm>
@@ -264,6 +262,133 @@ struct FitInputs {
   bool mirror = false;  ///< mirror the left half's strips onto the right (mirrorSymmetric maps)
 };
 
+// The fallback ladder, climbed while a rung's card cannot be proven rigid or fails the exact
+// checks: the strips as the construction fits them; then the strips holding a patch that
+// propagation could not prove rigid re-sliced as boxes B - H - V - F; then every strip a box.
+// A box column is a 2-path with three distinct pins, so the last rung is stable patch by patch,
+// and fusing equal planes across strips only adds rigidity. A card that fails the checks goes
+// straight to the last rung.
+enum class Rung : uint8_t { AsFitted, UnprovenStripsBoxed, AllStripsBoxed };
+constexpr Rung kLadder[] = {Rung::AsFitted, Rung::UnprovenStripsBoxed, Rung::AllStripsBoxed};
+constexpr size_t kRungs = sizeof(kLadder) / sizeof(kLadder[0]);
+
+// On each rung, how the stabilised grid is finished, in the order tried; the first finish that
+// passes the checks is kept. Coplanar extensions only take cells of B and F off their folds,
+// and holes keep every fold and patch frame (cutHoles), so the first should pass; if the checks
+// disagree all the same, the card is tried without holes, then without extensions. A finish
+// without holes is tried only when the one with them cut some, and one with extensions only
+// when they joined cells.
+struct Finish {
+  bool extend = false;
+  bool holes = false;
+};
+constexpr Finish kFinishes[] = {{true, true}, {true, false}, {false, true}, {false, false}};
+
+// The grid a climb ends on, its stabilisation and its checked plan, with what the finish changed.
+struct Climbed {
+  PlaneGrid grid;
+  detail::StabiliseOutcome outcome;
+  detail::Built built;  ///< valid
+  std::vector<detail::Hole> holes;
+  std::vector<detail::CellRegion> thin, openings;
+};
+
+// What every rung of one construction shares.
+struct Ladder {
+  const Maps45& maps;
+  const detail::SliceGuides& guides;
+  const detail::OpeningGuides& openingGuides;
+  const GridShape& shape;
+  const detail::SliceSettings& slice;
+  const detail::SupportSettings& support;
+  const CheckOptions& checks;
+  const std::vector<Strip>& strips;
+  const std::vector<bool>& carry;
+  const detail::Reservation& reserved;
+  bool mirror = false;
+  double gapMm = 0;
+
+  // Makes the strips of `rung` boxes (box[s]); whether any strip became one.
+  bool boxStrips(Rung rung, const detail::StabiliseOutcome& outcome, std::vector<bool>& box) const {
+    bool more = false;
+    for (size_t s = 0; s < strips.size(); ++s)
+      for (int c = strips[s].first; c <= strips[s].last && !box[s]; ++c)
+        if (rung == Rung::AllStripsBoxed || outcome.unstableColumn[size_t(c)]) box[s] = more = true;
+    return more;
+  }
+
+  // The strips sliced (box[s]: as a box), their reserved columns plain back and floor, and
+  // supports added until propagation proves every patch rigid or the rounds run out.
+  void sliceAndStabilise(const std::vector<bool>& box, Climbed& out, const DesignProgress& reached) const {
+    out.grid = detail::sliceStrips(maps, guides, shape, strips, box, slice, carry);
+    // A mirror-symmetric model's right half is its left half mirrored, supports included while
+    // they still prove every patch rigid.
+    if (mirror) detail::mirrorLeftHalf(out.grid);
+    for (int i = 0; i < int(reserved.columns.size()); ++i)
+      if (reserved.columns[size_t(i)])
+        for (int j = 0; j < shape.rows; ++j)
+          out.grid.keys[shape.cell(i, j)] = j < shape.topRows ? detail::kBackKey : detail::kFloorKey;
+    reached("stabilise", kSlicedShare);
+    out.outcome = detail::stabilise(out.grid, strips, support);
+    if (mirror && out.outcome.proven && !out.outcome.supports.empty()) {
+      PlaneGrid mirrored = out.grid;
+      detail::mirrorLeftHalf(mirrored);
+      detail::StabiliseOutcome again = detail::stabilise(mirrored, strips, support);
+      if (again.proven) {
+        out.grid = std::move(mirrored);
+        again.supports.insert(again.supports.begin(), out.outcome.supports.begin(), out.outcome.supports.end());
+        out.outcome = std::move(again);
+      }
+    }
+  }
+
+  // The first of kFinishes of out.grid that passes the checks, into out; when none does, out
+  // holds the last one tried.
+  Status finish(Climbed& out) const {
+    const PlaneGrid stabilised = std::move(out.grid);
+    PlaneGrid extended = stabilised;
+    detail::Extension extension = detail::extendCoplanar(extended, maps, gapMm);
+    out.thin = std::move(extension.thin);
+    bool cut = false;  // the last finish with holes cut some
+    for (const Finish& f : kFinishes) {
+      if ((f.extend && extension.joinedCells == 0) || (!f.holes && !cut)) continue;
+      out.grid = f.extend ? extended : stabilised;
+      out.holes.clear();
+      if (f.holes) {
+        out.holes = detail::cutHoles(out.grid, maps, openingGuides, gapMm);
+        cut = !out.holes.empty();
+      }
+      auto built = detail::buildChecked(out.grid, checks);
+      if (!built.isOk()) return built.status();
+      out.built = std::move(built).value();
+      out.openings = f.extend ? extension.openings : std::vector<detail::CellRegion>{};
+      if (out.built.valid) break;
+    }
+    return Status::ok();
+  }
+
+  // Climbs from the first rung with `box` (the strips the construction makes boxes) to the
+  // first card that passes the checks; box ends as the strips that became boxes. Internal when
+  // even the last rung fails them (a bug).
+  Result<Climbed> climb(std::vector<bool>& box, const DesignProgress& reached) const {
+    Climbed out;
+    for (size_t rung = 0;;) {
+      sliceAndStabilise(box, out, reached);
+      const bool last = rung + 1 == kRungs;
+      if (!out.outcome.proven && !last && boxStrips(kLadder[rung + 1], out.outcome, box)) {
+        ++rung;
+        continue;
+      }
+      reached("checks", kStabilisedShare);
+      if (Status s = finish(out); !s.isOk()) return s;
+      if (out.built.valid) return out;
+      if (last) return Status(ErrorCode::Internal, "the box fallback failed the checks: " + out.built.why);
+      boxStrips(Rung::AllStripsBoxed, out.outcome, box);
+      rung = kRungs - 1;
+    }
+  }
+};
+
 // One construction, start to finish (validated options): its stages go to `reached` with
 // fractions of its own run. The strips over any of carryColumns (empty: none) carry floating
 // parts (sliceStrips). withSills adds sills (detail::addSills) to the openings. The columns of
@@ -297,7 +422,6 @@ Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGu
   if (mirror) chosen = detail::mirroredStrips(chosen, shape.columns);
   const std::vector<Strip> strips = splitAtReservations(std::move(chosen), reserved.columns);
   const bool boxesChosen = construction == Construction::Box;
-  std::vector<bool> box(strips.size(), boxesChosen);
   std::vector<bool> carry;
   if (!carryColumns.empty())
     for (const Strip& strip : strips)
@@ -306,180 +430,123 @@ Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGu
   CheckOptions checks;
   checks.minHingeLengthMm = options.minFoldLengthMm;
 
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    PlaneGrid grid = detail::sliceStrips(maps, guides, shape, strips, box, slice, carry);
-    // A mirror-symmetric model's right half is its left half mirrored, supports included while
-    // they still prove every patch rigid.
-    if (mirror) detail::mirrorLeftHalf(grid);
-    for (int i = 0; i < int(reserved.columns.size()); ++i)
-      if (reserved.columns[size_t(i)])
-        for (int j = 0; j < shape.rows; ++j) grid.keys[shape.cell(i, j)] = j < shape.topRows ? detail::kBackKey : detail::kFloorKey;
-    reached("stabilise", kSlicedShare);
-    detail::StabiliseOutcome outcome = detail::stabilise(grid, strips, support);
-    if (mirror && outcome.proven && !outcome.supports.empty()) {
-      PlaneGrid mirrored = grid;
-      detail::mirrorLeftHalf(mirrored);
-      detail::StabiliseOutcome again = detail::stabilise(mirrored, strips, support);
-      if (again.proven) {
-        grid = std::move(mirrored);
-        again.supports.insert(again.supports.begin(), outcome.supports.begin(), outcome.supports.end());
-        outcome = std::move(again);
+  std::vector<bool> box(strips.size(), boxesChosen);
+  const Ladder ladder{maps, guides, openingGuides, shape, slice, support, checks, strips, carry, reserved, mirror, options.gapMm};
+  auto climbed = ladder.climb(box, reached);
+  if (!climbed.isOk()) return climbed.status();
+  PlaneGrid& grid = climbed.value().grid;
+  const detail::StabiliseOutcome& outcome = climbed.value().outcome;
+  detail::Built& built = climbed.value().built;
+  const std::vector<detail::Hole>& holes = climbed.value().holes;
+  const std::vector<detail::CellRegion>& thin = climbed.value().thin;
+  const std::vector<detail::CellRegion>& openings = climbed.value().openings;
+  // Sills only change cells in and under an opening; a card they leave unproven keeps none.
+  std::vector<detail::Sill> sills;
+  if (withSills && !holes.empty()) {
+    PlaneGrid withFlaps = grid;
+    std::vector<detail::Sill> added = detail::addSills(withFlaps, maps, mirror);
+    if (!added.empty()) {
+      auto rebuilt = detail::buildChecked(withFlaps, checks);
+      if (!rebuilt.isOk()) return rebuilt.status();
+      if (rebuilt.value().valid) {
+        grid = std::move(withFlaps);
+        built = std::move(rebuilt).value();
+        sills = std::move(added);
       }
     }
-    if (!outcome.proven && attempt < 2) {
-      bool more = false;
-      for (size_t s = 0; s < strips.size(); ++s)
-        for (int c = strips[s].first; c <= strips[s].last && !box[s]; ++c)
-          if (attempt == 1 || outcome.unstableColumn[size_t(c)]) box[s] = more = true;
-      if (more) continue;
-    }
-    // Coplanar extensions only take cells of B and F off their folds, and holes keep every fold
-    // and patch frame (cutHoles); if the checks disagree all the same, the design is tried
-    // without holes, then without extensions, before any fallback.
-    const PlaneGrid stabilised = grid;
-    reached("checks", kStabilisedShare);
-    Result<detail::Built> built = Status(ErrorCode::Internal, "not built");
-    std::vector<detail::Hole> holes;
-    std::vector<detail::CellRegion> thin, openings;
-    for (const bool extend : {true, false}) {
-      grid = stabilised;
-      if (extend) {
-        detail::Extension extension = detail::extendCoplanar(grid, maps, options.gapMm);
-        thin = std::move(extension.thin);
-        openings = std::move(extension.openings);
-        if (extension.joinedCells == 0) continue;
-      } else {
-        openings.clear();
-      }
-      const PlaneGrid solid = grid;
-      holes = detail::cutHoles(grid, maps, openingGuides, options.gapMm);
-      built = detail::buildChecked(grid, checks);
-      if (!built.isOk()) return built.status();
-      if (!built.value().valid && !holes.empty()) {
-        grid = solid;
-        holes.clear();
-        built = detail::buildChecked(grid, checks);
-        if (!built.isOk()) return built.status();
-      }
-      if (built.value().valid) break;
-    }
-    if (!built.value().valid) {
-      if (attempt < 2) {
-        std::fill(box.begin(), box.end(), true);
-        attempt = 1;  // next round is the all-box construction
-        continue;
-      }
-      return Status(ErrorCode::Internal, "the box fallback failed the checks: " + built.value().why);
-    }
-    // Sills only change cells in and under an opening; a card they leave unproven keeps none.
-    std::vector<detail::Sill> sills;
-    if (withSills && !holes.empty()) {
-      PlaneGrid withFlaps = grid;
-      std::vector<detail::Sill> added = detail::addSills(withFlaps, maps, mirror);
-      if (!added.empty()) {
-        auto rebuilt = detail::buildChecked(withFlaps, checks);
-        if (!rebuilt.isOk()) return rebuilt.status();
-        if (rebuilt.value().valid) {
-          grid = std::move(withFlaps);
-          built = std::move(rebuilt);
-          sills = std::move(added);
-        }
-      }
-    }
-    // Thesis 5.2.2: weak patches get supports; the result is analysed again either way.
-    reached("strength", kCheckedShare);
-    auto analysis = analyseStrength(built.value().plan, card.paper, options.strength);
-    if (!analysis.isOk()) return analysis.status();
-    StrengthReport strength = std::move(analysis).value();
-    const size_t weakBefore = strength.weakCount;
-    std::vector<detail::Strengthening> strengthened;
-    if (options.weakPatches == WeakPatchMode::Correct && weakBefore > 0) {
-      const detail::StrengthenSettings settings{options.strength,        card.paper,         options.correction,
-                                                options.maxCorrectionRounds, support.widthCells, checks};
-      auto added = detail::strengthen(grid, built.value(), strength, settings);
-      if (!added.isOk()) return added.status();
-      strengthened = std::move(added).value();
-    }
-    const detail::Patches& patches = built.value().patches;
-    size_t smoothedHoles = 0;
-    Plan plan = detail::smoothHoleOutlines(built.value().plan, maps, checks, smoothedHoles);
-    // A sill's post and flap sides run on along an opening's sides: one cut each, as the FOLD
-    // reader also draws them.
-    plan.cuts = detail::straightCuts(plan.cuts);
-    if (smoothedHoles > 0) {  // the strength of the plan returned, to the letter
-      auto again = analyseStrength(plan, card.paper, options.strength);
-      if (!again.isOk()) return again.status();
-      strength = std::move(again).value();
-    }
-
-    Design design;
-    DesignReport& r = design.report;
-    r.foldable = true;
-    r.stable = true;
-    r.stripCount = strips.size();
-    describe(plan, grid, patches, r);
-    segmentLosses(inputs.modelMaps, inputs.modelSegmentation, grid, options.gapMm, size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r,
-                  reserved.shownDepthMm);
-    for (const detail::CellRegion& t : thin)
-      r.changes.push_back(changeOverColumns(
-          DesignChange::Kind::Dropped, t.first, t.last, p,
-          std::to_string(t.cells) + " cells in the plane of a patch beside them are thinner than the minimum patch width (" +
-              detail::mm(shape.minWidthCells * p) + " mm): the card cannot cut them"));
-    for (const detail::Support& s : outcome.supports) {
-      r.changes.push_back(changeOverColumns(
-          s.leg ? DesignChange::Kind::Leg : DesignChange::Kind::Beam, s.first, s.last, p,
-          s.leg ? "a V patch on a chain of more than two patches extended down to the floor"
-                : "an H patch on a chain of more than two patches extended back to the back"));
-      (s.leg ? r.legCount : r.beamCount) += 1;
-    }
-    for (const detail::CellRegion& o : openings)
-      r.changes.push_back(changeOverColumns(DesignChange::Kind::Hole, o.first, o.last, p,
-                                            "cut out: a thin feature joined beside it walls it off, and the model shows "
-                                            "the back or floor there (" +
-                                                std::to_string(o.cells) + " cells)"));
-    r.holeCount += openings.size();
-    for (const detail::Hole& h : holes) {
-      r.changes.push_back(changeOverColumns(
-          DesignChange::Kind::Hole, h.first, h.last, p,
-          "cut out: the model shows the back or floor through it (" + std::to_string(h.cells) + " cells)"));
-      ++r.holeCount;
-    }
-    for (const detail::Sill& sill : sills)
-      r.changes.push_back(changeOverColumns(
-          DesignChange::Kind::Sill, sill.first, sill.last, p,
-          "a flap folded back from under an opening, " + detail::mm(sill.heightMm) +
-              " mm high, shows the surface seen through it; a post " + detail::mm(sill.backDepthMm) +
-              " mm in front of the back, at x " + detail::mm(sill.postFirst * p) + "-" +
-              detail::mm((sill.postLast + 1) * p) + " mm, holds it (" + std::to_string(sill.cells) + " cells changed)"));
-    for (const detail::Strengthening& st : strengthened) {
-      r.changes.push_back(changeOverColumns(DesignChange::Kind::Strengthened, st.first, st.last, p, st.reason));
-      ++r.strengthenedCount;
-      r.strengthenedCells += st.cells;
-    }
-    r.weakThresholdMm = strength.thresholdMm;
-    r.weakCount = strength.weakCount;
-    r.weakBeforeCorrection = weakBefore;
-    for (const PatchStrength& ps : strength.patches)
-      r.strength.push_back({ps.patchId, ps.standingMaxMm, ps.lyingMaxMm, ps.weak});
-    for (size_t s = 0; s < strips.size(); ++s)
-      if (box[s] && !boxesChosen) {
-        r.changes.push_back(changeOverColumns(
-            DesignChange::Kind::Fallback, strips[s].first, strips[s].last, p,
-            "its staircase could not be proven rigid within the support rounds; rebuilt as one box"));
-        ++r.fallbackStripCount;
-      }
-    std::stable_sort(r.changes.begin(), r.changes.end(), [](const DesignChange& a, const DesignChange& b) {
-      return a.kind != b.kind ? a.kind < b.kind : a.xMinMm < b.xMinMm;
-    });
-    r.construction = construction;
-    r.surfaceMissCostMm = options.surfaceMissCostMm;
-    r.frontWeight = options.frontWeight;
-    r.stripGapMm = options.stripGapMm;
-    design.plan = std::move(plan);
-    design.strength = std::move(strength);
-    return design;
   }
-  return Status(ErrorCode::Internal, "the designer ran out of fallbacks");
+  // Thesis 5.2.2: weak patches get supports; the result is analysed again either way.
+  reached("strength", kCheckedShare);
+  auto analysis = analyseStrength(built.plan, card.paper, options.strength);
+  if (!analysis.isOk()) return analysis.status();
+  StrengthReport strength = std::move(analysis).value();
+  const size_t weakBefore = strength.weakCount;
+  std::vector<detail::Strengthening> strengthened;
+  if (options.weakPatches == WeakPatchMode::Correct && weakBefore > 0) {
+    const detail::StrengthenSettings settings{options.strength,        card.paper,         options.correction,
+                                              options.maxCorrectionRounds, support.widthCells, checks};
+    auto added = detail::strengthen(grid, built, strength, settings);
+    if (!added.isOk()) return added.status();
+    strengthened = std::move(added).value();
+  }
+  const detail::Patches& patches = built.patches;
+  size_t smoothedHoles = 0;
+  Plan plan = detail::smoothHoleOutlines(built.plan, maps, checks, smoothedHoles);
+  // A sill's post and flap sides run on along an opening's sides: one cut each, as the FOLD
+  // reader also draws them.
+  plan.cuts = detail::straightCuts(plan.cuts);
+  if (smoothedHoles > 0) {  // the strength of the plan returned, to the letter
+    auto again = analyseStrength(plan, card.paper, options.strength);
+    if (!again.isOk()) return again.status();
+    strength = std::move(again).value();
+  }
+
+  Design design;
+  DesignReport& r = design.report;
+  r.foldable = true;
+  r.stable = true;
+  r.stripCount = strips.size();
+  describe(plan, grid, patches, r);
+  segmentLosses(inputs.modelMaps, inputs.modelSegmentation, grid, options.gapMm, size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r,
+                reserved.shownDepthMm);
+  for (const detail::CellRegion& t : thin)
+    r.changes.push_back(changeOverColumns(
+        DesignChange::Kind::Dropped, t.first, t.last, p,
+        std::to_string(t.cells) + " cells in the plane of a patch beside them are thinner than the minimum patch width (" +
+            detail::mm(shape.minWidthCells * p) + " mm): the card cannot cut them"));
+  for (const detail::Support& s : outcome.supports) {
+    r.changes.push_back(changeOverColumns(
+        s.leg ? DesignChange::Kind::Leg : DesignChange::Kind::Beam, s.first, s.last, p,
+        s.leg ? "a V patch on a chain of more than two patches extended down to the floor"
+              : "an H patch on a chain of more than two patches extended back to the back"));
+    (s.leg ? r.legCount : r.beamCount) += 1;
+  }
+  for (const detail::CellRegion& o : openings)
+    r.changes.push_back(changeOverColumns(DesignChange::Kind::Hole, o.first, o.last, p,
+                                          "cut out: a thin feature joined beside it walls it off, and the model shows "
+                                          "the back or floor there (" +
+                                              std::to_string(o.cells) + " cells)"));
+  r.holeCount += openings.size();
+  for (const detail::Hole& h : holes) {
+    r.changes.push_back(changeOverColumns(
+        DesignChange::Kind::Hole, h.first, h.last, p,
+        "cut out: the model shows the back or floor through it (" + std::to_string(h.cells) + " cells)"));
+    ++r.holeCount;
+  }
+  for (const detail::Sill& sill : sills)
+    r.changes.push_back(changeOverColumns(
+        DesignChange::Kind::Sill, sill.first, sill.last, p,
+        "a flap folded back from under an opening, " + detail::mm(sill.heightMm) +
+            " mm high, shows the surface seen through it; a post " + detail::mm(sill.backDepthMm) +
+            " mm in front of the back, at x " + detail::mm(sill.postFirst * p) + "-" +
+            detail::mm((sill.postLast + 1) * p) + " mm, holds it (" + std::to_string(sill.cells) + " cells changed)"));
+  for (const detail::Strengthening& st : strengthened) {
+    r.changes.push_back(changeOverColumns(DesignChange::Kind::Strengthened, st.first, st.last, p, st.reason));
+    ++r.strengthenedCount;
+    r.strengthenedCells += st.cells;
+  }
+  r.weakThresholdMm = strength.thresholdMm;
+  r.weakCount = strength.weakCount;
+  r.weakBeforeCorrection = weakBefore;
+  for (const PatchStrength& ps : strength.patches)
+    r.strength.push_back({ps.patchId, ps.standingMaxMm, ps.lyingMaxMm, ps.weak});
+  for (size_t s = 0; s < strips.size(); ++s)
+    if (box[s] && !boxesChosen) {
+      r.changes.push_back(changeOverColumns(
+          DesignChange::Kind::Fallback, strips[s].first, strips[s].last, p,
+          "its staircase could not be proven rigid within the support rounds; rebuilt as one box"));
+      ++r.fallbackStripCount;
+    }
+  std::stable_sort(r.changes.begin(), r.changes.end(), [](const DesignChange& a, const DesignChange& b) {
+    return a.kind != b.kind ? a.kind < b.kind : a.xMinMm < b.xMinMm;
+  });
+  r.construction = construction;
+  r.surfaceMissCostMm = options.surfaceMissCostMm;
+  r.frontWeight = options.frontWeight;
+  r.stripGapMm = options.stripGapMm;
+  design.plan = std::move(plan);
+  design.strength = std::move(strength);
+  return design;
 }
 
 // What a card gets wrong by the metrics its report carries: the four percent differences, the
@@ -569,6 +636,149 @@ constexpr double kMirrorAllowance = 4 * detail::kScorePerCut;
 #endif
 constexpr std::launch kOtherThread = POPCARD_THREADS ? std::launch::async : std::launch::deferred;
 
+// One card the designer may build: its fit's costs and construction, and what else it is built
+// with. designParallel lists the fits it builds (one entry each); build(fit) makes the card.
+struct Fit {
+  /// The options, with this fit's costs (stripGapMm, surfaceMissCostMm, frontWeight).
+  DesignOptions costs;
+  Construction construction = Construction::Staircase;  ///< Staircase or Box
+  bool sills = false;  ///< openings get sills (detail::addSills)
+  /// Also fitted to the maps with thin parts widened (detail::widenThinParts); of the two cards,
+  /// the widened one is kept only when it scores less.
+  bool alsoWidened = false;
+  bool mirrored = false;  ///< the right half's strips the left's mirror image (mirrorSymmetric maps)
+  /// Columns kept plain back and floor, for v-structures (vstage.h); empty: none.
+  detail::Reservation reserved;
+};
+
+// What the cards of one design share, computed once: the metrics, the model's contours, the
+// maps with thin parts widened, and the guides of both maps.
+class Fitter {
+ public:
+  Fitter(const Maps45& maps, const Segmentation& segmentation, const Card& card, const DesignOptions& options)
+      : maps_(maps),
+        segmentation_(segmentation),
+        card_(card),
+        metrics_(metricsAt(maps.pitchMm)),
+        model_(detail::modelContours(maps, metrics_.contourDepthJumpMm, metrics_.contourCreaseDeg)),
+        widened_(detail::widenThinParts(
+            maps, segmentation, cellsFor(std::max(options.minPatchWidthMm, options.minFoldLengthMm), maps.pitchMm))),
+        widen_(widened_.cells > 0),
+        guides_(detail::sliceGuides(maps, model_)),
+        openingGuides_(detail::openingGuides(maps)),
+        thickGuides_(widen_ ? detail::sliceGuides(widened_.maps,
+                                                  detail::modelContours(widened_.maps, metrics_.contourDepthJumpMm,
+                                                                        metrics_.contourCreaseDeg))
+                            : detail::SliceGuides{}),
+        thickOpeningGuides_(widen_ ? detail::openingGuides(widened_.maps) : detail::OpeningGuides{}) {}
+
+  // The card of `fit`, measured (report.fidelity); its stages go to `progress`.
+  Result<Design> build(const Fit& fit, const DesignProgress& progress) const {
+    auto design = fitted(fit.mirrored ? mirroredOwn_ : own_, fit, progress);
+    // Widening thin parts shows them, and costs what the widened cells and their cuts add (the
+    // spider's many legs become more paper than spider): the widened fit is one more card, kept
+    // only when it gets less wrong.
+    if (!fit.alsoWidened || !widen_ || !design.isOk()) return design;
+    auto other = fitted(thick_, fit, silent_);
+    if (!other.isOk()) return other.status();
+    if (mismatchScore(other.value().report) < mismatchScore(design.value().report)) return other;
+    return design;
+  }
+
+  const FidelityOptions& metrics() const { return metrics_; }
+  const detail::ModelContours& model() const { return model_; }
+
+ private:
+  // The report's metrics: the default tolerances at the maps' pitch. The model's contours at
+  // those serve the fit and the metrics of every card; where thin parts were widened, the fit
+  // reads the widened maps' contours.
+  static FidelityOptions metricsAt(double pitchMm) {
+    FidelityOptions metrics;
+    metrics.pitchMm = pitchMm;
+    return metrics;
+  }
+
+  Result<Design> fitted(const FitInputs& inputs, const Fit& fit, const DesignProgress& progress) const {
+    const bool thin = &inputs == &thick_;
+    const detail::SliceGuides& sliceGuides = thin ? thickGuides_ : guides_;
+    const detail::OpeningGuides& holeGuides = thin ? thickOpeningGuides_ : openingGuides_;
+    auto design = designConstruction(inputs, sliceGuides, holeGuides, card_, fit.costs, fit.construction, fit.sills,
+                                     progress, {}, fit.reserved);
+    if (!design.isOk()) return design;
+    if (Status s = measure(design.value(), maps_, model_, card_, metrics_); !s.isOk()) return s;
+    // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
+    // down to the floor, which the fit priced too high to build. Its strips are tried again
+    // carrying it, and the card that gets less wrong is kept.
+    const std::vector<bool> carried = droppedColumns(design.value().report, segmentation_, maps_);
+    if (carried.empty()) return design;
+    auto again = designConstruction(inputs, sliceGuides, holeGuides, card_, fit.costs, fit.construction, fit.sills,
+                                    silent_, carried, fit.reserved);
+    if (!again.isOk()) return again.status();
+    if (Status s = measure(again.value(), maps_, model_, card_, metrics_); !s.isOk()) return s;
+    if (mismatchScore(again.value().report) < mismatchScore(design.value().report)) return again;
+    return design;
+  }
+
+  const Maps45& maps_;
+  const Segmentation& segmentation_;
+  const Card& card_;
+  const FidelityOptions metrics_;
+  const detail::ModelContours model_;
+  const detail::Widened widened_;
+  const bool widen_;
+  const FitInputs own_{maps_, segmentation_, maps_, segmentation_};
+  const FitInputs mirroredOwn_{maps_, segmentation_, maps_, segmentation_, true};
+  const FitInputs thick_{widened_.maps, widened_.segmentation, maps_, segmentation_};
+  const detail::SliceGuides guides_;
+  const detail::OpeningGuides openingGuides_;
+  const detail::SliceGuides thickGuides_;
+  const detail::OpeningGuides thickOpeningGuides_;
+  const DesignProgress silent_ = [](std::string_view, double) {};
+};
+
+// Which thread builds a card: the calling one, or natively a second one meanwhile (wasm, which
+// has no threads: after the calling thread's cards).
+enum class Lane : uint8_t { Calling, Other };
+
+// A card to build, where, and what it tells of its progress.
+struct Candidate {
+  Fit fit;
+  Lane lane = Lane::Calling;
+  DesignProgress progress;
+};
+
+// The cards of `candidates`, in their order; afterCalling (if any) runs once the calling
+// thread's cards are built. No card depends on another.
+std::vector<Result<Design>> buildAll(const Fitter& fitter, const std::vector<Candidate>& candidates,
+                                     const std::function<void()>& afterCalling = {}) {
+  const auto buildLane = [&](Lane lane) {
+    std::vector<Result<Design>> made;
+    for (const Candidate& c : candidates)
+      if (c.lane == lane) made.push_back(fitter.build(c.fit, c.progress));
+    return made;
+  };
+  auto others = std::async(kOtherThread, buildLane, Lane::Other);
+  std::vector<Result<Design>> mine = buildLane(Lane::Calling);
+  if (afterCalling) afterCalling();
+  std::vector<Result<Design>> theirs = others.get();
+  std::vector<Result<Design>> cards;
+  size_t m = 0, t = 0;
+  for (const Candidate& c : candidates) cards.push_back(std::move(c.lane == Lane::Calling ? mine[m++] : theirs[t++]));
+  return cards;
+}
+
+// The card kept: the closest (mismatchScore), of those that clear the naive card's bar when any
+// does; a tie keeps the earlier card.
+size_t choose(const std::vector<Result<Design>>& cards) {
+  size_t best = 0;
+  for (size_t k = 1; k < cards.size(); ++k) {
+    const DesignReport& r = cards[k].value().report;
+    const DesignReport& b = cards[best].value().report;
+    if (r.beatsBaseline != b.beatsBaseline ? r.beatsBaseline : mismatchScore(r) < mismatchScore(b)) best = k;
+  }
+  return best;
+}
+
 }  // namespace
 
 const char* constructionName(Construction construction) {
@@ -601,64 +811,13 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   const auto share = [&reached](double from, double to) -> DesignProgress {
     return [&reached, from, to](std::string_view stage, double fraction) { reached(stage, from + (to - from) * fraction); };
   };
-  // The report's metrics: the default tolerances at the maps' pitch. The model's contours at
-  // those serve the fit and the metrics of every card built here; where thin parts were
-  // widened, the fit reads the widened maps' contours.
-  FidelityOptions metrics;
-  metrics.pitchMm = maps.pitchMm;
-  const detail::ModelContours model = detail::modelContours(maps, metrics.contourDepthJumpMm, metrics.contourCreaseDeg);
-  const detail::Widened widened = detail::widenThinParts(
-      maps, segmentation, cellsFor(std::max(options.minPatchWidthMm, options.minFoldLengthMm), maps.pitchMm));
-  const bool widen = widened.cells > 0;
-  const FitInputs own{maps, segmentation, maps, segmentation};
-  const FitInputs mirroredOwn{maps, segmentation, maps, segmentation, true};
-  const FitInputs thick{widened.maps, widened.segmentation, maps, segmentation};
-  const detail::SliceGuides guides = detail::sliceGuides(maps, model);
-  const detail::OpeningGuides openingGuides = detail::openingGuides(maps);
-  const detail::SliceGuides thickGuides =
-      widen ? detail::sliceGuides(widened.maps, detail::modelContours(widened.maps, metrics.contourDepthJumpMm,
-                                                                      metrics.contourCreaseDeg))
-            : detail::SliceGuides{};
-  const detail::OpeningGuides thickOpeningGuides = widen ? detail::openingGuides(widened.maps) : detail::OpeningGuides{};
+  const Fitter fitter(maps, segmentation, card, options);
+  const FidelityOptions& metrics = fitter.metrics();
+  const detail::ModelContours& model = fitter.model();
   const DesignProgress silent = [](std::string_view, double) {};
-  const auto fitted = [&](const FitInputs& inputs, const DesignOptions& fit, Construction construction,
-                          const DesignProgress& progress, bool withSills,
-                          const detail::Reservation& reserved = {}) -> Result<Design> {
-    const bool thin = &inputs == &thick;
-    const detail::SliceGuides& sliceGuides = thin ? thickGuides : guides;
-    const detail::OpeningGuides& holeGuides = thin ? thickOpeningGuides : openingGuides;
-    auto design = designConstruction(inputs, sliceGuides, holeGuides, card, fit, construction, withSills, progress, {}, reserved);
-    if (!design.isOk()) return design;
-    if (Status s = measure(design.value(), maps, model, card, metrics); !s.isOk()) return s;
-    // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
-    // down to the floor, which the fit priced too high to build. Its strips are tried again
-    // carrying it, and the card that gets less wrong is kept.
-    const std::vector<bool> carried = droppedColumns(design.value().report, segmentation, maps);
-    if (carried.empty()) return design;
-    auto again = designConstruction(inputs, sliceGuides, holeGuides, card, fit, construction, withSills, silent, carried,
-                                    reserved);
-    if (!again.isOk()) return again.status();
-    if (Status s = measure(again.value(), maps, model, card, metrics); !s.isOk()) return s;
-    if (mismatchScore(again.value().report) < mismatchScore(design.value().report)) return again;
-    return design;
-  };
-  const auto measured = [&](const DesignOptions& fit, Construction construction, const DesignProgress& progress,
-                            bool withSills = false, const detail::Reservation& reserved = {}) {
-    return fitted(own, fit, construction, progress, withSills, reserved);
-  };
-  // Widening thin parts shows them, and costs what the widened cells and their cuts add (the
-  // spider's many legs become more paper than spider): the widened fit is one more candidate,
-  // kept only when it gets less wrong.
-  const auto thicker = [&](Result<Design> design, Construction construction) -> Result<Design> {
-    if (!widen || !design.isOk()) return design;
-    auto other = fitted(thick, options, construction, silent, false);
-    if (!other.isOk()) return other.status();
-    if (mismatchScore(other.value().report) < mismatchScore(design.value().report)) return other;
-    return design;
-  };
   // VFolds::Auto: each v-structure the v-stage finds is tried on the card kept, with the same
   // fit and construction, and stays only if that card passes the checks and scores better.
-  const auto withVStructures = [&](Design& kept) -> Status {
+  const auto withVStructures = [&](Design& kept, const Fit& keptFit) -> Status {
     if (options.vFolds != VFolds::Auto) return Status::ok();
     reached("v-folds", 0.97);
     detail::VStageSettings settings;
@@ -676,10 +835,9 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       report.vCandidates.push_back(std::move(ch));
     };
     for (const detail::VRejection& r : stage.rejected) note(r.segmentId, r.xMinMm, r.xMaxMm, "not a v candidate: " + r.reason);
-    DesignOptions fit = options;
-    fit.surfaceMissCostMm = report.surfaceMissCostMm;
-    fit.frontWeight = report.frontWeight;
-    fit.stripGapMm = report.stripGapMm;
+    // The kept card's fit, on the model's own maps.
+    Fit fit = keptFit;
+    fit.alsoWidened = fit.mirrored = false;
     std::vector<detail::VStructure> built;
     detail::Reservation reserved;
     reserved.columns.assign(size_t(maps.columns), false);
@@ -695,8 +853,8 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       for (size_t c = 0; c < view.shownDepthMm.size(); ++c)
         if (!std::isnan(view.shownDepthMm[c]) && !(view.shownDepthMm[c] <= trial.shownDepthMm[c]))
           trial.shownDepthMm[c] = view.shownDepthMm[c];
-      // Only the rescue cards (beatBaselineStripGapMm) have their own strip gap, and sills.
-      auto card2 = measured(fit, report.construction, silent, fit.stripGapMm != options.stripGapMm, trial);
+      fit.reserved = trial;
+      auto card2 = fitter.build(fit, silent);
       if (!card2.isOk()) return card2.status();
       Plan plan = card2.value().plan;
       std::string why;
@@ -772,52 +930,50 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     }
     return Status::ok();
   };
-  if (options.construction != Construction::Auto) {
-    auto one = thicker(measured(options, options.construction, share(0, 1)), options.construction);
-    if (!one.isOk()) return one;
-    if (Status s = withVStructures(one.value()); !s.isOk()) return s;
-    one.value().report.grade = gradeDesign(one.value().report);
-    reached("done", 1);
-    return one;
-  }
+  // The cards, in the order ties keep them. Staircase or Box alone: that construction's card,
+  // also fitted to the thin parts widened. Auto: each construction with the default costs (and
+  // widened), staircases, the thesis' construction, before boxes, and each again surface first
+  // after its default fit (surfaceFirstMissCostMm), unless that fit equals the default one.
+  const bool autoConstruction = options.construction == Construction::Auto;
   DesignOptions surfaceFirst = options;
   surfaceFirst.surfaceMissCostMm = options.surfaceFirstMissCostMm;
   surfaceFirst.frontWeight = options.surfaceFirstFrontWeight;
-  const bool refit = options.surfaceFirstMissCostMm > 0 && (options.surfaceFirstMissCostMm != options.surfaceMissCostMm ||
-                                                            options.surfaceFirstFrontWeight != options.frontWeight);
-  // Natively two threads make the cards, each one staircase card and one box card, so that
+  const bool refit = autoConstruction && options.surfaceFirstMissCostMm > 0 &&
+                     (options.surfaceFirstMissCostMm != options.surfaceMissCostMm ||
+                      options.surfaceFirstFrontWeight != options.frontWeight);
+  const auto fit = [](const DesignOptions& costs, Construction construction, bool widened, bool sills = false) {
+    Fit f;
+    f.costs = costs;
+    f.construction = construction;
+    f.alsoWidened = widened;
+    f.sills = sills;
+    return f;
+  };
+  // Natively two threads make Auto's cards, each one staircase card and one box card, so that
   // they finish together (a staircase fit takes longer): the calling thread the default
   // staircases, then the surface-first boxes; the other the surface-first staircases, then the
-  // default boxes (wasm, without threads: after the first two). Without the surface-first fit
-  // each makes one default card. Progress is told on the calling thread: its staircases report
-  // their stages, its boxes only that they start.
+  // default boxes. Without the surface-first fit each makes one default card. Progress is told
+  // on the calling thread: its staircases report their stages, its boxes only that they start.
   const double stairsShare = refit ? kStaircaseShare / 2 : kStaircaseShare;
   const DesignProgress refitStarts = [&reached, stairsShare](std::string_view, double) {
     reached("refit", stairsShare);
   };
-  auto others = std::async(kOtherThread, [&] {
-    std::vector<Result<Design>> made;
-    if (refit) made.push_back(measured(surfaceFirst, Construction::Staircase, silent));
-    made.push_back(thicker(measured(options, Construction::Box, silent), Construction::Box));
-    return made;
+  std::vector<Candidate> candidates;
+  if (!autoConstruction) {
+    candidates.push_back({fit(options, options.construction, true), Lane::Calling, share(0, 1)});
+  } else {
+    candidates.push_back({fit(options, Construction::Staircase, true), Lane::Calling, share(0, stairsShare)});
+    if (refit) candidates.push_back({fit(surfaceFirst, Construction::Staircase, false), Lane::Other, silent});
+    candidates.push_back({fit(options, Construction::Box, true), Lane::Other, silent});
+    if (refit) candidates.push_back({fit(surfaceFirst, Construction::Box, false), Lane::Calling, refitStarts});
+  }
+  std::vector<Result<Design>> cards = buildAll(fitter, candidates, [&] {
+    if (autoConstruction) reached("compare", refit ? 0.5 : kStaircaseShare);
   });
-  std::vector<Result<Design>> mine;
-  mine.push_back(thicker(measured(options, Construction::Staircase, share(0, stairsShare)), Construction::Staircase));
-  if (refit) mine.push_back(measured(surfaceFirst, Construction::Box, refitStarts));
-  reached("compare", refit ? 0.5 : kStaircaseShare);
-  std::vector<Result<Design>> theirs = others.get();
-  // In the order ties keep them: staircases, the thesis' construction, before boxes, and the
-  // default fit before the surface-first one.
-  std::vector<Result<Design>> cards;
-  cards.push_back(std::move(mine.front()));
-  if (refit) cards.push_back(std::move(theirs.front()));
-  cards.push_back(std::move(theirs.back()));
-  if (refit) cards.push_back(std::move(mine.back()));
-  for (const Result<Design>& candidate : cards)
-    if (!candidate.isOk()) return candidate.status();
-  const size_t rescueFrom = cards.size();
+  for (const Result<Design>& made : cards)
+    if (!made.isOk()) return made.status();
   std::optional<NaiveBar> bar;
-  if (options.beatBaselineStripGapMm > 0) {
+  if (autoConstruction && options.beatBaselineStripGapMm > 0) {
     // When no card clears the naive card's bar, two more are fitted with coarser strips (fewer
     // cuts) and sills (more surface).
     auto naive = designBaseline(maps, card);
@@ -831,41 +987,38 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       reached("rescue", kRescueShare);
       DesignOptions coarse = options;
       coarse.stripGapMm = options.beatBaselineStripGapMm;
-      auto staircases = std::async(kOtherThread, [&] { return measured(coarse, Construction::Staircase, silent, true); });
-      Result<Design> boxes = measured(coarse, Construction::Box, silent, true);
-      Result<Design> stairs = staircases.get();
-      for (Result<Design>* extra : {&stairs, &boxes}) {
-        if (!extra->isOk()) return extra->status();
-        cards.push_back(std::move(*extra));
+      const std::vector<Candidate> rescue{{fit(coarse, Construction::Staircase, false, true), Lane::Other, silent},
+                                          {fit(coarse, Construction::Box, false, true), Lane::Calling, silent}};
+      std::vector<Result<Design>> extra = buildAll(fitter, rescue);
+      for (size_t k = 0; k < extra.size(); ++k) {
+        if (!extra[k].isOk()) return extra[k].status();
+        cards.push_back(std::move(extra[k]));
+        candidates.push_back(rescue[k]);
       }
     }
     for (Result<Design>& candidate : cards) candidate.value().report.beatsBaseline = clears(candidate);
   }
-  // The closest card, of those that clear the bar when any does.
-  size_t best = 0;
-  for (size_t k = 1; k < cards.size(); ++k) {
-    const DesignReport& r = cards[k].value().report;
-    const DesignReport& b = cards[best].value().report;
-    if (r.beatsBaseline != b.beatsBaseline ? r.beatsBaseline : mismatchScore(r) < mismatchScore(b)) best = k;
-  }
+  const size_t best = choose(cards);
+  Fit keptFit = candidates[best].fit;
   // A model that is its own mirror image gets the card kept, fitted again with its right half
   // the left's mirror image (issue 26), unless that gets more than kMirrorAllowance points more
   // wrong or loses the naive card's bar: the sweep from the left places the right half's cuts
   // and folds unlike the left's, which a visitor sees at once on a symmetric model.
-  if (detail::mirrorSymmetric(maps)) {
+  if (autoConstruction && detail::mirrorSymmetric(maps)) {
     const DesignReport& b = cards[best].value().report;
-    DesignOptions fit = options;
-    fit.surfaceMissCostMm = b.surfaceMissCostMm;
-    fit.frontWeight = b.frontWeight;
-    fit.stripGapMm = b.stripGapMm;
-    auto symmetric = fitted(mirroredOwn, fit, b.construction, silent, best >= rescueFrom);
+    Fit mirrored = keptFit;
+    mirrored.mirrored = true;
+    mirrored.alsoWidened = false;
+    auto symmetric = fitter.build(mirrored, silent);
     if (!symmetric.isOk()) return symmetric.status();
     DesignReport& r = symmetric.value().report;
     r.beatsBaseline = bar && bar->clearedBy(r);
-    if ((r.beatsBaseline || !b.beatsBaseline) && mismatchScore(r) <= mismatchScore(b) + kMirrorAllowance)
+    if ((r.beatsBaseline || !b.beatsBaseline) && mismatchScore(r) <= mismatchScore(b) + kMirrorAllowance) {
       cards[best] = std::move(symmetric);
+      keptFit = std::move(mirrored);
+    }
   }
-  if (Status s = withVStructures(cards[best].value()); !s.isOk()) return s;
+  if (Status s = withVStructures(cards[best].value(), keptFit); !s.isOk()) return s;
   reached("done", 1);
   cards[best].value().report.grade = gradeDesign(cards[best].value().report);
   return std::move(cards[best]);
