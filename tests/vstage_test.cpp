@@ -16,7 +16,7 @@
 #include "popcard/plan_from_grid.h"
 #include "popcard/segment.h"
 #include "support/slanted_models.h"
-#include "design_stages.h"
+#include "design/parallel/design_stages.h"
 #include "popcard/design.h"
 #include "vstage.h"
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <utility>
 
-#include "design_stages.h"
+#include "design/parallel/design_stages.h"
 #include "plan_geometry.h"
 #include "vstage.h"
 #include "popcard/baseline.h"
