@@ -157,11 +157,9 @@ TEST_CASE("the house keeps its roof and front wall", "[design]") {
 // stairs stay steps. A box card needs no supports.
 TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
   const auto score = [](const Design& d) {
-    const FidelityReport& f = d.report.fidelity;
     CHECK(d.report.featuresShownPercent >= 0);
     CHECK(d.report.featuresShownPercent <= 100);
-    return f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent +
-           f.contourDifference45Percent + 2 * (100 - d.report.featuresShownPercent) + 0.5 * double(f.cutCount);
+    return mismatchScore(d.report);
   };
   const DesignOptions defaults;
   REQUIRE(defaults.surfaceFirstMissCostMm != defaults.surfaceMissCostMm);

@@ -16,7 +16,6 @@
 #include "popcard/plan_from_grid.h"
 #include "popcard/segment.h"
 #include "support/slanted_models.h"
-#include "design/parallel/design_stages.h"
 #include "popcard/design.h"
 #include "vstage.h"
 
@@ -338,11 +337,6 @@ TEST_CASE("v-stage: houses give no v-structure, and the report says why (spec 9.
 
 namespace {
 
-double score(const DesignReport& r) {
-  return detail::weightedMismatch(r.fidelity.volumeDifferencePercent, r.fidelity, r.featuresShownPercent) +
-         detail::kScorePerCut * double(r.fidelity.cutCount);
-}
-
 bool samePlan(const Plan& a, const Plan& b) {
   if (a.patches.size() != b.patches.size() || a.folds.size() != b.folds.size() || a.cuts.size() != b.cuts.size())
     return false;
@@ -382,7 +376,7 @@ TEST_CASE("v-stage: vFolds Auto returns only checked cards, never worse than Off
     auto stab = checkStability(on.value().plan, checks);
     REQUIRE(stab.isOk());
     CHECK(stab.value().stable);
-    CHECK(score(r) <= score(off.value().report) + 1e-9);
+    CHECK(mismatchScore(r) <= mismatchScore(off.value().report) + 1e-9);
     size_t structures = 0;
     for (const DesignChange& ch : r.changes) structures += ch.kind == DesignChange::Kind::VStructure;
     CHECK(structures == r.vStructureCount);

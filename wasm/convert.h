@@ -392,6 +392,7 @@ inline val reportValue(const DesignReport& report) {
   out.set("frontWeight", report.frontWeight);
   out.set("stripGapMm", report.stripGapMm);
   out.set("beatsBaseline", report.beatsBaseline);
+  out.set("mismatchScore", mismatchScore(report));
   out.set("grade", gradeValue(report.grade));
   out.set("placement", placementValue(report));
   out.set("fidelity", fidelityValue(report.fidelity));

@@ -172,6 +172,10 @@ export interface DesignReport {
   stripGapMm: number;
   /** Auto only: the card beats the naive height-field card on surface, both contours and cuts */
   beatsBaseline: boolean;
+  /** how unlike its model the card is (mismatchScore, design.h): percent points of the fidelity
+   *  metrics, the front contour and the features not shown twice, half a point per cut; 0 is a
+   *  perfect card without cuts, lower is better; Auto keeps the card with the least */
+  mismatchScore: number;
   /** how much the card looks like its model, why, and what to try */
   grade: Grade;
   /**

@@ -1,7 +1,8 @@
-// designParallel: a list of candidate fits (Fit), each built into a card (Fitter::build: slice ->
-// connect -> stabilise -> plan -> exact checks, down the fallback ladder kLadder) and measured
-// against the model, and the card kept chosen from them (choose), so that no plan that fails
-// checkFoldability or checkStability is ever returned.
+// The designer's driver: designParallel lists the candidate cards (detail::Fit), builds them
+// (detail::Fitter::build, design/parallel/fit.cpp: slice -> connect -> stabilise -> plan ->
+// exact checks, down the fallback ladder) and keeps one (choose), then runs the v-stage on it;
+// no plan that fails checkFoldability or checkStability is ever returned. designFromMesh runs
+// the stages before it.
 //
 // Construction::Auto builds staircase and box cards, each with the default costs and surface
 // first, and keeps the card the metrics of fidelity.h score better: on rounded shapes the
@@ -16,22 +17,27 @@
 #include <string>
 #include <utility>
 
-#include "design/parallel/design_stages.h"
+#include "design/parallel/fit.h"
+#include "design/score.h"
 #include "plan_geometry.h"
 #include "vstage.h"
 #include "popcard/baseline.h"
 #include "popcard/checks.h"
 #include "popcard/fidelity.h"
 #include "popcard/grade.h"
-#include "popcard/plan_from_grid.h"
 
 namespace popcard {
 
+double mismatchScore(const DesignReport& report) {
+  const FidelityReport& f = report.fidelity;
+  return detail::weightedMismatch(f.volumeDifferencePercent, f, report.featuresShownPercent) +
+         detail::kScorePerCut * double(f.cutCount);
+}
+
 namespace {
 
-using detail::GridShape;
-using detail::PlaneGrid;
-using detail::Strip;
+using detail::Fit;
+using detail::Fitter;
 
 // The staircase DP's size, rows x states x w_min: at most 100 million steps per strip, the
 // default card down to a pitch of about 0.1 mm. Its back pointers, 4 bytes per row and state,
@@ -42,12 +48,9 @@ Status invalid(const std::string& message) { return Status(ErrorCode::InvalidArg
 
 bool inRange(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
-int cellsFor(double mm, double pitch) { return std::max(1, int(std::ceil(mm / pitch - 1e-9))); }
-
 // Shares of the run's time spent before a stage, the mean over the five shared models at the
-// default options natively (0.15-0.37 s each): designParallel's own stages, then
-// designFromMesh's, whose designParallel part starts at kSegmentedShare.
-constexpr double kSlicedShare = 0.35, kStabilisedShare = 0.7, kCheckedShare = 0.85;
+// default options natively: designFromMesh's, whose designParallel part starts at
+// kSegmentedShare.
 constexpr double kPlacedShare = 0.01, kMappedShare = 0.14, kSegmentedShare = 0.5;
 
 // Passes a stage on only when it lies further on than the last one, so the fallback attempts
@@ -114,475 +117,12 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
                    ") must be a whole number of pitches (" + std::to_string(p) + " mm)");
   // Per row, the staircase DP (slice.cpp) sums each state's new band over w_min rows.
   const double stepsPerRow = 2.0 * (std::floor(card.closedLimitMm() / p) + 1) *
-                             cellsFor(std::max(o.minPatchWidthMm, o.minFoldLengthMm), p);
+                             detail::cellsFor(std::max(o.minPatchWidthMm, o.minFoldLengthMm), p);
   if (double(maps.rows) * stepsPerRow > kMaxDpSteps)
     return Status(ErrorCode::TooLarge, "the pitch " + std::to_string(p) +
                                            " mm is too fine for the designer on this card (over " +
                                            std::to_string(kMaxDpSteps / 1e6) + " million DP steps per strip)");
   return Status::ok();
-}
-
-// A change over the columns [first, last] of a grid of this pitch.
-DesignChange changeOverColumns(DesignChange::Kind kind, int first, int last, double pitchMm, std::string reason) {
-  DesignChange ch;
-  ch.kind = kind;
-  ch.xMinMm = first * pitchMm;
-  ch.xMaxMm = (last + 1) * pitchMm;
-  ch.reason = std::move(reason);
-  return ch;
-}
-
-void describe(const Plan& plan, const PlaneGrid& grid, const detail::Patches& patches, DesignReport& r) {
-  r.patchCount = plan.patches.size();
-  r.foldCount = plan.folds.size();
-  r.cutCount = plan.cuts.size();
-  r.shortestFoldMm = 0;
-  for (const Fold& f : plan.folds) {
-    const double len = std::hypot(f.b.x - f.a.x, f.b.u - f.a.u);
-    r.totalFoldLengthMm += len;
-    r.shortestFoldMm = r.shortestFoldMm == 0 ? len : std::min(r.shortestFoldMm, len);
-  }
-  for (const Cut& c : plan.cuts)
-    for (size_t k = 1; k < c.points.size(); ++k)
-      r.totalCutLengthMm += std::hypot(c.points[k].x - c.points[k - 1].x, c.points[k].u - c.points[k - 1].u);
-  // Narrowest structure patch: the shortest run of one label along a row or a column.
-  const GridShape& g = grid.shape;
-  const auto& labels = patches.labels.labels;
-  int narrowest = 0;
-  const auto note = [&](int32_t label, int run) {
-    if (label > 1 && run > 0) narrowest = narrowest == 0 ? run : std::min(narrowest, run);
-  };
-  for (int j = 0; j < g.rows; ++j) {
-    int run = 0;
-    for (int i = 0; i < g.columns; ++i) {
-      run = i > 0 && labels[g.cell(i, j)] == labels[g.cell(i - 1, j)] ? run + 1 : 1;
-      if (i + 1 == g.columns || labels[g.cell(i + 1, j)] != labels[g.cell(i, j)]) note(labels[g.cell(i, j)], run);
-    }
-  }
-  for (int i = 0; i < g.columns; ++i) {
-    int run = 0;
-    for (int j = 0; j < g.rows; ++j) {
-      run = j > 0 && labels[g.cell(i, j)] == labels[g.cell(i, j - 1)] ? run + 1 : 1;
-      if (j + 1 == g.rows || labels[g.cell(i, j + 1)] != labels[g.cell(i, j)]) note(labels[g.cell(i, j)], run);
-    }
-  }
-  r.narrowestPatchMm = narrowest * g.pitchMm;
-}
-
-// Model segments the design shows badly: no cell (Dropped) or under half its cells (Flattened)
-// within the gap of the model's depth, each as a change when it has at least featureCells
-// cells, else counted in r's specks. Sets r.featuresShownPercent over the segments of at least
-// featureCells cells.
-// Where shownDepthMm (empty: nowhere) is not NaN, a cell shows that depth instead (the
-// v-structures' paper, vstage.h).
-void segmentLosses(const Maps45& maps, const Segmentation& seg, const PlaneGrid& grid, double gapMm,
-                   size_t featureCells, DesignReport& r, const std::vector<float>& shownDepthMm = {}) {
-  const GridShape& g = grid.shape;
-  std::vector<size_t> kept(seg.segments.size(), 0);
-  for (int j = 0; j < g.rows; ++j)
-    for (int i = 0; i < g.columns; ++i) {
-      const size_t c = g.cell(i, j);
-      // A hole shows the base behind it.
-      const double shown = !shownDepthMm.empty() && !std::isnan(shownDepthMm[c]) ? double(shownDepthMm[c])
-                           : grid.keys[c] == detail::kHoleKey ? std::max(0.0, (j + 0.5 - g.topRows) * g.pitchMm)
-                                                              : detail::cellDepthMm(g, grid.keys[c], j);
-      if (std::fabs(shown - double(maps.depthMm[c])) <= gapMm)
-        ++kept[size_t(seg.segmentOfCell[c])];
-    }
-  double shownShares = 0;
-  size_t features = 0;
-  for (const Segment& s : seg.segments) {
-    if (s.isBase || s.cellCount == 0) continue;
-    const size_t k = kept[size_t(s.id)];
-    const bool shownBadly = 2 * k < s.cellCount;
-    if (s.cellCount < featureCells) {
-      if (shownBadly) ++r.specksNotShown, r.specksNotShownMm2 += double(s.cellCount) * g.pitchMm * g.pitchMm;
-      continue;
-    }
-    shownShares += double(k) / double(s.cellCount), ++features;
-    if (!shownBadly) continue;
-    DesignChange ch = changeOverColumns(
-        k == 0 ? DesignChange::Kind::Dropped : DesignChange::Kind::Flattened, s.minColumn, s.maxColumn, g.pitchMm,
-        std::to_string(k) + " of its " + std::to_string(s.cellCount) + " cells are within " + detail::mm(gapMm) +
-            " mm of a patch: a descending staircase cannot show it (overhang, hidden behind a "
-            "nearer surface, or finer than the minimum patch width)");
-    ch.segmentId = s.id;
-    r.changes.push_back(ch);
-  }
-  r.featuresShownPercent = features > 0 ? 100 * shownShares / double(features) : 100;
-}
-
-// Strips cut where reservedColumns (empty: none) starts or stops, so a reserved interval
-// takes whole strips.
-std::vector<Strip> splitAtReservations(const std::vector<Strip>& strips, const std::vector<bool>& reservedColumns) {
-  if (reservedColumns.empty()) return strips;
-  std::vector<Strip> out;
-  for (const Strip& strip : strips) {
-    int first = strip.first;
-    for (int i = strip.first + 1; i <= strip.last; ++i)
-      if (reservedColumns[size_t(i)] != reservedColumns[size_t(i - 1)]) out.push_back({first, i - 1}), first = i;
-    out.push_back({first, strip.last});
-  }
-  return out;
-}
-
-}  // namespace
-
-namespace detail {
-
-Result<Built> buildChecked(const PlaneGrid& grid, const CheckOptions& checks) {
-  Built out;
-  out.patches = connectPatches(grid);
-  Result<Plan> plan = planFromGrid(out.patches.labels, out.patches.patches);
-  if (!plan.isOk()) return Status(ErrorCode::Internal, "designer built a bad grid: " + plan.status().message());
-  out.plan = std::move(plan).value();
-  auto fold = checkFoldability(out.plan, checks);
-  if (!fold.isOk()) return fold.status();
-  auto stab = checkStability(out.plan, checks);
-  if (!stab.isOk()) return stab.status();
-  out.valid = fold.value().foldable() && stab.value().stable;
-  if (!fold.value().foldable())
-    out.why = fold.value().violations.front().message;
-  else if (!stab.value().stable)
-    out.why = std::to_string(stab.value().degreesOfFreedom) + " degrees of freedom left";
-  return out;
-}
-
-}  // namespace detail
-
-namespace {
-
-// The maps and segmentation a card is fitted to (the model's, its thin parts widened), and the
-// model's own, which the report's losses are counted on.
-struct FitInputs {
-  const Maps45& maps;
-  const Segmentation& segmentation;
-  const Maps45& modelMaps;
-  const Segmentation& modelSegmentation;
-  bool mirror = false;  ///< mirror the left half's strips onto the right (mirrorSymmetric maps)
-};
-
-// The fallback ladder, climbed while a rung's card cannot be proven rigid or fails the exact
-// checks: the strips as the construction fits them; then the strips holding a patch that
-// propagation could not prove rigid re-sliced as boxes B - H - V - F; then every strip a box.
-// A box column is a 2-path with three distinct pins, so the last rung is stable patch by patch,
-// and fusing equal planes across strips only adds rigidity. A card that fails the checks goes
-// straight to the last rung.
-enum class Rung : uint8_t { AsFitted, UnprovenStripsBoxed, AllStripsBoxed };
-constexpr Rung kLadder[] = {Rung::AsFitted, Rung::UnprovenStripsBoxed, Rung::AllStripsBoxed};
-constexpr size_t kRungs = sizeof(kLadder) / sizeof(kLadder[0]);
-
-// On each rung, how the stabilised grid is finished, in the order tried; the first finish that
-// passes the checks is kept. Coplanar extensions only take cells of B and F off their folds,
-// and holes keep every fold and patch frame (cutHoles), so the first should pass; if the checks
-// disagree all the same, the card is tried without holes, then without extensions. A finish
-// without holes is tried only when the one with them cut some, and one with extensions only
-// when they joined cells.
-struct Finish {
-  bool extend = false;
-  bool holes = false;
-};
-constexpr Finish kFinishes[] = {{true, true}, {true, false}, {false, true}, {false, false}};
-
-// The grid a climb ends on, its stabilisation and its checked plan, with what the finish changed.
-struct Climbed {
-  PlaneGrid grid;
-  detail::StabiliseOutcome outcome;
-  detail::Built built;  ///< valid
-  std::vector<detail::Hole> holes;
-  std::vector<detail::CellRegion> thin, openings;
-};
-
-// What every rung of one construction shares.
-struct Ladder {
-  const Maps45& maps;
-  const detail::SliceGuides& guides;
-  const detail::OpeningGuides& openingGuides;
-  const GridShape& shape;
-  const detail::SliceSettings& slice;
-  const detail::SupportSettings& support;
-  const CheckOptions& checks;
-  const std::vector<Strip>& strips;
-  const std::vector<bool>& carry;
-  const detail::Reservation& reserved;
-  bool mirror = false;
-  double gapMm = 0;
-
-  // Makes the strips of `rung` boxes (box[s]); whether any strip became one.
-  bool boxStrips(Rung rung, const detail::StabiliseOutcome& outcome, std::vector<bool>& box) const {
-    bool more = false;
-    for (size_t s = 0; s < strips.size(); ++s)
-      for (int c = strips[s].first; c <= strips[s].last && !box[s]; ++c)
-        if (rung == Rung::AllStripsBoxed || outcome.unstableColumn[size_t(c)]) box[s] = more = true;
-    return more;
-  }
-
-  // The strips sliced (box[s]: as a box), their reserved columns plain back and floor, and
-  // supports added until propagation proves every patch rigid or the rounds run out.
-  void sliceAndStabilise(const std::vector<bool>& box, Climbed& out, const DesignProgress& reached) const {
-    out.grid = detail::sliceStrips(maps, guides, shape, strips, box, slice, carry);
-    // A mirror-symmetric model's right half is its left half mirrored, supports included while
-    // they still prove every patch rigid.
-    if (mirror) detail::mirrorLeftHalf(out.grid);
-    for (int i = 0; i < int(reserved.columns.size()); ++i)
-      if (reserved.columns[size_t(i)])
-        for (int j = 0; j < shape.rows; ++j)
-          out.grid.keys[shape.cell(i, j)] = j < shape.topRows ? detail::kBackKey : detail::kFloorKey;
-    reached("stabilise", kSlicedShare);
-    out.outcome = detail::stabilise(out.grid, strips, support);
-    if (mirror && out.outcome.proven && !out.outcome.supports.empty()) {
-      PlaneGrid mirrored = out.grid;
-      detail::mirrorLeftHalf(mirrored);
-      detail::StabiliseOutcome again = detail::stabilise(mirrored, strips, support);
-      if (again.proven) {
-        out.grid = std::move(mirrored);
-        again.supports.insert(again.supports.begin(), out.outcome.supports.begin(), out.outcome.supports.end());
-        out.outcome = std::move(again);
-      }
-    }
-  }
-
-  // The first of kFinishes of out.grid that passes the checks, into out; when none does, out
-  // holds the last one tried.
-  Status finish(Climbed& out) const {
-    const PlaneGrid stabilised = std::move(out.grid);
-    PlaneGrid extended = stabilised;
-    detail::Extension extension = detail::extendCoplanar(extended, maps, gapMm);
-    out.thin = std::move(extension.thin);
-    bool cut = false;  // the last finish with holes cut some
-    for (const Finish& f : kFinishes) {
-      if ((f.extend && extension.joinedCells == 0) || (!f.holes && !cut)) continue;
-      out.grid = f.extend ? extended : stabilised;
-      out.holes.clear();
-      if (f.holes) {
-        out.holes = detail::cutHoles(out.grid, maps, openingGuides, gapMm);
-        cut = !out.holes.empty();
-      }
-      auto built = detail::buildChecked(out.grid, checks);
-      if (!built.isOk()) return built.status();
-      out.built = std::move(built).value();
-      out.openings = f.extend ? extension.openings : std::vector<detail::CellRegion>{};
-      if (out.built.valid) break;
-    }
-    return Status::ok();
-  }
-
-  // Climbs from the first rung with `box` (the strips the construction makes boxes) to the
-  // first card that passes the checks; box ends as the strips that became boxes. Internal when
-  // even the last rung fails them (a bug).
-  Result<Climbed> climb(std::vector<bool>& box, const DesignProgress& reached) const {
-    Climbed out;
-    for (size_t rung = 0;;) {
-      sliceAndStabilise(box, out, reached);
-      const bool last = rung + 1 == kRungs;
-      if (!out.outcome.proven && !last && boxStrips(kLadder[rung + 1], out.outcome, box)) {
-        ++rung;
-        continue;
-      }
-      reached("checks", kStabilisedShare);
-      if (Status s = finish(out); !s.isOk()) return s;
-      if (out.built.valid) return out;
-      if (last) return Status(ErrorCode::Internal, "the box fallback failed the checks: " + out.built.why);
-      boxStrips(Rung::AllStripsBoxed, out.outcome, box);
-      rung = kRungs - 1;
-    }
-  }
-};
-
-// One construction, start to finish (validated options): its stages go to `reached` with
-// fractions of its own run. The strips over any of carryColumns (empty: none) carry floating
-// parts (sliceStrips). withSills adds sills (detail::addSills) to the openings. The columns of
-// reserved.columns (empty: none) are plain back and floor, for v-structures (vstage.h), whose
-// paper shows reserved.shownDepthMm to the report's segment losses.
-Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGuides& guides,
-                                  const detail::OpeningGuides& openingGuides, const Card& card, const DesignOptions& options, Construction construction,
-                                  bool withSills, const DesignProgress& reached,
-                                  const std::vector<bool>& carryColumns = {},
-                                  const detail::Reservation& reserved = {}) {
-  const Maps45& maps = inputs.maps;
-  const Segmentation& segmentation = inputs.segmentation;
-  reached("slice", 0);
-  const double p = maps.pitchMm;
-  GridShape shape;
-  shape.columns = maps.columns;
-  shape.rows = maps.rows;
-  shape.pitchMm = p;
-  shape.topRows = int(std::lround(card.backHeightMm / p));
-  shape.closedCells = int(std::floor(card.closedLimitMm() / p + 1e-9));
-  // A strip narrower than l_min would have folds that are no hinge.
-  shape.minWidthCells = cellsFor(std::max(options.minPatchWidthMm, options.minFoldLengthMm), p);
-
-  detail::SliceSettings slice{options.gapMm, options.stripGapMm, options.bandCostMm2, options.coherenceCostMm, options.frontWeight,
-                              options.surfaceMissCostMm, options.contourCostMm2, options.cutCostMm2};
-  detail::SupportSettings support{cellsFor(options.supportWidthMm, p),
-                                  options.minFoldLengthMm > 0 ? cellsFor(options.minFoldLengthMm, p) : 0,
-                                  options.maxSupportRounds};
-  const bool mirror = inputs.mirror;
-  std::vector<Strip> chosen = detail::chooseStrips(maps, segmentation, shape, slice);
-  if (mirror) chosen = detail::mirroredStrips(chosen, shape.columns);
-  const std::vector<Strip> strips = splitAtReservations(std::move(chosen), reserved.columns);
-  const bool boxesChosen = construction == Construction::Box;
-  std::vector<bool> carry;
-  if (!carryColumns.empty())
-    for (const Strip& strip : strips)
-      carry.push_back(std::any_of(carryColumns.begin() + strip.first, carryColumns.begin() + strip.last + 1,
-                                  [](bool carried) { return carried; }));
-  CheckOptions checks;
-  checks.minHingeLengthMm = options.minFoldLengthMm;
-
-  std::vector<bool> box(strips.size(), boxesChosen);
-  const Ladder ladder{maps, guides, openingGuides, shape, slice, support, checks, strips, carry, reserved, mirror, options.gapMm};
-  auto climbed = ladder.climb(box, reached);
-  if (!climbed.isOk()) return climbed.status();
-  PlaneGrid& grid = climbed.value().grid;
-  const detail::StabiliseOutcome& outcome = climbed.value().outcome;
-  detail::Built& built = climbed.value().built;
-  const std::vector<detail::Hole>& holes = climbed.value().holes;
-  const std::vector<detail::CellRegion>& thin = climbed.value().thin;
-  const std::vector<detail::CellRegion>& openings = climbed.value().openings;
-  // Sills only change cells in and under an opening; a card they leave unproven keeps none.
-  std::vector<detail::Sill> sills;
-  if (withSills && !holes.empty()) {
-    PlaneGrid withFlaps = grid;
-    std::vector<detail::Sill> added = detail::addSills(withFlaps, maps, mirror);
-    if (!added.empty()) {
-      auto rebuilt = detail::buildChecked(withFlaps, checks);
-      if (!rebuilt.isOk()) return rebuilt.status();
-      if (rebuilt.value().valid) {
-        grid = std::move(withFlaps);
-        built = std::move(rebuilt).value();
-        sills = std::move(added);
-      }
-    }
-  }
-  // Thesis 5.2.2: weak patches get supports; the result is analysed again either way.
-  reached("strength", kCheckedShare);
-  auto analysis = analyseStrength(built.plan, card.paper, options.strength);
-  if (!analysis.isOk()) return analysis.status();
-  StrengthReport strength = std::move(analysis).value();
-  const size_t weakBefore = strength.weakCount;
-  std::vector<detail::Strengthening> strengthened;
-  if (options.weakPatches == WeakPatchMode::Correct && weakBefore > 0) {
-    const detail::StrengthenSettings settings{options.strength,        card.paper,         options.correction,
-                                              options.maxCorrectionRounds, support.widthCells, checks};
-    auto added = detail::strengthen(grid, built, strength, settings);
-    if (!added.isOk()) return added.status();
-    strengthened = std::move(added).value();
-  }
-  const detail::Patches& patches = built.patches;
-  size_t smoothedHoles = 0;
-  Plan plan = detail::smoothHoleOutlines(built.plan, maps, checks, smoothedHoles);
-  // A sill's post and flap sides run on along an opening's sides: one cut each, as the FOLD
-  // reader also draws them.
-  plan.cuts = detail::straightCuts(plan.cuts);
-  if (smoothedHoles > 0) {  // the strength of the plan returned, to the letter
-    auto again = analyseStrength(plan, card.paper, options.strength);
-    if (!again.isOk()) return again.status();
-    strength = std::move(again).value();
-  }
-
-  Design design;
-  DesignReport& r = design.report;
-  r.foldable = true;
-  r.stable = true;
-  r.stripCount = strips.size();
-  describe(plan, grid, patches, r);
-  segmentLosses(inputs.modelMaps, inputs.modelSegmentation, grid, options.gapMm, size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r,
-                reserved.shownDepthMm);
-  for (const detail::CellRegion& t : thin)
-    r.changes.push_back(changeOverColumns(
-        DesignChange::Kind::Dropped, t.first, t.last, p,
-        std::to_string(t.cells) + " cells in the plane of a patch beside them are thinner than the minimum patch width (" +
-            detail::mm(shape.minWidthCells * p) + " mm): the card cannot cut them"));
-  for (const detail::Support& s : outcome.supports) {
-    r.changes.push_back(changeOverColumns(
-        s.leg ? DesignChange::Kind::Leg : DesignChange::Kind::Beam, s.first, s.last, p,
-        s.leg ? "a V patch on a chain of more than two patches extended down to the floor"
-              : "an H patch on a chain of more than two patches extended back to the back"));
-    (s.leg ? r.legCount : r.beamCount) += 1;
-  }
-  for (const detail::CellRegion& o : openings)
-    r.changes.push_back(changeOverColumns(DesignChange::Kind::Hole, o.first, o.last, p,
-                                          "cut out: a thin feature joined beside it walls it off, and the model shows "
-                                          "the back or floor there (" +
-                                              std::to_string(o.cells) + " cells)"));
-  r.holeCount += openings.size();
-  for (const detail::Hole& h : holes) {
-    r.changes.push_back(changeOverColumns(
-        DesignChange::Kind::Hole, h.first, h.last, p,
-        "cut out: the model shows the back or floor through it (" + std::to_string(h.cells) + " cells)"));
-    ++r.holeCount;
-  }
-  for (const detail::Sill& sill : sills)
-    r.changes.push_back(changeOverColumns(
-        DesignChange::Kind::Sill, sill.first, sill.last, p,
-        "a flap folded back from under an opening, " + detail::mm(sill.heightMm) +
-            " mm high, shows the surface seen through it; a post " + detail::mm(sill.backDepthMm) +
-            " mm in front of the back, at x " + detail::mm(sill.postFirst * p) + "-" +
-            detail::mm((sill.postLast + 1) * p) + " mm, holds it (" + std::to_string(sill.cells) + " cells changed)"));
-  for (const detail::Strengthening& st : strengthened) {
-    r.changes.push_back(changeOverColumns(DesignChange::Kind::Strengthened, st.first, st.last, p, st.reason));
-    ++r.strengthenedCount;
-    r.strengthenedCells += st.cells;
-  }
-  r.weakThresholdMm = strength.thresholdMm;
-  r.weakCount = strength.weakCount;
-  r.weakBeforeCorrection = weakBefore;
-  for (const PatchStrength& ps : strength.patches)
-    r.strength.push_back({ps.patchId, ps.standingMaxMm, ps.lyingMaxMm, ps.weak});
-  for (size_t s = 0; s < strips.size(); ++s)
-    if (box[s] && !boxesChosen) {
-      r.changes.push_back(changeOverColumns(
-          DesignChange::Kind::Fallback, strips[s].first, strips[s].last, p,
-          "its staircase could not be proven rigid within the support rounds; rebuilt as one box"));
-      ++r.fallbackStripCount;
-    }
-  std::stable_sort(r.changes.begin(), r.changes.end(), [](const DesignChange& a, const DesignChange& b) {
-    return a.kind != b.kind ? a.kind < b.kind : a.xMinMm < b.xMinMm;
-  });
-  r.construction = construction;
-  r.surfaceMissCostMm = options.surfaceMissCostMm;
-  r.frontWeight = options.frontWeight;
-  r.stripGapMm = options.stripGapMm;
-  design.plan = std::move(plan);
-  design.strength = std::move(strength);
-  return design;
-}
-
-// What a card gets wrong by the metrics its report carries: the four percent differences, the
-// front contour twice (the only measure of the view a standing card is mostly seen from; the
-// 45-degree view has three), the share of its features it does not show twice (the metrics
-// weigh a feature by its area, so an ear lost costs them next to nothing), plus half a point per
-// cut (work for the maker, and a line the eye reads on the card).
-double mismatchScore(const DesignReport& r) {
-  const FidelityReport& f = r.fidelity;
-  return detail::weightedMismatch(f.volumeDifferencePercent, f, r.featuresShownPercent) + detail::kScorePerCut * double(f.cutCount);
-}
-
-// The columns of the model segments the report says were dropped whole, of at least
-// kCarriedSegmentMm2 in the 45-degree view, that float: in most of their columns the
-// 45-degree view sees past the model just below them (a segment hidden behind a nearer
-// surface has that surface there). Empty when there are none.
-constexpr double kCarriedSegmentMm2 = 16;
-std::vector<bool> droppedColumns(const DesignReport& report, const Segmentation& segmentation, const Maps45& maps) {
-  std::vector<bool> out;
-  for (const DesignChange& change : report.changes) {
-    if (change.kind != DesignChange::Kind::Dropped || change.segmentId < 0) continue;
-    const Segment& s = segmentation.segments[size_t(change.segmentId)];
-    if (double(s.cellCount) * maps.pitchMm * maps.pitchMm < kCarriedSegmentMm2) continue;
-    int columns = 0, overAir = 0;
-    for (int i = s.minColumn; i <= s.maxColumn; ++i)
-      for (int j = s.maxRow; j >= s.minRow; --j)
-        if (segmentation.segmentOfCell[size_t(j) * size_t(maps.columns) + size_t(i)] == s.id) {
-          ++columns;
-          overAir += j + 1 < maps.rows && !maps.hitsModel(i, j + 1);
-          break;
-        }
-    if (2 * overAir <= columns) continue;
-    out.resize(size_t(maps.columns), false);
-    std::fill(out.begin() + s.minColumn, out.begin() + s.maxColumn + 1, true);
-  }
-  return out;
 }
 
 // The bar Auto's cards should clear: the naive card's (baseline.h) surface difference, contour
@@ -608,15 +148,6 @@ struct NaiveBar {
   }
 };
 
-// The metrics of the report; `model` is modelContours at `metrics`.
-Status measure(Design& design, const Maps45& maps, const detail::ModelContours& model, const Card& card,
-               const FidelityOptions& metrics) {
-  auto fidelity = detail::measureFidelity(design.plan, maps, card, metrics, model);
-  if (!fidelity.isOk()) return fidelity.status();
-  design.report.fidelity = fidelity.value();
-  return Status::ok();
-}
-
 // Share of an Auto run spent on the staircase construction when the box one follows it (wasm:
 // boxes need no supports and take about 0.75 of a staircase run on the shared models). With
 // the surface-first fits, the calling thread's staircase card takes half of it, and its two
@@ -635,106 +166,6 @@ constexpr double kMirrorAllowance = 4 * detail::kScorePerCut;
 #define POPCARD_THREADS 0
 #endif
 constexpr std::launch kOtherThread = POPCARD_THREADS ? std::launch::async : std::launch::deferred;
-
-// One card the designer may build: its fit's costs and construction, and what else it is built
-// with. designParallel lists the fits it builds (one entry each); build(fit) makes the card.
-struct Fit {
-  /// The options, with this fit's costs (stripGapMm, surfaceMissCostMm, frontWeight).
-  DesignOptions costs;
-  Construction construction = Construction::Staircase;  ///< Staircase or Box
-  bool sills = false;  ///< openings get sills (detail::addSills)
-  /// Also fitted to the maps with thin parts widened (detail::widenThinParts); of the two cards,
-  /// the widened one is kept only when it scores less.
-  bool alsoWidened = false;
-  bool mirrored = false;  ///< the right half's strips the left's mirror image (mirrorSymmetric maps)
-  /// Columns kept plain back and floor, for v-structures (vstage.h); empty: none.
-  detail::Reservation reserved;
-};
-
-// What the cards of one design share, computed once: the metrics, the model's contours, the
-// maps with thin parts widened, and the guides of both maps.
-class Fitter {
- public:
-  Fitter(const Maps45& maps, const Segmentation& segmentation, const Card& card, const DesignOptions& options)
-      : maps_(maps),
-        segmentation_(segmentation),
-        card_(card),
-        metrics_(metricsAt(maps.pitchMm)),
-        model_(detail::modelContours(maps, metrics_.contourDepthJumpMm, metrics_.contourCreaseDeg)),
-        widened_(detail::widenThinParts(
-            maps, segmentation, cellsFor(std::max(options.minPatchWidthMm, options.minFoldLengthMm), maps.pitchMm))),
-        widen_(widened_.cells > 0),
-        guides_(detail::sliceGuides(maps, model_)),
-        openingGuides_(detail::openingGuides(maps)),
-        thickGuides_(widen_ ? detail::sliceGuides(widened_.maps,
-                                                  detail::modelContours(widened_.maps, metrics_.contourDepthJumpMm,
-                                                                        metrics_.contourCreaseDeg))
-                            : detail::SliceGuides{}),
-        thickOpeningGuides_(widen_ ? detail::openingGuides(widened_.maps) : detail::OpeningGuides{}) {}
-
-  // The card of `fit`, measured (report.fidelity); its stages go to `progress`.
-  Result<Design> build(const Fit& fit, const DesignProgress& progress) const {
-    auto design = fitted(fit.mirrored ? mirroredOwn_ : own_, fit, progress);
-    // Widening thin parts shows them, and costs what the widened cells and their cuts add (the
-    // spider's many legs become more paper than spider): the widened fit is one more card, kept
-    // only when it gets less wrong.
-    if (!fit.alsoWidened || !widen_ || !design.isOk()) return design;
-    auto other = fitted(thick_, fit, silent_);
-    if (!other.isOk()) return other.status();
-    if (mismatchScore(other.value().report) < mismatchScore(design.value().report)) return other;
-    return design;
-  }
-
-  const FidelityOptions& metrics() const { return metrics_; }
-  const detail::ModelContours& model() const { return model_; }
-
- private:
-  // The report's metrics: the default tolerances at the maps' pitch. The model's contours at
-  // those serve the fit and the metrics of every card; where thin parts were widened, the fit
-  // reads the widened maps' contours.
-  static FidelityOptions metricsAt(double pitchMm) {
-    FidelityOptions metrics;
-    metrics.pitchMm = pitchMm;
-    return metrics;
-  }
-
-  Result<Design> fitted(const FitInputs& inputs, const Fit& fit, const DesignProgress& progress) const {
-    const bool thin = &inputs == &thick_;
-    const detail::SliceGuides& sliceGuides = thin ? thickGuides_ : guides_;
-    const detail::OpeningGuides& holeGuides = thin ? thickOpeningGuides_ : openingGuides_;
-    auto design = designConstruction(inputs, sliceGuides, holeGuides, card_, fit.costs, fit.construction, fit.sills,
-                                     progress, {}, fit.reserved);
-    if (!design.isOk()) return design;
-    if (Status s = measure(design.value(), maps_, model_, card_, metrics_); !s.isOk()) return s;
-    // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
-    // down to the floor, which the fit priced too high to build. Its strips are tried again
-    // carrying it, and the card that gets less wrong is kept.
-    const std::vector<bool> carried = droppedColumns(design.value().report, segmentation_, maps_);
-    if (carried.empty()) return design;
-    auto again = designConstruction(inputs, sliceGuides, holeGuides, card_, fit.costs, fit.construction, fit.sills,
-                                    silent_, carried, fit.reserved);
-    if (!again.isOk()) return again.status();
-    if (Status s = measure(again.value(), maps_, model_, card_, metrics_); !s.isOk()) return s;
-    if (mismatchScore(again.value().report) < mismatchScore(design.value().report)) return again;
-    return design;
-  }
-
-  const Maps45& maps_;
-  const Segmentation& segmentation_;
-  const Card& card_;
-  const FidelityOptions metrics_;
-  const detail::ModelContours model_;
-  const detail::Widened widened_;
-  const bool widen_;
-  const FitInputs own_{maps_, segmentation_, maps_, segmentation_};
-  const FitInputs mirroredOwn_{maps_, segmentation_, maps_, segmentation_, true};
-  const FitInputs thick_{widened_.maps, widened_.segmentation, maps_, segmentation_};
-  const detail::SliceGuides guides_;
-  const detail::OpeningGuides openingGuides_;
-  const detail::SliceGuides thickGuides_;
-  const detail::OpeningGuides thickOpeningGuides_;
-  const DesignProgress silent_ = [](std::string_view, double) {};
-};
 
 // Which thread builds a card: the calling one, or natively a second one meanwhile (wasm, which
 // has no threads: after the calling thread's cards).

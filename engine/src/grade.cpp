@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "design/parallel/design_stages.h"
+#include "design/score.h"
 #include "popcard/design.h"
 
 namespace popcard {

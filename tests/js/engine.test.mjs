@@ -133,10 +133,10 @@ test('design returns a checked plan and the session exports it', () => {
 
 test('the report names the construction kept and measures the card against the model', () => {
   const bytes = fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', 'assimp', 'duck.glb'));
+  // The engine's own score of a card (mismatchScore, design.h): lower is closer to the model.
   const score = (report) => {
-    const f = report.fidelity;
-    return f.volumeDifferencePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent
-      + f.contourDifference45Percent + 2 * (100 - report.featuresShownPercent) + 0.5 * report.cutCount;
+    assert.ok(Number.isFinite(report.mismatchScore) && report.mismatchScore >= 0, JSON.stringify(report));
+    return report.mismatchScore;
   };
   const scores = {};
   for (const construction of ['stairs', 'boxes']) {

@@ -343,6 +343,18 @@ struct Design {
   StrengthReport strength;
 };
 
+/// How unlike its model a card is, by the metrics its report carries, in percent points: the
+/// fidelity report's volume, surface and 45-degree contour differences, twice its front contour
+/// difference (the only measure of the view a standing card is mostly seen from), twice the
+/// share of the model's features the card does not show (100 - featuresShownPercent: the
+/// metrics weigh a feature by its area, so a lost ear costs them next to nothing), plus half a
+/// point per cut (fidelity.cutCount: work for the maker, and a line the eye reads). 0 for a card
+/// that shows its model exactly without a cut; no upper bound (the volume difference may exceed
+/// 100). Lower is better: Construction::Auto keeps the card with the least, VFolds::Auto keeps
+/// a v-structure only when it lowers it by at least 1, and the grade's likeness is 100 minus its
+/// mean without the cuts (grade.h).
+double mismatchScore(const DesignReport& report);
+
 /// Designs a parallel OA from maps and their segmentation (render45, segment) for `card`.
 /// Deterministic. InvalidArgument for a bad card or option (the message names it), for maps or
 /// a segmentation whose sizes disagree with each other or with the card (columns x rows for

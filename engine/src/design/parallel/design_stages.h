@@ -1,6 +1,6 @@
 // Stages of the parallel designer (design.h), each a pure function over a plane grid: slice
-// (slice.cpp), connect (connect.cpp), stabilise (stabilise.cpp); design.cpp runs and verifies
-// them.
+// (slice.cpp), connect (connect.cpp), stabilise (stabilise.cpp) and the others below; fit.cpp
+// runs and verifies them (fit.h), design.cpp chooses among the cards.
 //
 // A plane grid gives every plan cell an exact integer plane key, so equal planes compare
 // exactly and fold consistency (Lemma D2, h - d = u0) is integer arithmetic:
@@ -16,6 +16,7 @@
 #include <string>
 
 #include "contour_image.h"
+#include "design/score.h"
 #include "popcard/checks.h"
 #include "popcard/design.h"
 #include "popcard/maps.h"
@@ -27,20 +28,8 @@ namespace popcard::detail {
 constexpr int32_t kBackKey = 0;
 constexpr int32_t kFloorKey = 1;
 constexpr int32_t kHoleKey = -1;  ///< a cell cut out of the sheet (spec 3.5)
-/// What one cut adds to the score by which the designer compares cards (design.cpp's
-/// mismatchScore, in percent points of the fidelity metrics), and the cuts an opening takes.
-constexpr double kScorePerCut = 0.5;
+/// The cuts an opening takes, each worth kScorePerCut of the card score (cutHoles).
 constexpr double kOpeningCuts = 4;
-
-/// How unlike its model a card is, in percent points of the fidelity metrics: volume + surface
-/// + 2 x front contour + 45-degree contour + 2 x the parts not shown (the contours and the parts
-/// weigh double: they are what a visitor sees first). Auto keeps the card with the least (plus
-/// kScorePerCut a cut), and the grade's likeness is 100 minus its mean (kMismatchWeights).
-inline double weightedMismatch(double volumePercent, const FidelityReport& f, double featuresShownPercent) {
-  return volumePercent + f.surfaceDifferencePercent + 2 * f.contourDifferenceFrontPercent + f.contourDifference45Percent +
-         2 * (100 - featuresShownPercent);
-}
-constexpr double kMismatchWeights = 7;
 inline int32_t vKey(int32_t level) { return 2 * level; }
 inline int32_t hKey(int32_t level) { return 2 * level + 1; }
 inline bool isV(int32_t key) { return key % 2 == 0; }
@@ -306,7 +295,7 @@ struct StabiliseOutcome {
 };
 StabiliseOutcome stabilise(PlaneGrid& grid, const std::vector<Strip>& strips, const SupportSettings& settings);
 
-/// A grid's plan and the exact checks' verdict on it (design.cpp).
+/// A grid's plan and the exact checks' verdict on it (fit.cpp).
 struct Built {
   Patches patches;
   Plan plan;
