@@ -155,6 +155,37 @@ TEST_CASE("the house keeps its roof and front wall", "[design]") {
 // shown, plus half a point per cut): each construction fitted with the default costs and again
 // surface first (its own surface-miss cost and front weight). The duck becomes boxes and the
 // stairs stay steps. A box card needs no supports.
+// The score by which Auto chooses weighs what design.h says: each percent difference once, the
+// front contour and the features not shown twice, half a point per cut; a card that shows its
+// model exactly without a cut scores 0. Checked on the duck's staircase card, term by term.
+TEST_CASE("mismatchScore weighs the metrics as design.h says", "[design]") {
+  DesignOptions stairs;
+  stairs.construction = Construction::Staircase;
+  const DesignReport card = designOk(renderedOk("assimp/duck.glb", 1), stairs).report;
+  DesignReport perfect = card;
+  perfect.fidelity = FidelityReport{};
+  perfect.featuresShownPercent = 100;
+  CHECK(mismatchScore(perfect) == 0);
+  const auto with = [&perfect](auto change) {
+    DesignReport r = perfect;
+    change(r);
+    return mismatchScore(r);
+  };
+  CHECK(with([](DesignReport& r) { r.fidelity.volumeDifferencePercent = 10; }) == 10);
+  CHECK(with([](DesignReport& r) { r.fidelity.surfaceDifferencePercent = 10; }) == 10);
+  CHECK(with([](DesignReport& r) { r.fidelity.contourDifference45Percent = 10; }) == 10);
+  CHECK(with([](DesignReport& r) { r.fidelity.contourDifferenceFrontPercent = 10; }) == 20);
+  CHECK(with([](DesignReport& r) { r.featuresShownPercent = 90; }) == 20);
+  CHECK(with([](DesignReport& r) { r.fidelity.cutCount = 4; }) == 2);
+  // The mean depth error and the silhouettes are not part of it.
+  CHECK(with([](DesignReport& r) { r.fidelity.meanDepthErrorMm = 5; }) == 0);
+  const FidelityReport& f = card.fidelity;
+  CHECK(mismatchScore(card) == Approx(f.volumeDifferencePercent + f.surfaceDifferencePercent +
+                                      2 * f.contourDifferenceFrontPercent + f.contourDifference45Percent +
+                                      2 * (100 - card.featuresShownPercent) + 0.5 * double(f.cutCount)));
+  CHECK(mismatchScore(card) > 0);
+}
+
 TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
   const auto score = [](const Design& d) {
     CHECK(d.report.featuresShownPercent >= 0);
@@ -162,15 +193,16 @@ TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
     return mismatchScore(d.report);
   };
   const DesignOptions defaults;
-  REQUIRE(defaults.surfaceFirstMissCostMm != defaults.surfaceMissCostMm);
+  const DesignTuning& tuned = defaults.tuning;
+  REQUIRE(tuned.surfaceFirstMissCostMm != tuned.surfaceMissCostMm);
   std::vector<DesignOptions> fits;  // in the order ties are kept
   for (const Construction construction : {Construction::Staircase, Construction::Box})
     for (const bool surfaceFirst : {false, true}) {
       DesignOptions fit;
       fit.construction = construction;
       if (surfaceFirst) {
-        fit.surfaceMissCostMm = defaults.surfaceFirstMissCostMm;
-        fit.frontWeight = defaults.surfaceFirstFrontWeight;
+        fit.tuning.surfaceMissCostMm = tuned.surfaceFirstMissCostMm;
+        fit.tuning.frontWeight = tuned.surfaceFirstFrontWeight;
       }
       fits.push_back(fit);
     }
@@ -185,8 +217,8 @@ TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
       const Design& card = cards.back();
       requireValid(card);
       CHECK(card.report.construction == fit.construction);
-      CHECK(card.report.surfaceMissCostMm == fit.surfaceMissCostMm);
-      CHECK(card.report.frontWeight == fit.frontWeight);
+      CHECK(card.report.surfaceMissCostMm == fit.tuning.surfaceMissCostMm);
+      CHECK(card.report.frontWeight == fit.tuning.frontWeight);
       if (fit.construction == Construction::Box)
         CHECK(card.report.legCount + card.report.beamCount + card.report.fallbackStripCount == 0);
       if (score(card) < score(cards[best])) best = cards.size() - 1;
@@ -202,12 +234,12 @@ TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
     CHECK(chosen.report.totalCutLengthMm == same.report.totalCutLengthMm);
     // Without the second fit, Auto chooses between the two default ones.
     DesignOptions once;
-    once.surfaceFirstMissCostMm = 0;
+    once.tuning.surfaceFirstMissCostMm = 0;
     const Design two = designOk(model, once);
     const Design& better = score(cards[2]) < score(cards[0]) ? cards[2] : cards[0];
     CHECK(two.report.construction == better.report.construction);
-    CHECK(two.report.surfaceMissCostMm == defaults.surfaceMissCostMm);
-    CHECK(two.report.frontWeight == defaults.frontWeight);
+    CHECK(two.report.surfaceMissCostMm == tuned.surfaceMissCostMm);
+    CHECK(two.report.frontWeight == tuned.frontWeight);
     CHECK(score(chosen) <= score(two));
   }
 }
@@ -621,7 +653,7 @@ TEST_CASE("holes in a V patch open only where the front view sees the back too",
   MapOptions mapOptions;
   mapOptions.pitchMm = kPitchMm;
   DesignOptions defaultFits;
-  defaultFits.beatBaselineStripGapMm = 0;
+  defaultFits.tuning.beatBaselineStripGapMm = 0;
   const double gapMm = defaultFits.gapMm;
   size_t sampled = 0;
   for (const char* file : {"torus.glb", "assimp/teapots.glb", "assimp/spider.glb"}) {
@@ -667,7 +699,7 @@ TEST_CASE("a sill shows the torus' inner bottom through its opening", "[design]"
   INFO(sill->reason);
   CHECK(withSill.report.beatsBaseline);
   DesignOptions noSill;
-  noSill.beatBaselineStripGapMm = 0;
+  noSill.tuning.beatBaselineStripGapMm = 0;
   const Design without = designOk(torus, noSill);
   CHECK(std::none_of(without.report.changes.begin(), without.report.changes.end(),
                      [](const DesignChange& c) { return c.kind == DesignChange::Kind::Sill; }));
@@ -745,13 +777,13 @@ TEST_CASE("the same input designs the same plan", "[design]") {
 
 TEST_CASE("coarse settings and strict hinges still give valid designs", "[design]") {
   DesignOptions coarse;
-  coarse.bandCostMm2 = 200;
+  coarse.tuning.bandCostMm2 = 200;
   coarse.minPatchWidthMm = 5;
   coarse.supportWidthMm = 6;
   requireValid(designOk("torus.glb", {}, coarse), coarse);
   DesignOptions fine;
-  fine.bandCostMm2 = 0;
-  fine.coherenceCostMm = 0;
+  fine.tuning.bandCostMm2 = 0;
+  fine.tuning.coherenceCostMm = 0;
   fine.minFoldLengthMm = 4;
   requireValid(designOk("stairs.glb", {}, fine), fine);
 }
@@ -832,13 +864,13 @@ TEST_CASE("bad options and mismatched inputs are InvalidArgument", "[design]") {
   o.maxSupportRounds = 0;
   expectInvalid(o, card, "maxSupportRounds");
   o = {};
-  o.cutCostMm2 = -1;
+  o.tuning.cutCostMm2 = -1;
   expectInvalid(o, card, "cutCostMm2");
   o = {};
-  o.surfaceFirstMissCostMm = 101;
+  o.tuning.surfaceFirstMissCostMm = 101;
   expectInvalid(o, card, "surfaceFirstMissCostMm");
   o = {};
-  o.surfaceFirstFrontWeight = -1;
+  o.tuning.surfaceFirstFrontWeight = -1;
   expectInvalid(o, card, "surfaceFirstFrontWeight");
   o = {};
   o.construction = static_cast<Construction>(7);

@@ -332,7 +332,7 @@ TEST_CASE("the torus beats the baseline at 1, 0.5 and 0.25 mm", "[fidelity]") {
     CHECK(ours.value().contourDifferenceFrontPercent < naive.value().contourDifferenceFrontPercent);
     CHECK(ours.value().contourDifference45Percent < naive.value().contourDifference45Percent);
     CHECK(design.value().report.beatsBaseline);
-    CHECK(design.value().report.stripGapMm == DesignOptions{}.beatBaselineStripGapMm);
+    CHECK(design.value().report.stripGapMm == DesignTuning{}.beatBaselineStripGapMm);
   }
 }
 
@@ -405,10 +405,10 @@ TEST_CASE("the fit's front, contour, cut and surface terms each pay off", "[fide
   };
   const FidelityReport bunny = measured("bunny.glb", {}), sphere = measured("sphere.glb", {});
   DesignOptions noFront, noContour, noCut, noSurface;
-  noFront.frontWeight = 0;
-  noContour.contourCostMm2 = 0;
-  noCut.cutCostMm2 = 0;
-  noSurface.surfaceMissCostMm = 0;
+  noFront.tuning.frontWeight = 0;
+  noContour.tuning.contourCostMm2 = 0;
+  noCut.tuning.cutCostMm2 = 0;
+  noSurface.tuning.surfaceMissCostMm = 0;
   CHECK(bunny.contourDifferenceFrontPercent + 5 < measured("bunny.glb", noFront).contourDifferenceFrontPercent);
   CHECK(bunny.contourDifference45Percent + 3 < measured("bunny.glb", noContour).contourDifference45Percent);
   CHECK(measured("assimp/duck.glb", {}).cutCount + 2 < measured("assimp/duck.glb", noCut).cutCount);

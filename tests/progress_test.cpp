@@ -75,18 +75,18 @@ TEST_CASE("designParallel reports its own stages from 0 to 1", "[progress]") {
   requireGrowingFractions(reports);
   // A second fit that differs in its front weight alone is still made.
   reports.clear();
-  options.surfaceFirstMissCostMm = options.surfaceMissCostMm;
+  options.tuning.surfaceFirstMissCostMm = options.tuning.surfaceMissCostMm;
   REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
   CHECK(stagesOf(reports) == twoFits);
   // With a second fit equal to the first, or none, there is nothing to refit.
   const std::vector<std::string> oneFit{"slice", "stabilise", "checks", "strength", "compare", "done"};
   reports.clear();
-  options.surfaceFirstFrontWeight = options.frontWeight;
+  options.tuning.surfaceFirstFrontWeight = options.tuning.frontWeight;
   REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
   CHECK(stagesOf(reports) == oneFit);
   reports.clear();
-  options.surfaceFirstMissCostMm = 0;
-  options.surfaceFirstFrontWeight = DesignOptions{}.surfaceFirstFrontWeight;
+  options.tuning.surfaceFirstMissCostMm = 0;
+  options.tuning.surfaceFirstFrontWeight = DesignTuning{}.surfaceFirstFrontWeight;
   REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
   CHECK(stagesOf(reports) == oneFit);
   requireGrowingFractions(reports);

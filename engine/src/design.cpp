@@ -77,19 +77,20 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
   if (!inRange(o.minPatchWidthMm, p, 50))
     return invalid("DesignOptions.minPatchWidthMm must be in [pitch, 50] mm");
   if (!inRange(o.gapMm, 0.01, 50)) return invalid("DesignOptions.gapMm must be in [0.01, 50] mm");
-  if (!inRange(o.stripGapMm, 0.01, 50)) return invalid("DesignOptions.stripGapMm must be in [0.01, 50] mm");
-  if (!inRange(o.bandCostMm2, 0, 1e4)) return invalid("DesignOptions.bandCostMm2 must be in [0, 1e4] mm^2");
-  if (!inRange(o.coherenceCostMm, 0, 100)) return invalid("DesignOptions.coherenceCostMm must be in [0, 100] mm");
-  if (!inRange(o.frontWeight, 0, 100)) return invalid("DesignOptions.frontWeight must be in [0, 100]");
-  if (!inRange(o.surfaceMissCostMm, 0, 100)) return invalid("DesignOptions.surfaceMissCostMm must be in [0, 100] mm");
-  if (!inRange(o.surfaceFirstMissCostMm, 0, 100))
-    return invalid("DesignOptions.surfaceFirstMissCostMm must be in [0, 100] mm");
-  if (!inRange(o.surfaceFirstFrontWeight, 0, 100))
-    return invalid("DesignOptions.surfaceFirstFrontWeight must be in [0, 100]");
-  if (!inRange(o.contourCostMm2, 0, 1e4)) return invalid("DesignOptions.contourCostMm2 must be in [0, 1e4] mm^2");
-  if (!inRange(o.cutCostMm2, 0, 1e4)) return invalid("DesignOptions.cutCostMm2 must be in [0, 1e4] mm^2");
-  if (o.beatBaselineStripGapMm != 0 && !inRange(o.beatBaselineStripGapMm, 0.01, 50))
-    return invalid("DesignOptions.beatBaselineStripGapMm must be 0 or in [0.01, 50] mm");
+  if (!inRange(o.tuning.stripGapMm, 0.01, 50)) return invalid("DesignTuning.stripGapMm must be in [0.01, 50] mm");
+  if (!inRange(o.tuning.bandCostMm2, 0, 1e4)) return invalid("DesignTuning.bandCostMm2 must be in [0, 1e4] mm^2");
+  if (!inRange(o.tuning.coherenceCostMm, 0, 100)) return invalid("DesignTuning.coherenceCostMm must be in [0, 100] mm");
+  if (!inRange(o.tuning.frontWeight, 0, 100)) return invalid("DesignTuning.frontWeight must be in [0, 100]");
+  if (!inRange(o.tuning.surfaceMissCostMm, 0, 100))
+    return invalid("DesignTuning.surfaceMissCostMm must be in [0, 100] mm");
+  if (!inRange(o.tuning.surfaceFirstMissCostMm, 0, 100))
+    return invalid("DesignTuning.surfaceFirstMissCostMm must be in [0, 100] mm");
+  if (!inRange(o.tuning.surfaceFirstFrontWeight, 0, 100))
+    return invalid("DesignTuning.surfaceFirstFrontWeight must be in [0, 100]");
+  if (!inRange(o.tuning.contourCostMm2, 0, 1e4)) return invalid("DesignTuning.contourCostMm2 must be in [0, 1e4] mm^2");
+  if (!inRange(o.tuning.cutCostMm2, 0, 1e4)) return invalid("DesignTuning.cutCostMm2 must be in [0, 1e4] mm^2");
+  if (o.tuning.beatBaselineStripGapMm != 0 && !inRange(o.tuning.beatBaselineStripGapMm, 0.01, 50))
+    return invalid("DesignTuning.beatBaselineStripGapMm must be 0 or in [0.01, 50] mm");
   if (!inRange(o.minFoldLengthMm, 0, 50)) return invalid("DesignOptions.minFoldLengthMm must be in [0, 50] mm");
   if (!inRange(o.supportWidthMm, o.minPatchWidthMm, 50))
     return invalid("DesignOptions.supportWidthMm must be in [minPatchWidthMm, 50] mm");
@@ -126,7 +127,7 @@ Status validate(const Maps45& maps, const Segmentation& segmentation, const Card
 }
 
 // The bar Auto's cards should clear: the naive card's (baseline.h) surface difference, contour
-// differences in both views and cut count, each beaten (DesignOptions::beatBaselineStripGapMm).
+// differences in both views and cut count, each beaten (DesignTuning::beatBaselineStripGapMm).
 struct NaiveBar {
   FidelityReport naive;
 
@@ -364,15 +365,17 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   // The cards, in the order ties keep them. Staircase or Box alone: that construction's card,
   // also fitted to the thin parts widened. Auto: each construction with the default costs (and
   // widened), staircases, the thesis' construction, before boxes, and each again surface first
-  // after its default fit (surfaceFirstMissCostMm), unless that fit equals the default one.
+  // after its default fit (DesignTuning::surfaceFirstMissCostMm), unless that fit equals the
+  // default one.
   const bool autoConstruction = options.construction == Construction::Auto;
-  DesignOptions surfaceFirst = options;
-  surfaceFirst.surfaceMissCostMm = options.surfaceFirstMissCostMm;
-  surfaceFirst.frontWeight = options.surfaceFirstFrontWeight;
-  const bool refit = autoConstruction && options.surfaceFirstMissCostMm > 0 &&
-                     (options.surfaceFirstMissCostMm != options.surfaceMissCostMm ||
-                      options.surfaceFirstFrontWeight != options.frontWeight);
-  const auto fit = [](const DesignOptions& costs, Construction construction, bool widened, bool sills = false) {
+  const DesignTuning& tuning = options.tuning;
+  DesignTuning surfaceFirst = tuning;
+  surfaceFirst.surfaceMissCostMm = tuning.surfaceFirstMissCostMm;
+  surfaceFirst.frontWeight = tuning.surfaceFirstFrontWeight;
+  const bool refit = autoConstruction && tuning.surfaceFirstMissCostMm > 0 &&
+                     (tuning.surfaceFirstMissCostMm != tuning.surfaceMissCostMm ||
+                      tuning.surfaceFirstFrontWeight != tuning.frontWeight);
+  const auto fit = [](const DesignTuning& costs, Construction construction, bool widened, bool sills = false) {
     Fit f;
     f.costs = costs;
     f.construction = construction;
@@ -391,11 +394,11 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   };
   std::vector<Candidate> candidates;
   if (!autoConstruction) {
-    candidates.push_back({fit(options, options.construction, true), Lane::Calling, share(0, 1)});
+    candidates.push_back({fit(tuning, options.construction, true), Lane::Calling, share(0, 1)});
   } else {
-    candidates.push_back({fit(options, Construction::Staircase, true), Lane::Calling, share(0, stairsShare)});
+    candidates.push_back({fit(tuning, Construction::Staircase, true), Lane::Calling, share(0, stairsShare)});
     if (refit) candidates.push_back({fit(surfaceFirst, Construction::Staircase, false), Lane::Other, silent});
-    candidates.push_back({fit(options, Construction::Box, true), Lane::Other, silent});
+    candidates.push_back({fit(tuning, Construction::Box, true), Lane::Other, silent});
     if (refit) candidates.push_back({fit(surfaceFirst, Construction::Box, false), Lane::Calling, refitStarts});
   }
   std::vector<Result<Design>> cards = buildAll(fitter, candidates, [&] {
@@ -404,7 +407,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   for (const Result<Design>& made : cards)
     if (!made.isOk()) return made.status();
   std::optional<NaiveBar> bar;
-  if (autoConstruction && options.beatBaselineStripGapMm > 0) {
+  if (autoConstruction && tuning.beatBaselineStripGapMm > 0) {
     // When no card clears the naive card's bar, two more are fitted with coarser strips (fewer
     // cuts) and sills (more surface).
     auto naive = designBaseline(maps, card);
@@ -416,8 +419,8 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     const auto mendable = [&bar](const Result<Design>& candidate) { return bar->mendable(candidate.value().report); };
     if (std::none_of(cards.begin(), cards.end(), clears) && std::any_of(cards.begin(), cards.end(), mendable)) {
       reached("rescue", kRescueShare);
-      DesignOptions coarse = options;
-      coarse.stripGapMm = options.beatBaselineStripGapMm;
+      DesignTuning coarse = tuning;
+      coarse.stripGapMm = tuning.beatBaselineStripGapMm;
       const std::vector<Candidate> rescue{{fit(coarse, Construction::Staircase, false, true), Lane::Other, silent},
                                           {fit(coarse, Construction::Box, false, true), Lane::Calling, silent}};
       std::vector<Result<Design>> extra = buildAll(fitter, rescue);

@@ -235,10 +235,10 @@ void benchModel(const std::string& name, const std::vector<uint8_t>* bytes, popc
     popcard::Result<popcard::Plan> naive = popcard::Status(popcard::ErrorCode::Internal, "not run");
     const double baselineMs = medianMs(runs, [&] { naive = popcard::designBaseline(maps, card); });
     row(name, triangles, pitch, "baseline", cells, baselineMs);
-    // "+sf": Auto kept the surface-first fit (DesignOptions::surfaceFirstMissCostMm); "+bar":
-    // one of the cards fitted to beat the baseline (DesignOptions::beatBaselineStripGapMm).
+    // "+sf": Auto kept the surface-first fit (DesignTuning::surfaceFirstMissCostMm); "+bar":
+    // one of the cards fitted to beat the baseline (DesignTuning::beatBaselineStripGapMm).
     const popcard::DesignReport& kept = design.value().report;
-    const popcard::DesignOptions defaults;
+    const popcard::DesignTuning defaults;
     const bool firstFit = kept.surfaceMissCostMm == defaults.surfaceMissCostMm && kept.frontWeight == defaults.frontWeight;
     const char* fit = kept.stripGapMm != defaults.stripGapMm ? "+bar" : firstFit ? "" : "+sf";
     const std::string label = std::string("pc-") + popcard::constructionName(kept.construction) + fit;

@@ -1,8 +1,8 @@
 // The parallel OA designer (spec 3.4-3.10): segmented 45-degree maps in, a plan out that has
 // passed the exact foldability and stability checks (checks.h).
 //
-// Method (a height-field reading of spec 3.4-3.10, see design.cpp): the card is cut into
-// x-strips of similar depth profile; each strip's median profile is approximated by the best
+// Method (a height-field reading of spec 3.4-3.10, in engine/src/design/parallel/): the card is
+// cut into x-strips of similar depth profile; each strip's median profile is approximated by the best
 // descending staircase B - H - V - ... - V - F (a 1D dynamic programme over fold rows and
 // depths, so every column is a monotonic B-F path by construction); equal planes of
 // neighbouring strips are one patch; long chains get legs (a V extended down to the floor) or
@@ -63,13 +63,13 @@ enum class CorrectionStrategy : uint8_t {
 
 /// How the strips are built.
 enum class Construction : uint8_t {
-  /// Both below, each also fitted surface first (DesignOptions::surfaceFirstMissCostMm), and
+  /// Both below, each also fitted surface first (DesignTuning::surfaceFirstMissCostMm), and
   /// each card measured against the model (fidelity.h at the maps' pitch); the card kept is
   /// the one with the smallest sum of its volume, surface and 45-degree contour differences,
   /// twice its front contour difference and twice the share of its features it does not show
   /// (100 - DesignReport::featuresShownPercent; percent), and half a point per cut; a tie keeps
   /// the staircases, then the default fit. A card that beats the naive one of baseline.h is
-  /// kept before any that does not (DesignOptions::beatBaselineStripGapMm). Boxes win on
+  /// kept before any that does not (DesignTuning::beatBaselineStripGapMm). Boxes win on
   /// rounded blobs (the sphere, the duck, the torus), where staircases need supports that cut
   /// steps out of the silhouette; staircases win on slopes and steps (the stairs, the house's
   /// roof, the bunny).
@@ -113,24 +113,18 @@ std::optional<VFolds> vFoldsNamed(std::string_view name);
 /// Called on the designing thread; it must not throw.
 using DesignProgress = std::function<void(std::string_view stage, double fraction)>;
 
-struct DesignOptions {
-  /// w_min: the smallest extent of a patch band along u and of a strip along x, mm; at least
-  /// one pitch, at most 50. Default 2 (spec 3.0). Rounded up to whole cells.
-  double minPatchWidthMm = 2;
-  /// G: a patch more than this in front of the back or floor that the model shows through an
-  /// opening is cut out there (openings smaller than two squares of side twice the larger of
-  /// minPatchWidthMm and minFoldLengthMm stay solid); a model cell counts as shown when a patch
-  /// is within this of it (DesignChange::Dropped/Flattened). mm, 0.01..50. Default 1.5 (spec 3.0).
-  double gapMm = 1.5;
+/// Tuning, not a user's choice: the staircase fit's cost weights and the strip gaps of the
+/// designer's fits, chosen by sweeps over the bench's models (docs/tuning.md has the sweeps and
+/// tallies; scripts/bench prints the comparison with designBaseline). Neither the CLI nor the
+/// wasm API sets them; tests and the bench vary them. The ranges are what designParallel
+/// accepts (InvalidArgument naming the field otherwise).
+struct DesignTuning {
   /// Neighbouring columns join one x-strip while their 45-degree depth profiles differ by at
-  /// most this (except along a few rows at contours), mm, 0.01..50. Default 3: twice G, the best
-  /// of a sweep; narrower strips follow the model closer but draw more cuts and false contours.
+  /// most this (except along a few rows at contours), mm, 0.01..50. Narrower strips follow the
+  /// model closer but draw more cuts and false contours. Default 3.
   double stripGapMm = 3;
   /// lambda_n: what one more patch band must save in a strip's profile error (sum over rows of
   /// |depth error| x row length), mm^2; 0..1e4. Larger gives coarser staircases. Default 15.
-  /// The defaults of this and the fit's other costs below are the best of a search over the
-  /// shared and assimp models at 1 and 0.5 mm, scored by the fidelity metrics against
-  /// designBaseline (scripts/bench prints the comparison).
   double bandCostMm2 = 15;
   /// Per mm of row, the cost of giving a cell a different plane than the same row of the strip
   /// to its left, mm; 0..100. It lines neighbouring strips' steps up, so they fuse into wide
@@ -146,19 +140,15 @@ struct DesignOptions {
   /// It makes near-vertical surfaces V and near-horizontal ones H (fidelity.h's surface
   /// metric uses the same 1 mm and 20 degrees). Default 3.
   double surfaceMissCostMm = 3;
-  /// Under Auto, each construction is also fitted a second time, with this surfaceMissCostMm
-  /// and surfaceFirstFrontWeight: a fit that puts the 45-degree surface before the front view.
-  /// One plane then sits on the strip's most-shown depth where the other costs would pull it a
-  /// millimetre off and hide a band of surface; mm, 0..100. 0 fits each construction once, in
-  /// half the time, as does a second fit equal to the first. Default 12: the best of the four
-  /// cards beats designBaseline in 93 of the bench's 96 comparisons for any value from 11 to 13,
-  /// and in 92 from 6 to 20 (89 without the second fit). Staircase and Box alone ignore it.
+  /// Under Construction::Auto, each construction is also fitted a second time, with this
+  /// surfaceMissCostMm and surfaceFirstFrontWeight: a fit that puts the 45-degree surface before
+  /// the front view. One plane then sits on the strip's most-shown depth where the other costs
+  /// would pull it a millimetre off and hide a band of surface; mm, 0..100. 0 fits each
+  /// construction once, in half the time, as does a second fit equal to the first. Default 12.
+  /// Staircase and Box alone ignore it.
   double surfaceFirstMissCostMm = 12;
   /// The frontWeight of that second fit; 0..100. Default 1, half the first fit's: the second
-  /// card then trades some of the front view for the surface, where the first keeps both. At 2
-  /// the bench's wins are 91, with a summed mismatch score 67 points higher; at 0.9, 1.1 and
-  /// 1.25 they are 91, 90 and 92. With the models turned by 20, -35 or 60 degrees, 1 against 2
-  /// also lowers the summed score (by 37 to 126 points) but wins 2 or 3 fewer comparisons.
+  /// card then trades some of the front view for the surface, where the first keeps both.
   double surfaceFirstFrontWeight = 1;
   /// What a fold costs the staircase fit where the model has no contour near it (a fold is a
   /// crease seen at 45 degrees, and a V's top a step seen from in front), in the units of
@@ -171,20 +161,30 @@ struct DesignOptions {
   /// (each such run is one cut line). Higher lines neighbouring strips up over longer runs, so
   /// the card has fewer, longer cuts. Default 3.
   double cutCostMm2 = 3;
-  /// Under Auto, the bar every card should clear is designBaseline's naive card (baseline.h)
-  /// on the same maps: a lower surface difference, lower contour differences in both views
-  /// (fidelity.h; a 0 for both cards also counts) and fewer cuts. When none of the cards clears
-  /// it, two more are fitted, one per construction, with default costs, this stripGapMm
-  /// (coarser strips: fewer cuts) and sills (DesignChange::Sill: more of the surface seen
-  /// through an opening), and the card kept is the closest of those that clear the bar, or of
-  /// all when none does. They are not fitted when each card falls short only by tying the
-  /// naive card's surface and has no opening (no sill could break the tie). mm, 0 or
-  /// 0.01..50; 0 never fits them, and keeps the closest card as if none cleared the bar.
-  /// Default 10: on the bench's torus the cards of the default fits show its surface no better
-  /// than the baseline does (at the bound of a staircase per column), and with 10 the extra
-  /// box card beats the baseline at 1, 0.5 and 0.25 mm; with 8 it still cuts more lines than
-  /// the baseline at 0.25 mm. Staircase and Box alone ignore it.
+  /// Under Construction::Auto, the bar every card should clear is designBaseline's naive card
+  /// (baseline.h) on the same maps: a lower surface difference, lower contour differences in
+  /// both views (fidelity.h; a 0 for both cards also counts) and fewer cuts. When none of the
+  /// cards clears it, two more are fitted, one per construction, with default costs, this
+  /// stripGapMm (coarser strips: fewer cuts) and sills (DesignChange::Sill: more of the surface
+  /// seen through an opening), and the card kept is the closest of those that clear the bar, or
+  /// of all when none does. They are not fitted when each card falls short only by tying the
+  /// naive card's surface and has no opening (no sill could break the tie). mm, 0 or 0.01..50;
+  /// 0 never fits them, and keeps the closest card as if none cleared the bar. Default 10.
+  /// Staircase and Box alone ignore it.
   double beatBaselineStripGapMm = 10;
+};
+
+/// What a user chooses for a design (the CLI's and the wasm API's design options, and the
+/// engine's own switches), with the designer's tuning apart.
+struct DesignOptions {
+  /// w_min: the smallest extent of a patch band along u and of a strip along x, mm; at least
+  /// one pitch, at most 50. Default 2 (spec 3.0). Rounded up to whole cells.
+  double minPatchWidthMm = 2;
+  /// G: a patch more than this in front of the back or floor that the model shows through an
+  /// opening is cut out there (openings smaller than two squares of side twice the larger of
+  /// minPatchWidthMm and minFoldLengthMm stay solid); a model cell counts as shown when a patch
+  /// is within this of it (DesignChange::Dropped/Flattened). mm, 0.01..50. Default 1.5 (spec 3.0).
+  double gapMm = 1.5;
   /// l_min: folds shorter than this are no hinge for stability, mm; 0..50. Default 2 (spec
   /// 3.0). The report's stability verdict uses the same rule.
   double minFoldLengthMm = 2;
@@ -206,6 +206,8 @@ struct DesignOptions {
   Construction construction = Construction::Auto;
   /// Non-parallel folds: Off (default) or Auto (see VFolds).
   VFolds vFolds = VFolds::Off;
+  /// The fit's weights (DesignTuning): tuned defaults, not a user's choice.
+  DesignTuning tuning;
   /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength" (of the
   /// staircase construction's default fit, under Auto), "refit" (Auto with a surface-first
   /// fit: the cards are fitted again, surface first), "compare" (Auto only: the last cards are
@@ -293,11 +295,11 @@ struct DesignReport {
   size_t specksNotShown = 0;
   double specksNotShownMm2 = 0;
   Construction construction = Construction::Staircase;  ///< the one kept (never Auto)
-  /// The DesignOptions::surfaceMissCostMm and frontWeight its fit used: under Auto,
+  /// The DesignTuning::surfaceMissCostMm and frontWeight its fit used: under Auto,
   /// surfaceFirstMissCostMm and surfaceFirstFrontWeight when the surface-first card was kept.
   double surfaceMissCostMm = 0;
   double frontWeight = 0;
-  /// The DesignOptions::stripGapMm its fit used: beatBaselineStripGapMm when Auto kept one of
+  /// The DesignTuning::stripGapMm its fit used: beatBaselineStripGapMm when Auto kept one of
   /// the cards fitted to clear the naive card's bar.
   double stripGapMm = 0;
   /// Under Auto with beatBaselineStripGapMm > 0: the card clears its bar, with a lower surface

@@ -112,7 +112,7 @@ struct Strip {
   int first = 0, last = 0;
 };
 
-/// DesignOptions' fields of the same names.
+/// DesignOptions::gapMm and the fit's DesignTuning fields of the same names.
 struct SliceSettings {
   double gapMm = 0;
   double stripGapMm = 0;

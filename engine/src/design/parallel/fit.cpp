@@ -272,15 +272,15 @@ struct Ladder {
   }
 };
 
-// One construction, start to finish (validated options): its stages go to `reached` with
-// fractions of its own run. The strips over any of carryColumns (empty: none) carry floating
+// One construction, start to finish (validated options, the fit's weights `costs`): its stages
+// go to `reached` with fractions of its own run. The strips over any of carryColumns (empty: none) carry floating
 // parts (sliceStrips). withSills adds sills (addSills) to the openings. The columns of
 // reserved.columns (empty: none) are plain back and floor, for v-structures (vstage.h), whose
 // paper shows reserved.shownDepthMm to the report's segment losses.
 Result<Design> designConstruction(const FitInputs& inputs, const SliceGuides& guides,
-                                  const OpeningGuides& openingGuides, const Card& card, const DesignOptions& options, Construction construction,
-                                  bool withSills, const DesignProgress& reached,
-                                  const std::vector<bool>& carryColumns = {},
+                                  const OpeningGuides& openingGuides, const Card& card, const DesignOptions& options,
+                                  const DesignTuning& costs, Construction construction, bool withSills,
+                                  const DesignProgress& reached, const std::vector<bool>& carryColumns = {},
                                   const Reservation& reserved = {}) {
   const Maps45& maps = inputs.maps;
   const Segmentation& segmentation = inputs.segmentation;
@@ -295,8 +295,9 @@ Result<Design> designConstruction(const FitInputs& inputs, const SliceGuides& gu
   // A strip narrower than l_min would have folds that are no hinge.
   shape.minWidthCells = cellsFor(std::max(options.minPatchWidthMm, options.minFoldLengthMm), p);
 
-  SliceSettings slice{options.gapMm, options.stripGapMm, options.bandCostMm2, options.coherenceCostMm, options.frontWeight,
-                              options.surfaceMissCostMm, options.contourCostMm2, options.cutCostMm2};
+  SliceSettings slice{options.gapMm,         costs.stripGapMm,     costs.bandCostMm2,
+                      costs.coherenceCostMm, costs.frontWeight,    costs.surfaceMissCostMm,
+                      costs.contourCostMm2,  costs.cutCostMm2};
   SupportSettings support{cellsFor(options.supportWidthMm, p),
                                   options.minFoldLengthMm > 0 ? cellsFor(options.minFoldLengthMm, p) : 0,
                                   options.maxSupportRounds};
@@ -314,7 +315,8 @@ Result<Design> designConstruction(const FitInputs& inputs, const SliceGuides& gu
   checks.minHingeLengthMm = options.minFoldLengthMm;
 
   std::vector<bool> box(strips.size(), boxesChosen);
-  const Ladder ladder{maps, guides, openingGuides, shape, slice, support, checks, strips, carry, reserved, mirror, options.gapMm};
+  const Ladder ladder{maps,   guides, openingGuides, shape,    slice,  support,
+                      checks, strips, carry,         reserved, mirror, options.gapMm};
   auto climbed = ladder.climb(box, reached);
   if (!climbed.isOk()) return climbed.status();
   PlaneGrid& grid = climbed.value().grid;
@@ -424,9 +426,9 @@ Result<Design> designConstruction(const FitInputs& inputs, const SliceGuides& gu
     return a.kind != b.kind ? a.kind < b.kind : a.xMinMm < b.xMinMm;
   });
   r.construction = construction;
-  r.surfaceMissCostMm = options.surfaceMissCostMm;
-  r.frontWeight = options.frontWeight;
-  r.stripGapMm = options.stripGapMm;
+  r.surfaceMissCostMm = costs.surfaceMissCostMm;
+  r.frontWeight = costs.frontWeight;
+  r.stripGapMm = costs.stripGapMm;
   design.plan = std::move(plan);
   design.strength = std::move(strength);
   return design;
@@ -473,6 +475,7 @@ Fitter::Fitter(const Maps45& maps, const Segmentation& segmentation, const Card&
     : maps_(maps),
       segmentation_(segmentation),
       card_(card),
+      options_(options),
       metrics_([&maps] {
         FidelityOptions metrics;
         metrics.pitchMm = maps.pitchMm;
@@ -506,8 +509,8 @@ Result<Design> Fitter::fitted(const FitInputs& inputs, const Fit& fit, const Des
   const bool thin = &inputs == &thick_;
   const SliceGuides& slicing = thin ? thickGuides_ : guides_;
   const OpeningGuides& holeGuides = thin ? thickOpeningGuides_ : openingGuides_;
-  auto design =
-      designConstruction(inputs, slicing, holeGuides, card_, fit.costs, fit.construction, fit.sills, progress, {}, fit.reserved);
+  auto design = designConstruction(inputs, slicing, holeGuides, card_, options_, fit.costs, fit.construction, fit.sills,
+                                   progress, {}, fit.reserved);
   if (!design.isOk()) return design;
   if (Status s = measure(design.value(), maps_, model_, card_, metrics_); !s.isOk()) return s;
   // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
@@ -515,7 +518,7 @@ Result<Design> Fitter::fitted(const FitInputs& inputs, const Fit& fit, const Des
   // carrying it, and the card that gets less wrong is kept.
   const std::vector<bool> carried = droppedColumns(design.value().report, segmentation_, maps_);
   if (carried.empty()) return design;
-  auto again = designConstruction(inputs, slicing, holeGuides, card_, fit.costs, fit.construction, fit.sills,
+  auto again = designConstruction(inputs, slicing, holeGuides, card_, options_, fit.costs, fit.construction, fit.sills,
                                   [](std::string_view, double) {}, carried, fit.reserved);
   if (!again.isOk()) return again.status();
   if (Status s = measure(again.value(), maps_, model_, card_, metrics_); !s.isOk()) return s;

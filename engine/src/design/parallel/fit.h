@@ -22,8 +22,9 @@ inline int cellsFor(double mm, double pitch) { return std::max(1, int(std::ceil(
 /// built with. A new kind of candidate card is one more Fit in designParallel's list, or a field
 /// here that Fitter::build reads.
 struct Fit {
-  /// The options, with this fit's costs (stripGapMm, surfaceMissCostMm, frontWeight).
-  DesignOptions costs;
+  /// The fit's weights: DesignOptions::tuning, or under Auto a second fit's (surface first, or
+  /// the coarser strips of the cards fitted to beat the naive one).
+  DesignTuning costs;
   Construction construction = Construction::Staircase;  ///< Staircase or Box
   bool sills = false;  ///< openings get sills (addSills)
   /// Also fitted to the maps with thin parts widened (widenThinParts); of the two cards, the
@@ -70,6 +71,7 @@ class Fitter {
   const Maps45& maps_;
   const Segmentation& segmentation_;
   const Card& card_;
+  const DesignOptions& options_;
   const FidelityOptions metrics_;
   const ModelContours model_;
   const Widened widened_;
