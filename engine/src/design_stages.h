@@ -1,6 +1,6 @@
 // Stages of the parallel designer (design.h), each a pure function over a plane grid: slice
-// (slice.cpp), connect (connect.cpp), stabilise (stabilise.cpp); design.cpp runs and verifies
-// them.
+// (slice.cpp), connect (connect_patches.cpp), holes (cut_holes.cpp), stabilise (stabilise.cpp);
+// design.cpp runs and verifies them.
 //
 // A plane grid gives every plan cell an exact integer plane key, so equal planes compare
 // exactly and fold consistency (Lemma D2, h - d = u0) is integer arithmetic:
