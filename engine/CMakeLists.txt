@@ -13,7 +13,7 @@ add_library(popcard_engine
   src/export_graph.cpp src/export_fold.cpp src/fold_reader.cpp src/export_svg.cpp src/export_pdf.cpp src/export_dxf.cpp src/export_gltf.cpp
   src/slice.cpp src/connect_patches.cpp src/cut_holes.cpp src/contour_image.cpp src/stabilise.cpp src/strengthen.cpp src/smooth_holes.cpp src/sills.cpp src/extend.cpp src/widen.cpp src/design.cpp
   src/fidelity.cpp src/fidelity_raster.cpp src/baseline.cpp src/grade.cpp src/vstage.cpp
-  src/colour_map.cpp src/image_codec.cpp
+  src/colour_map.cpp src/image_codec.cpp src/report_json.cpp
 )
 target_include_directories(popcard_engine
   PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"

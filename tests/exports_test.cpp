@@ -15,6 +15,7 @@
 
 #include "popcard/checks.h"
 #include "popcard/exports.h"
+#include "popcard/report_json.h"
 #include "support/files.h"
 #include "support/oa_plans.h"
 
@@ -882,4 +883,48 @@ TEST_CASE("exports refuse broken plans with InvalidArgument", "[exports]") {
   CHECK(exportPrintSvg(plan).status().code() == ErrorCode::InvalidArgument);
   CHECK(exportDxf(plan).status().code() == ErrorCode::InvalidArgument);
   CHECK(exportGlb(plan).status().code() == ErrorCode::InvalidArgument);
+}
+
+// report_json.h: the one serializer of the CLI's --report and the wasm report. A hand-made
+// report with every change kind, a reason that JSON must escape and a non-finite number.
+TEST_CASE("the design report's JSON holds every field, one spelling per change kind, texts escaped", "[exports][report]") {
+  DesignReport r;
+  r.stripCount = 7;
+  r.holeCount = 2;
+  r.strengthenedCells = 41;
+  r.shortestFoldMm = std::nan("");
+  r.cardPreset = "a4";
+  using Kind = DesignChange::Kind;
+  const std::vector<Kind> kinds{Kind::Dropped, Kind::Flattened, Kind::Leg, Kind::Beam, Kind::Fallback,
+                                Kind::Hole, Kind::Strengthened, Kind::Sill, Kind::VStructure};
+  for (Kind kind : kinds) r.changes.push_back({kind, 1, 2, int32_t(r.changes.size()), "say \"why\"\n\ttwice"});
+  r.vCandidates.push_back({Kind::VStructure, 3, 4, 5, "no better by the score"});
+  r.strength.push_back({3, 0.25, 0.5, true});
+  ColourMap map;
+  map.columns = 10, map.rows = 20, map.pitchMm = 0.1, map.modelPixels = 150;
+  const Plan plan = built(boxPlan());
+  auto text = designReportJson(r, plan, {&map, {true, false, false}, "too many pixels"});
+  REQUIRE(text.isOk());
+  const json doc = json::parse(text.value());
+  CHECK(doc["stripCount"] == 7);
+  CHECK(doc["holeCount"] == 2);
+  CHECK(doc["strengthenedCells"] == 41);
+  CHECK(doc["shortestFoldMm"].is_null());
+  CHECK(doc["placement"]["cardPreset"] == "a4");
+  CHECK(doc["placement"]["modelToCardMm"].is_array());
+  CHECK(doc["colour"]["used"] == true);
+  CHECK(doc["colour"]["modelPixels"] == 150);
+  CHECK(doc["colour"]["warning"] == "too many pixels");
+  std::set<std::string> names;
+  for (size_t k = 0; k < kinds.size(); ++k) {
+    const json& c = doc["changes"][k];
+    CHECK(c["kind"] == changeKindName(kinds[k]));
+    CHECK(c["segmentId"] == int(k));
+    CHECK(c["reason"] == "say \"why\"\n\ttwice");
+    names.insert(c["kind"].get<std::string>());
+  }
+  CHECK(names == std::set<std::string>{"dropped", "flattened", "leg", "beam", "fallback", "hole", "strengthened", "sill", "vStructure"});
+  CHECK(doc["vCandidates"][0]["kind"] == "vStructure");
+  CHECK(doc["strength"][0] == json{{"patchId", 3}, {"standingMaxMm", 0.25}, {"lyingMaxMm", 0.5}, {"weak", true}});
+  CHECK(doc["card"] == json{{"widthMm", 60}, {"backHeightMm", 40}, {"floorDepthMm", 40}});
 }

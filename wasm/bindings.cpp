@@ -293,11 +293,9 @@ class Session {
     paper_ = card.value().paper;
     val out = val::object();
     out.set("stats", statsValue(loaded));
-    val report = popcard::wasm::reportValue(design_->report);
-    val colourReport = popcard::wasm::colourReportValue(colour_ ? &*colour_ : nullptr, sources);
-    if (!colourWarning.empty()) colourReport.set("warning", colourWarning);
-    report.set("colour", colourReport);
-    out.set("report", report);
+    auto report = popcard::wasm::reportValue(*design_, {colour_ ? &*colour_ : nullptr, sources, colourWarning});
+    if (!report.isOk()) return errorValue(report.status());
+    out.set("report", report.value());
     out.set("plan", popcard::wasm::planValue(design_->plan));
     return okValue(out);
   }

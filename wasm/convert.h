@@ -144,6 +144,7 @@ val copyToJs(const std::vector<T>& values) {
 #include "popcard/exports.h"
 #include "popcard/grade.h"
 #include "popcard/plan.h"
+#include "popcard/report_json.h"
 #include "popcard/strength.h"
 
 namespace popcard::wasm {
@@ -177,18 +178,6 @@ inline Result<DesignFromMeshOptions> readDesignOptions(const val& options) {
     if (!vFolds) return Status(ErrorCode::InvalidArgument, "design.vFolds must be 'off' or 'auto'");
     out.design.vFolds = *vFolds;
   }
-  return out;
-}
-
-inline val fidelityValue(const FidelityReport& f) {
-  val out = val::object();
-  out.set("volumeDifferencePercent", f.volumeDifferencePercent);
-  out.set("surfaceDifferencePercent", f.surfaceDifferencePercent);
-  out.set("meanDepthErrorMm", f.meanDepthErrorMm);
-  out.set("contourDifferenceFrontPercent", f.contourDifferenceFrontPercent);
-  out.set("contourDifference45Percent", f.contourDifference45Percent);
-  out.set("silhouetteAgreementFront", f.silhouetteAgreementFront);
-  out.set("silhouetteAgreement45", f.silhouetteAgreement45);
   return out;
 }
 
@@ -261,21 +250,6 @@ inline val planValue(const Plan& plan) {
   return out;
 }
 
-inline const char* changeKindName(DesignChange::Kind kind) {
-  switch (kind) {
-    case DesignChange::Kind::Dropped: return "dropped";
-    case DesignChange::Kind::Flattened: return "flattened";
-    case DesignChange::Kind::Leg: return "leg";
-    case DesignChange::Kind::Beam: return "beam";
-    case DesignChange::Kind::Fallback: return "fallback";
-    case DesignChange::Kind::Hole: return "hole";
-    case DesignChange::Kind::Strengthened: return "strengthened";
-    case DesignChange::Kind::Sill: return "sill";
-    case DesignChange::Kind::VStructure: return "vStructure";
-  }
-  return "other";
-}
-
 inline val paperValue(const Paper& paper) {
   val out = val::object();
   out.set("name", paper.name);
@@ -316,109 +290,12 @@ inline val strengthValue(const StrengthReport& report, const Paper& paper) {
   return out;
 }
 
-inline val changesValue(const std::vector<DesignChange>& changes) {
-  val list = val::array();
-  for (size_t k = 0; k < changes.size(); ++k) {
-    val item = val::object();
-    item.set("kind", std::string(changeKindName(changes[k].kind)));
-    item.set("xMinMm", changes[k].xMinMm);
-    item.set("xMaxMm", changes[k].xMaxMm);
-    item.set("reason", changes[k].reason);
-    list.set(k, item);
-  }
-  return list;
-}
-
-inline val notesValue(const std::vector<GradeNote>& notes) {
-  val list = val::array();
-  for (size_t k = 0; k < notes.size(); ++k) {
-    val item = val::object();
-    item.set("code", notes[k].code);
-    item.set("text", notes[k].text);
-    list.set(k, item);
-  }
-  return list;
-}
-
-/// {level: 'good' | 'fair' | 'poor', blank, score, reasons: [{code, text}], tips: [{code, text}]},
-/// as the CLI's --report JSON.
-inline val gradeValue(const Grade& grade) {
-  val out = val::object();
-  out.set("level", std::string(gradeLevelName(grade.level)));
-  out.set("blank", grade.blank);
-  out.set("score", grade.score);
-  out.set("reasons", notesValue(grade.reasons));
-  out.set("tips", notesValue(grade.tips));
-  return out;
-}
-
-/// {modelToCardMm (16 numbers, column-major), boundUsedPercent, cardPreset (null: explicit
-/// sizes), cardPresetAuto}, as the CLI's --report JSON.
-inline val placementValue(const DesignReport& report) {
-  val placement = val::object();
-  val matrix = val::array();
-  for (size_t i = 0; i < report.modelToCardMm.size(); ++i) matrix.set(i, report.modelToCardMm[i]);
-  placement.set("modelToCardMm", matrix);
-  placement.set("boundUsedPercent", report.boundUsedPercent);
-  placement.set("cardPreset", report.cardPreset.empty() ? val::null() : val(report.cardPreset));
-  placement.set("cardPresetAuto", report.cardPresetAuto);
-  return placement;
-}
-
-inline val reportValue(const DesignReport& report) {
-  val out = val::object();
-  out.set("foldable", report.foldable);
-  out.set("stable", report.stable);
-  out.set("patchCount", double(report.patchCount));
-  out.set("foldCount", double(report.foldCount));
-  out.set("cutCount", double(report.cutCount));
-  out.set("totalCutLengthMm", report.totalCutLengthMm);
-  out.set("totalFoldLengthMm", report.totalFoldLengthMm);
-  out.set("narrowestPatchMm", report.narrowestPatchMm);
-  out.set("shortestFoldMm", report.shortestFoldMm);
-  out.set("legCount", double(report.legCount));
-  out.set("beamCount", double(report.beamCount));
-  out.set("fallbackStripCount", double(report.fallbackStripCount));
-  out.set("holeCount", double(report.holeCount));
-  out.set("weakThresholdMm", report.weakThresholdMm);
-  out.set("weakCount", double(report.weakCount));
-  out.set("weakBeforeCorrection", double(report.weakBeforeCorrection));
-  out.set("strengthenedCount", double(report.strengthenedCount));
-  out.set("featuresShownPercent", report.featuresShownPercent);
-  out.set("specksNotShown", double(report.specksNotShown));
-  out.set("specksNotShownMm2", report.specksNotShownMm2);
-  out.set("construction", std::string(constructionName(report.construction)));
-  out.set("surfaceMissCostMm", report.surfaceMissCostMm);
-  out.set("frontWeight", report.frontWeight);
-  out.set("stripGapMm", report.stripGapMm);
-  out.set("beatsBaseline", report.beatsBaseline);
-  out.set("grade", gradeValue(report.grade));
-  out.set("placement", placementValue(report));
-  out.set("fidelity", fidelityValue(report.fidelity));
-  out.set("changes", changesValue(report.changes));
-  out.set("vStructureCount", double(report.vStructureCount));
-  out.set("exposedHoleAreaMm2", report.exposedHoleAreaMm2);
-  out.set("vCandidates", changesValue(report.vCandidates));
-  return out;
-}
-
-}  // namespace popcard::wasm
-
-namespace popcard::wasm {
-
-/// {used, factor, texture, vertexColours, pitchMm, columns, rows, modelPixels}, as the CLI's
-/// --report "colour".
-inline val colourReportValue(const ColourMap* map, const ColourSources& sources) {
-  val out = val::object();
-  out.set("used", map != nullptr);
-  out.set("factor", sources.factor);
-  out.set("texture", sources.texture);
-  out.set("vertexColours", sources.vertexColours);
-  out.set("pitchMm", map ? map->pitchMm : 0.0);
-  out.set("columns", map ? map->columns : 0);
-  out.set("rows", map ? map->rows : 0);
-  out.set("modelPixels", map ? double(map->modelPixels) : 0.0);
-  return out;
+/// The design report as report_json.h writes it (the CLI's --report), parsed by JS's own JSON
+/// reader: one serializer for both, and one crossing into JS instead of a setter per field.
+inline Result<val> reportValue(const Design& design, const ReportColour& colour) {
+  auto text = designReportJson(design.report, design.plan, colour);
+  if (!text.isOk()) return text.status();
+  return val::global("JSON").call<val>("parse", text.value());
 }
 
 /// {columns, rows, pitchMm, originXMm, topUMm, background: [r, g, b], rgb: Uint8Array}.

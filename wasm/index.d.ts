@@ -145,6 +145,8 @@ export interface DesignReport {
   totalFoldLengthMm: number;
   narrowestPatchMm: number;
   shortestFoldMm: number;
+  /** x-strips the card was sliced into */
+  stripCount: number;
   legCount: number;
   beamCount: number;
   fallbackStripCount: number;
@@ -154,6 +156,12 @@ export interface DesignReport {
   weakCount: number;
   weakBeforeCorrection: number;
   strengthenedCount: number;
+  /** plan cells whose plane the added supports changed */
+  strengthenedCells: number;
+  /** every structure patch's largest deflection standing and lying, mm (strength() has the fields) */
+  strength: { patchId: number; standingMaxMm: number; lyingMaxMm: number; weak: boolean }[];
+  /** the sheet designed on, mm */
+  card: { widthMm: number; backHeightMm: number; floorDepthMm: number };
   /** mean over the model's segments of at least w_min squared (as below) of the share of their
    *  cells a patch shows within gapMm, percent; each segment counts once (Auto's score uses it) */
   featuresShownPercent: number;
@@ -199,14 +207,24 @@ export interface DesignReport {
     silhouetteAgreement45: number;
     contourDifference45Percent: number;
   };
-  changes: { kind: string; xMinMm: number; xMaxMm: number; reason: string }[];
+  /** what the designer changed or gave up; segmentId is the model segment for 'dropped' and 'flattened', else -1 */
+  changes: DesignChange[];
   colour: ColourReport;
   /** design.vFolds 'auto': the v-structures on the card (changes of kind 'vStructure') and the
    *  plan area of their cut-outs that is see-through at 45 degrees, mm² */
   vStructureCount: number;
   exposedHoleAreaMm2: number;
   /** design.vFolds 'auto': slanted regions that did not become v-structures, with why */
-  vCandidates: { kind: string; xMinMm: number; xMaxMm: number; reason: string }[];
+  vCandidates: DesignChange[];
+}
+
+/** A change of the design report (engine design.h DesignChange; the CLI's --report spells it the same). */
+export interface DesignChange {
+  kind: 'dropped' | 'flattened' | 'leg' | 'beam' | 'fallback' | 'hole' | 'strengthened' | 'sill' | 'vStructure';
+  xMinMm: number;
+  xMaxMm: number;
+  segmentId: number;
+  reason: string;
 }
 
 export interface Paper {

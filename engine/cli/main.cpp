@@ -23,6 +23,7 @@
 #include "popcard/grade.h"
 #include "popcard/mesh.h"
 #include "popcard/plate.h"
+#include "popcard/report_json.h"
 
 namespace {
 
@@ -457,45 +458,6 @@ std::optional<std::array<uint8_t, 3>> parseHexColour(const std::string& text) {
   return rgb;
 }
 
-std::string jsonString(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
-    else if (static_cast<unsigned char>(c) < 0x20) out += ' ';
-    else out += c;
-  }
-  return out + "\"";
-}
-
-const char* changeKindName(popcard::DesignChange::Kind kind) {
-  switch (kind) {
-    case popcard::DesignChange::Kind::Dropped: return "Dropped";
-    case popcard::DesignChange::Kind::Flattened: return "Flattened";
-    case popcard::DesignChange::Kind::Leg: return "Leg";
-    case popcard::DesignChange::Kind::Beam: return "Beam";
-    case popcard::DesignChange::Kind::Fallback: return "Fallback";
-    case popcard::DesignChange::Kind::Hole: return "Hole";
-    case popcard::DesignChange::Kind::Strengthened: return "Strengthened";
-    case popcard::DesignChange::Kind::Sill: return "Sill";
-    case popcard::DesignChange::Kind::VStructure: return "VStructure";
-  }
-  return "Unknown";
-}
-
-std::string notesJson(const std::vector<popcard::GradeNote>& notes) {
-  std::string out = "[";
-  for (size_t i = 0; i < notes.size(); ++i)
-    out += std::string(i ? ", " : "") + "{\"code\": " + jsonString(notes[i].code) + ", \"text\": " + jsonString(notes[i].text) + "}";
-  return out + "]";
-}
-
-std::string gradeJson(const popcard::Grade& grade) {
-  char head[128];
-  std::snprintf(head, sizeof head, "{\"level\": \"%s\", \"blank\": %s, \"score\": %.0f", popcard::gradeLevelName(grade.level),
-                grade.blank ? "true" : "false", grade.score);
-  return std::string(head) + ", \"reasons\": " + notesJson(grade.reasons) + ", \"tips\": " + notesJson(grade.tips) + "}";
-}
-
 // "grade fair (likeness 46): reason; reason" ("grade poor, blank (...)" for a blank card), then
 // the tips, for the design summary.
 void printGrade(const popcard::Grade& grade) {
@@ -506,89 +468,6 @@ void printGrade(const popcard::Grade& grade) {
   std::printf("tips");
   for (size_t i = 0; i < grade.tips.size(); ++i) std::printf("%s%s", i ? "; " : ": ", grade.tips[i].text.c_str());
   std::printf("\n");
-}
-
-// The report's "colour" object: whether colours were printed, and from what.
-std::string colourJson(const popcard::ColourMap* map, const popcard::ColourSources& sources) {
-  char text[320];
-  std::snprintf(text, sizeof text,
-                "{\"used\": %s, \"factor\": %s, \"texture\": %s, \"vertexColours\": %s, \"pitchMm\": %.4f,"
-                " \"columns\": %d, \"rows\": %d, \"modelPixels\": %zu}",
-                map ? "true" : "false", sources.factor ? "true" : "false", sources.texture ? "true" : "false",
-                sources.vertexColours ? "true" : "false", map ? map->pitchMm : 0.0, map ? map->columns : 0,
-                map ? map->rows : 0, map ? map->modelPixels : size_t{0});
-  return text;
-}
-
-std::string reportJson(const popcard::DesignReport& r, const popcard::Plan& plan, const std::string& colour) {
-  char numbers[1536];
-  std::snprintf(numbers, sizeof numbers,
-                "\"foldable\": %s, \"stable\": %s, \"patchCount\": %zu, \"foldCount\": %zu, \"cutCount\": %zu,\n"
-                " \"totalCutLengthMm\": %.4f, \"totalFoldLengthMm\": %.4f, \"narrowestPatchMm\": %.4f,\n"
-                " \"shortestFoldMm\": %.4f, \"stripCount\": %zu, \"legCount\": %zu, \"beamCount\": %zu,\n"
-                " \"fallbackStripCount\": %zu, \"featuresShownPercent\": %.4f, \"specksNotShown\": %zu,"
-                " \"specksNotShownMm2\": %.4f, \"construction\": \"%s\", \"surfaceMissCostMm\": %.4f,"
-                " \"frontWeight\": %.4f, \"stripGapMm\": %.4f, \"beatsBaseline\": %s,\n"
-                " \"fidelity\": {\"volumeDifferencePercent\": %.4f, \"surfaceDifferencePercent\": %.4f,"
-                " \"meanDepthErrorMm\": %.4f, \"contourDifferenceFrontPercent\": %.4f, \"contourDifference45Percent\": %.4f,"
-                " \"silhouetteAgreementFront\": %.4f, \"silhouetteAgreement45\": %.4f}",
-                r.foldable ? "true" : "false", r.stable ? "true" : "false", r.patchCount, r.foldCount, r.cutCount,
-                r.totalCutLengthMm, r.totalFoldLengthMm, r.narrowestPatchMm, r.shortestFoldMm, r.stripCount,
-                r.legCount, r.beamCount, r.fallbackStripCount, r.featuresShownPercent, r.specksNotShown, r.specksNotShownMm2,
-                popcard::constructionName(r.construction), r.surfaceMissCostMm, r.frontWeight,
-                r.stripGapMm, r.beatsBaseline ? "true" : "false",
-                r.fidelity.volumeDifferencePercent, r.fidelity.surfaceDifferencePercent, r.fidelity.meanDepthErrorMm,
-                r.fidelity.contourDifferenceFrontPercent, r.fidelity.contourDifference45Percent,
-                r.fidelity.silhouetteAgreementFront, r.fidelity.silhouetteAgreement45);
-  char sheet[160];
-  std::snprintf(sheet, sizeof sheet, ",\n \"card\": {\"widthMm\": %.4f, \"backHeightMm\": %.4f, \"floorDepthMm\": %.4f}",
-                plan.widthMm, plan.backHeightMm, plan.floorDepthMm);
-  std::string out = std::string("{") + numbers + sheet + ",\n \"grade\": " + gradeJson(r.grade) + ",\n \"colour\": " + colour +
-                    ",\n \"changes\": [";
-  for (size_t i = 0; i < r.changes.size(); ++i) {
-    const auto& c = r.changes[i];
-    char range[128];
-    std::snprintf(range, sizeof range, "\"xMinMm\": %.4f, \"xMaxMm\": %.4f, \"segmentId\": %d", c.xMinMm, c.xMaxMm,
-                  int(c.segmentId));
-    out += std::string(i ? ",\n  " : "\n  ") + "{\"kind\": \"" + changeKindName(c.kind) + "\", " + range +
-           ", \"reason\": " + jsonString(c.reason) + "}";
-  }
-  char vNumbers[128];
-  std::snprintf(vNumbers, sizeof vNumbers, "],\n \"vStructureCount\": %zu, \"exposedHoleAreaMm2\": %.4f, \"vCandidates\": [",
-                r.vStructureCount, r.exposedHoleAreaMm2);
-  out += vNumbers;
-  for (size_t i = 0; i < r.vCandidates.size(); ++i) {
-    const auto& c = r.vCandidates[i];
-    char range[128];
-    std::snprintf(range, sizeof range, "\"xMinMm\": %.4f, \"xMaxMm\": %.4f, \"segmentId\": %d", c.xMinMm, c.xMaxMm,
-                  int(c.segmentId));
-    out += std::string(i ? ",\n  " : "\n  ") + "{" + range + ", \"reason\": " + jsonString(c.reason) + "}";
-  }
-  out += "],\n \"placement\": {\"modelToCardMm\": [";
-  for (size_t i = 0; i < r.modelToCardMm.size(); ++i) {
-    char number[32];
-    std::snprintf(number, sizeof number, "%s%.17g", i ? ", " : "", r.modelToCardMm[i]);
-    out += number;
-  }
-  char fit[128];
-  std::snprintf(fit, sizeof fit, "], \"boundUsedPercent\": %.4f, \"cardPreset\": ", r.boundUsedPercent);
-  out += std::string(fit) + (r.cardPreset.empty() ? "null" : jsonString(r.cardPreset)) +
-         ", \"cardPresetAuto\": " + (r.cardPresetAuto ? "true" : "false");
-  out += "},\n \"strength\": {";
-  char head[160];
-  std::snprintf(head, sizeof head,
-                "\"weakThresholdMm\": %.4f, \"weakCount\": %zu, \"weakBeforeCorrection\": %zu, "
-                "\"strengthenedCount\": %zu, \"strengthenedCells\": %zu",
-                r.weakThresholdMm, r.weakCount, r.weakBeforeCorrection, r.strengthenedCount, r.strengthenedCells);
-  out += std::string(head) + ", \"patches\": [";
-  for (size_t i = 0; i < r.strength.size(); ++i) {
-    const auto& p = r.strength[i];
-    char entry[160];
-    std::snprintf(entry, sizeof entry, "{\"patchId\": %d, \"standingMaxMm\": %.4f, \"lyingMaxMm\": %.4f, \"weak\": %s}",
-                  int(p.patchId), p.standingMaxMm, p.lyingMaxMm, p.weak ? "true" : "false");
-    out += std::string(i ? ",\n  " : "\n  ") + entry;
-  }
-  return out + "]}}\n";
 }
 
 int runDesign(const std::vector<std::string>& args) {
@@ -727,7 +606,9 @@ int runDesign(const std::vector<std::string>& args) {
     if (used) std::printf("%s%s", separator, name), separator = ", ";
   std::printf("%s\n", sources.any() ? ")" : "");
   if (!reportPath.empty()) {
-    const popcard::Status written = writeFile(reportPath, reportJson(report, design.value().plan, colourJson(colour ? &*colour : nullptr, sources)));
+    auto json = popcard::designReportJson(report, design.value().plan, {colour ? &*colour : nullptr, sources, {}});
+    if (!json.isOk()) return printError(json.status());
+    const popcard::Status written = writeFile(reportPath, json.value());
     if (!written.isOk()) return printError(written);
   }
   request.title = model.substr(model.find_last_of('/') + 1);

@@ -179,7 +179,7 @@ test('a real design with a fold moved 1 mm in the crease pattern: MisplacedFold'
 
 test('a real design with the foot of a support leg cut: not stable, the freed patches named', () => {
   const { fold, report } = design('stairs');
-  const leg = report.changes.find((c) => c.kind === 'Leg');
+  const leg = report.changes.find((c) => c.kind === 'leg');
   assert.ok(leg, 'the stairs design has support legs');
   const doc = JSON.parse(fs.readFileSync(fold, 'utf8'));
   const points = doc.vertices_coords;

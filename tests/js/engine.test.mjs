@@ -5,6 +5,8 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
+import os from 'node:os';
+import { popcard } from './cli.mjs';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const wasmDir = process.env.POPCARD_WASM_DIR ?? path.join(repoRoot, 'build', 'wasm', 'wasm');
@@ -207,4 +209,29 @@ test('design.vFolds: auto lists the v candidates of a triangular block and keeps
   assert.equal(report.changes.filter((c) => c.kind === 'vStructure').length, report.vStructureCount);
   assert.throws(() => engine.designArrays(positions, indices, { design: { vFolds: 'on' } }),
     { code: 'InvalidArgument', message: /design\.vFolds must be 'off' or 'auto'/ });
+});
+
+// engine report_json.h is the one serializer: the page's report and the CLI's --report file of
+// the same design have the same keys, with the same counts, verdicts and texts (numbers within
+// the rounding in which native and wasm maths may differ).
+test("the wasm report and the CLI's --report file are the same JSON", () => {
+  const file = path.join(repoRoot, 'tests', 'data', 'models', 'torus.glb');
+  const reportFile = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'popcard-report-')), 'torus.json');
+  const run = popcard('design', file, '--pitch', '1', '--report', reportFile);
+  assert.equal(run.status, 0, run.stderr);
+  const cli = JSON.parse(fs.readFileSync(reportFile, 'utf8'));
+  const { report } = engine.design(fs.readFileSync(file), { maps: { pitchMm: 1 } });
+  const same = (a, b, where) => {
+    if (typeof a === 'number' && typeof b === 'number') {
+      assert.ok(Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a)), `${where}: ${a} vs ${b}`);
+    } else if (typeof a === 'object' && a !== null) {
+      assert.deepEqual(Object.keys(b ?? {}), Object.keys(a), where);
+      for (const key of Object.keys(a)) same(a[key], b[key], `${where}.${key}`);
+    } else {
+      assert.equal(b, a, where);
+    }
+  };
+  same(cli, report, 'report');
+  assert.ok(report.changes.some((c) => c.kind === 'hole'), 'the torus has its hole, spelt as the page reads it');
+  assert.ok(report.stripCount > 0 && report.strength.length > 0 && typeof report.changes[0].segmentId === 'number');
 });
