@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "convert.h"
+#include "option_table.h"
 #include "popcard/colour_map.h"
 #include "popcard/maps.h"
 #include "popcard/mesh.h"
@@ -111,6 +112,8 @@ val analyseArrays(const val& positions, const val& indices, const val& options) 
 }
 
 val analyseMesh(const popcard::Result<popcard::LoadedMesh>& loaded, const val& options) {
+  const popcard::Status checked = popcard::wasm::checkOptions(options, popcard::wasm::designOptionTable());
+  if (!checked.isOk()) return errorValue(checked);
   if (!loaded.isOk()) return errorValue(loaded.status());
   popcard::DesignFromMeshOptions choice;
   const auto given = popcard::wasm::readCard(options, choice.cardPreset);
@@ -239,6 +242,8 @@ class Session {
 
   val exportFile(const std::string& format, const val& options) {
     if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
+    const popcard::Status checked = popcard::wasm::checkOptions(options, popcard::wasm::exportOptionTable());
+    if (!checked.isOk()) return errorValue(checked);
     if (format == "glb") {
       popcard::GltfOptions gltf;
       if (!options.isUndefined()) popcard::wasm::readNumber(options, "angleDeg", gltf.angleDeg);
@@ -267,6 +272,8 @@ class Session {
   val designMesh(const popcard::LoadedMesh& loaded, const val& options, const JsProgress& progress) {
     design_.reset();
     colour_.reset();
+    const popcard::Status checked = popcard::wasm::checkOptions(options, popcard::wasm::designOptionTable());
+    if (!checked.isOk()) return errorValue(checked);
     std::string preset;
     const auto card = popcard::wasm::readCard(options, preset);
     if (!card.isOk()) return errorValue(card.status());

@@ -85,12 +85,13 @@ class Popcard {
    *  segments: [{facing, angleDeg, cellCount, isBase}]}. Cell (i, j) is index j * columns + i,
    * row 0 at the top of the back. options: {card: {widthMm, backHeightMm, floorDepthMm},
    * placement: {yawDeg, tiltDeg, scale, fitMargin}, maps: {pitchMm}}; omitted fields keep
-   * the engine defaults.
+   * the engine defaults. The engine checks every key against its option table
+   * (wasm/option_table.h): an unknown key, a value of the wrong type, NaN or a number out of
+   * its range throws InvalidArgument naming the key.
    */
   analyse(bytes, options = {}) {
     const data = asBytes(bytes, 'bytes');
     if (data.byteLength === 0) throw invalid('bytes is empty: no model data was given');
-    checkOptions(options);
     return unwrap(this.#module.analyse(data, options));
   }
 
@@ -98,7 +99,6 @@ class Popcard {
   analyseArrays(positions, indices, options = {}) {
     if (!(positions instanceof Float32Array)) throw invalid('positions must be a Float32Array of xyz coordinates');
     if (!(indices instanceof Uint32Array)) throw invalid('indices must be a Uint32Array');
-    checkOptions(options);
     return unwrap(this.#module.analyseArrays(positions, indices, options));
   }
 
@@ -121,7 +121,6 @@ class Popcard {
   design(bytes, options = {}, onProgress = undefined) {
     const data = asBytes(bytes, 'bytes');
     if (data.byteLength === 0) throw invalid('bytes is empty: no model data was given');
-    checkOptions(options);
     return withProgress(onProgress, (report) => this.#session.design(data, options, report));
   }
 
@@ -136,7 +135,6 @@ class Popcard {
     if (!(colours instanceof Float32Array)) throw invalid('colours must be a Float32Array of RGBA per vertex');
     if (colours.length !== 0 && colours.length !== (positions.length / 3) * 4)
       throw invalid(`colours length ${colours.length} is not 4 (RGBA) per vertex for ${positions.length / 3} vertices`);
-    checkOptions(options);
     return withProgress(onProgress, (report) => this.#session.designArrays(positions, indices, colours, options, report));
   }
 
@@ -191,20 +189,6 @@ function withProgress(onProgress, run) {
   });
   if (failure) throw failure.error;
   return unwrap(result);
-}
-
-// Options are plain objects of plain objects of finite numbers; anything else is named.
-function checkOptions(options) {
-  if (typeof options !== 'object' || options === null) throw invalid('options must be an object');
-  for (const [sectionName, section] of Object.entries(options)) {
-    if (sectionName === 'card' && typeof section === 'string') continue;  // a preset's name or 'auto'
-    if (typeof section !== 'object' || section === null)
-      throw invalid(`options.${sectionName} must be an object`);
-    for (const [name, value] of Object.entries(section)) {
-      if (typeof value === 'number' && !Number.isFinite(value))
-        throw invalid(`options.${sectionName}.${name} must be a finite number, got ${value}`);
-    }
-  }
 }
 
 /**

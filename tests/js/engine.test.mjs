@@ -211,6 +211,34 @@ test('design.vFolds: auto lists the v candidates of a triangular block and keeps
     { code: 'InvalidArgument', message: /design\.vFolds must be 'off' or 'auto'/ });
 });
 
+// wasm/option_table.h: every key is checked before any is read, so a misspelt key is refused by
+// name instead of leaving its option at the default.
+test('an unknown, mistyped, NaN or out-of-range option is refused by name', () => {
+  const bytes = fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', 'house.glb'));
+  const refused = (options, message) =>
+    assert.throws(() => engine.design(bytes, options), (error) => {
+      assert.ok(error instanceof PopcardError);
+      assert.equal(error.code, 'InvalidArgument');
+      assert.match(error.message, message);
+      return true;
+    });
+  refused({ design: { gapMM: 2 } }, /^options\.design\.gapMM is not an option \(known: minPatchWidthMm, gapMm, /);
+  refused({ desing: {} }, /^options\.desing is not an option \(known: card, placement, maps, design, colour\)/);
+  refused({ maps: { pitchMm: '1' } }, /^options\.maps\.pitchMm must be a finite number in 0\.05\.\.5, got '1'/);
+  refused({ placement: { yawDeg: NaN } }, /^options\.placement\.yawDeg must be a finite number, got NaN/);
+  refused({ colour: { shading: 2 } }, /^options\.colour\.shading must be a finite number in 0\.\.1, got 2/);
+  refused({ card: { widthMm: 10 } }, /^options\.card\.widthMm must be a finite number in 20\.\.2000, got 10/);
+  refused({ card: ['a4'] }, /^options\.card must be a string or an object, got an array/);
+  refused({ design: { construction: 3 } }, /^options\.design\.construction must be a string, got 3/);
+  refused('a4', /^options must be an object, got 'a4'/);
+  assert.throws(() => engine.analyse(bytes, { maps: { pitch: 1 } }), { code: 'InvalidArgument', message: /options\.maps\.pitch is not an option \(known: pitchMm\)/ });
+  engine.design(bytes, { maps: { pitchMm: 1 } });
+  assert.throws(() => engine.exportFile('pdf', { paper: 'letter' }), { code: 'InvalidArgument', message: /options\.paper is not an option \(known: title, page, colour, marks, layout, foldCuts, angleDeg\)/ });
+  assert.throws(() => engine.exportFile('glb', { angleDeg: 200 }), { code: 'InvalidArgument', message: /options\.angleDeg must be a finite number in 0\.\.180, got 200/ });
+  // Undefined is a missing key (a spread of optional fields writes them).
+  assert.equal(engine.design(bytes, { maps: { pitchMm: 1 }, design: { gapMm: undefined } }).report.foldable, true);
+});
+
 // engine report_json.h is the one serializer: the page's report and the CLI's --report file of
 // the same design have the same keys, with the same counts, verdicts and texts (numbers within
 // the rounding in which native and wasm maths may differ).
