@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "popcard/design.h"
 #include "popcard/maps.h"
 #include "support/card_models.h"
 #include "support/files.h"
@@ -304,8 +305,10 @@ TEST_CASE("bad map options and inconsistent meshes are rejected", "[maps]") {
   o.creaseAngleDeg = -1;
   requireInvalid(renderStatus(o, mesh), "creaseAngleDeg");
   o = {};
-  o.maxCells = 1000;
-  requireInvalid(renderStatus(o, mesh), "pitchMm");
+  o.maxMapBytes = 1000 * kMapBytesPerCell;
+  const Status overBudget = renderStatus(o, mesh);
+  CHECK(overBudget.code() == ErrorCode::TooLarge);
+  CHECK(overBudget.message().find("pitchMm") != std::string::npos);
   Card card;
   card.floorDepthMm = 1;
   requireInvalid(renderStatus({}, mesh, card), "floorDepthMm");
@@ -318,4 +321,24 @@ TEST_CASE("bad map options and inconsistent meshes are rejected", "[maps]") {
   broken = mesh;
   broken.positions[7] = std::numeric_limits<double>::quiet_NaN();
   CHECK(renderStatus({}, broken).code() == ErrorCode::NonFiniteVertex);
+}
+
+// 40000 x 80000 cells: their maps would need 141 GB. Refused from the card and the pitch alone,
+// before anything is allocated (the sanitizer build would abort on an allocation that size).
+TEST_CASE("maps of a 2 m card at the finest pitch are TooLarge before anything is allocated", "[maps][toolarge]") {
+  Card card;
+  card.widthMm = card.backHeightMm = card.floorDepthMm = 2000;
+  MapOptions o;
+  o.pitchMm = 0.05;
+  const Status status = renderStatus(o, test::placeSharedModel("house.glb", card), card);
+  INFO(status.message());
+  CHECK(status.code() == ErrorCode::TooLarge);
+  CHECK(status.message().find("pitchMm") != std::string::npos);
+  CHECK(status.message().find("need 140800 MB") != std::string::npos);
+
+  DesignFromMeshOptions design;
+  design.cardPreset.clear();
+  design.maps = o;
+  auto designed = designFromMesh(test::loadSharedModel("house.glb"), card, design);
+  CHECK(designed.status().code() == ErrorCode::TooLarge);
 }

@@ -40,6 +40,14 @@ val okValue(const val& value) {
   return out;
 }
 
+// A failed allocation in a conversion or the engine (a huge typed array copied into the heap, a
+// huge model) is an answer like any other error (TooLarge), never an exception thrown into JS.
+template <typename Body>
+val answer(const char* what, Body&& body) {
+  auto out = popcard::guarded(what, [&]() -> popcard::Result<val> { return body(); });
+  return out.isOk() ? out.value() : errorValue(out.status());
+}
+
 val statsValue(const popcard::LoadedMesh& loaded) {
   const auto& stats = loaded.stats;
   val out = val::object();
@@ -62,17 +70,21 @@ val statsValue(const popcard::LoadedMesh& loaded) {
 }
 
 val loadGltfStats(const val& bytes) {
-  const auto data = emscripten::convertJSArrayToNumberVector<uint8_t>(bytes);
-  auto loaded = popcard::loadGltf(data);
-  if (!loaded.isOk()) return errorValue(loaded.status());
-  return okValue(statsValue(loaded.value()));
+  return answer("the model", [&] {
+    const auto data = emscripten::convertJSArrayToNumberVector<uint8_t>(bytes);
+    auto loaded = popcard::loadGltf(data);
+    if (!loaded.isOk()) return errorValue(loaded.status());
+    return okValue(statsValue(loaded.value()));
+  });
 }
 
 val meshFromArraysStats(const val& positions, const val& indices) {
-  auto loaded = popcard::meshFromArrays(emscripten::convertJSArrayToNumberVector<float>(positions),
-                                        emscripten::convertJSArrayToNumberVector<uint32_t>(indices));
-  if (!loaded.isOk()) return errorValue(loaded.status());
-  return okValue(statsValue(loaded.value()));
+  return answer("the mesh", [&] {
+    auto loaded = popcard::meshFromArrays(emscripten::convertJSArrayToNumberVector<float>(positions),
+                                          emscripten::convertJSArrayToNumberVector<uint32_t>(indices));
+    if (!loaded.isOk()) return errorValue(loaded.status());
+    return okValue(statsValue(loaded.value()));
+  });
 }
 
 const char* facingName(popcard::SurfaceFacing facing) {
@@ -102,13 +114,17 @@ val analyseMesh(const popcard::Result<popcard::LoadedMesh>& loaded, const val& o
 
 // The 45-degree maps and segmentation of a model placed on the card (the page's debug view).
 val analyseModel(const val& bytes, const val& options) {
-  return analyseMesh(popcard::loadGltf(emscripten::convertJSArrayToNumberVector<uint8_t>(bytes)), options);
+  return answer("the analysis", [&] {
+    return analyseMesh(popcard::loadGltf(emscripten::convertJSArrayToNumberVector<uint8_t>(bytes)), options);
+  });
 }
 
 val analyseArrays(const val& positions, const val& indices, const val& options) {
-  return analyseMesh(popcard::meshFromArrays(emscripten::convertJSArrayToNumberVector<float>(positions),
-                                             emscripten::convertJSArrayToNumberVector<uint32_t>(indices)),
-                     options);
+  return answer("the analysis", [&] {
+    return analyseMesh(popcard::meshFromArrays(emscripten::convertJSArrayToNumberVector<float>(positions),
+                                               emscripten::convertJSArrayToNumberVector<uint32_t>(indices)),
+                       options);
+  });
 }
 
 val analyseMesh(const popcard::Result<popcard::LoadedMesh>& loaded, const val& options) {
@@ -222,37 +238,43 @@ class JsProgress {
 class Session {
  public:
   val design(const val& bytes, const val& options, const val& onProgress) {
-    const JsProgress progress(onProgress);
-    progress.loading();
-    auto loaded = popcard::loadGltf(emscripten::convertJSArrayToNumberVector<uint8_t>(bytes));
-    if (!loaded.isOk()) return errorValue(loaded.status());
-    return designMesh(loaded.value(), options, progress);
+    return answer("the design", [&] {
+      const JsProgress progress(onProgress);
+      progress.loading();
+      auto loaded = popcard::loadGltf(emscripten::convertJSArrayToNumberVector<uint8_t>(bytes));
+      if (!loaded.isOk()) return errorValue(loaded.status());
+      return designMesh(loaded.value(), options, progress);
+    });
   }
 
   val designArrays(const val& positions, const val& indices, const val& colours, const val& options,
                    const val& onProgress) {
-    const JsProgress progress(onProgress);
-    progress.loading();
-    auto loaded = popcard::meshFromArrays(emscripten::convertJSArrayToNumberVector<float>(positions),
-                                          emscripten::convertJSArrayToNumberVector<uint32_t>(indices), {},
-                                          emscripten::convertJSArrayToNumberVector<float>(colours));
-    if (!loaded.isOk()) return errorValue(loaded.status());
-    return designMesh(loaded.value(), options, progress);
+    return answer("the design", [&] {
+      const JsProgress progress(onProgress);
+      progress.loading();
+      auto loaded = popcard::meshFromArrays(emscripten::convertJSArrayToNumberVector<float>(positions),
+                                            emscripten::convertJSArrayToNumberVector<uint32_t>(indices), {},
+                                            emscripten::convertJSArrayToNumberVector<float>(colours));
+      if (!loaded.isOk()) return errorValue(loaded.status());
+      return designMesh(loaded.value(), options, progress);
+    });
   }
 
   val exportFile(const std::string& format, const val& options) {
-    if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
-    const popcard::Status checked = popcard::wasm::checkOptions(options, popcard::wasm::exportOptionTable());
-    if (!checked.isOk()) return errorValue(checked);
-    if (format == "glb") {
-      popcard::GltfOptions gltf;
-      if (!options.isUndefined()) popcard::wasm::readNumber(options, "angleDeg", gltf.angleDeg);
-      if (colour_ && flag(options, "colour", true)) gltf.colour = &*colour_;
-      auto glb = popcard::exportGlb(design_->plan, gltf);
-      return glb.isOk() ? okValue(copyToJs(glb.value())) : errorValue(glb.status());
-    }
-    auto text = exportText(*design_, colour_ ? &*colour_ : nullptr, format, options);
-    return text.isOk() ? okValue(bytesValue(text.value())) : errorValue(text.status());
+    return answer("the export", [&] {
+      if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
+      const popcard::Status checked = popcard::wasm::checkOptions(options, popcard::wasm::exportOptionTable());
+      if (!checked.isOk()) return errorValue(checked);
+      if (format == "glb") {
+        popcard::GltfOptions gltf;
+        if (!options.isUndefined()) popcard::wasm::readNumber(options, "angleDeg", gltf.angleDeg);
+        if (colour_ && flag(options, "colour", true)) gltf.colour = &*colour_;
+        auto glb = popcard::exportGlb(design_->plan, gltf);
+        return glb.isOk() ? okValue(copyToJs(glb.value())) : errorValue(glb.status());
+      }
+      auto text = exportText(*design_, colour_ ? &*colour_ : nullptr, format, options);
+      return text.isOk() ? okValue(bytesValue(text.value())) : errorValue(text.status());
+    });
   }
 
   // The deflection fields of the last design on its card's paper (the report has the maxima

@@ -594,8 +594,9 @@ std::optional<Construction> constructionNamed(std::string_view name) {
   return std::nullopt;
 }
 
-Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
-                              const DesignOptions& options) {
+// designParallel's work; the public entry at the end of the file guards it (status.h guarded).
+static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmentation& segmentation, const Card& card,
+                                              const DesignOptions& options) {
   if (Status s = validate(maps, segmentation, card, options); !s.isOk()) return s;
   StageReporter reached(options.progress);
   const auto share = [&reached](double from, double to) -> DesignProgress {
@@ -883,7 +884,7 @@ Result<CardChoice> chooseCard(const Mesh& mesh, const Card& given, const DesignF
   return CardChoice{preset.value().on(given.paper), preset.value().name};
 }
 
-Result<Design> designFromMesh(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options) {
+static Result<Design> designFromMeshUnguarded(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options) {
   StageReporter reached(options.progress);
   reached("place", 0);
   auto chosen = chooseCard(mesh, given, options);
@@ -913,6 +914,16 @@ Result<Design> designFromMesh(const Mesh& mesh, const Card& given, const DesignF
     report.grade = gradeDesign(report, measurePlacementFit(mesh, placed.value(), card));
   }
   return designed;
+}
+
+// Allocation failure on a huge card or model is an answer (TooLarge), not an exception.
+Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
+                              const DesignOptions& options) {
+  return guarded("the design", [&] { return designParallelUnguarded(maps, segmentation, card, options); });
+}
+
+Result<Design> designFromMesh(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options) {
+  return guarded("the design", [&] { return designFromMeshUnguarded(mesh, given, options); });
 }
 
 }  // namespace popcard

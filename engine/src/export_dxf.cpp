@@ -36,7 +36,7 @@ void layer(std::string& out, const std::string& name, int colour, const std::str
 
 }  // namespace
 
-Result<std::string> exportDxf(const Plan& plan, const DxfOptions&) {
+static Result<std::string> exportDxfUnguarded(const Plan& plan, const DxfOptions&) {
   const Status valid = detail::validatePlanForExport(plan);
   if (!valid.isOk()) return valid;
   const detail::PlanLines lines = detail::planLines(detail::buildPlanGraph(plan));
@@ -75,6 +75,10 @@ Result<std::string> exportDxf(const Plan& plan, const DxfOptions&) {
   polylines(lines.outline, "CUT");
   groups(out, {{0, "ENDSEC"}, {0, "EOF"}});
   return out;
+}
+
+Result<std::string> exportDxf(const Plan& plan, const DxfOptions& options) {
+  return guarded("the DXF export", [&] { return exportDxfUnguarded(plan, options); });
 }
 
 }  // namespace popcard

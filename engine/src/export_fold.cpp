@@ -280,6 +280,10 @@ Result<std::string> exportFold(const Plan& plan, const FoldOptions& options) {
     frames.push_back(std::move(standing));
     fold["file_frames"] = std::move(frames);
     return fold.dump(1) + "\n";
+  } catch (const std::bad_alloc&) {
+    return Status(ErrorCode::TooLarge, "the FOLD export needs more memory than is available");
+  } catch (const std::length_error&) {
+    return Status(ErrorCode::TooLarge, "the FOLD export needs more memory than is available");
   } catch (const std::exception& e) {
     return Status(ErrorCode::Internal, std::string("FOLD export failed: ") + e.what());
   }

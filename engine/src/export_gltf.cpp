@@ -199,6 +199,10 @@ Result<std::vector<uint8_t>> exportGlb(const Plan& plan, const GltfOptions& opti
     putU32(glb, kBinChunk);
     glb.insert(glb.end(), bin.begin(), bin.end());
     return glb;
+  } catch (const std::bad_alloc&) {
+    return Status(ErrorCode::TooLarge, "the glTF export needs more memory than is available");
+  } catch (const std::length_error&) {
+    return Status(ErrorCode::TooLarge, "the glTF export needs more memory than is available");
   } catch (const std::exception& e) {
     return Status(ErrorCode::Internal, std::string("glTF export failed: ") + e.what());
   }

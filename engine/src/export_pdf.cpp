@@ -132,7 +132,7 @@ class PdfWriter {
 
 }  // namespace
 
-Result<std::string> exportPdf(const Plan& plan, const PdfOptions& options) {
+static Result<std::string> exportPdfUnguarded(const Plan& plan, const PdfOptions& options) {
   const Status valid = detail::validatePlanForExport(plan);
   if (!valid.isOk()) return valid;
   if (!std::isfinite(options.marginMm) || options.marginMm < 5 || options.marginMm > 50)
@@ -183,6 +183,10 @@ Result<std::string> exportPdf(const Plan& plan, const PdfOptions& options) {
   pdf.object(info, "<< /Title " + pdfString(options.title.empty() ? "Pop-up card template" : options.title) +
                        " /Creator (popcard) /Producer (popcard) >>");
   return pdf.finish(catalog, info);
+}
+
+Result<std::string> exportPdf(const Plan& plan, const PdfOptions& options) {
+  return guarded("the PDF export", [&] { return exportPdfUnguarded(plan, options); });
 }
 
 }  // namespace popcard

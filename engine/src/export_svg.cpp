@@ -114,7 +114,7 @@ bool isHexColour(const std::string& colour) {
 
 }  // namespace
 
-Result<std::string> exportPrintSvg(const Plan& plan, const PrintSvgOptions& options) {
+static Result<std::string> exportPrintSvgUnguarded(const Plan& plan, const PrintSvgOptions& options) {
   const Status valid = detail::validatePlanForExport(plan);
   if (!valid.isOk()) return valid;
   if (!std::isfinite(options.marginMm) || options.marginMm < 5 || options.marginMm > 50)
@@ -152,7 +152,7 @@ Result<std::string> exportPrintSvg(const Plan& plan, const PrintSvgOptions& opti
   return out + "</svg>\n";
 }
 
-Result<std::string> exportCutSvg(const Plan& plan, const CutSvgOptions& options) {
+static Result<std::string> exportCutSvgUnguarded(const Plan& plan, const CutSvgOptions& options) {
   const Status valid = detail::validatePlanForExport(plan);
   if (!valid.isOk()) return valid;
   if (!std::isfinite(options.marginMm) || options.marginMm < 0 || options.marginMm > 100)
@@ -195,6 +195,14 @@ Result<std::string> exportCutSvg(const Plan& plan, const CutSvgOptions& options)
   out += layerOpen("score-mountain", "SCORE-MOUNTAIN", style(options.scoreColor)) + paths(lines.mountains) + "</g>\n";
   out += layerOpen("cut", "CUT", style(options.cutColor)) + paths(lines.innerCuts) + paths(lines.outline) + "</g>\n";
   return out + "</svg>\n";
+}
+
+Result<std::string> exportPrintSvg(const Plan& plan, const PrintSvgOptions& options) {
+  return guarded("the print SVG export", [&] { return exportPrintSvgUnguarded(plan, options); });
+}
+
+Result<std::string> exportCutSvg(const Plan& plan, const CutSvgOptions& options) {
+  return guarded("the cutting SVG export", [&] { return exportCutSvgUnguarded(plan, options); });
 }
 
 }  // namespace popcard

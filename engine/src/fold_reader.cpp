@@ -486,6 +486,10 @@ Result<Plan> planFromFold(const std::string& json) {
     return standing;
   } catch (const ParseFailure& failure) {
     return Status(ErrorCode::ParseError, "FOLD: " + failure.message);
+  } catch (const std::bad_alloc&) {
+    return Status(ErrorCode::TooLarge, "FOLD: the file needs more memory than is available");
+  } catch (const std::length_error&) {
+    return Status(ErrorCode::TooLarge, "FOLD: the file needs more memory than is available");
   } catch (const std::exception& e) {
     return Status(ErrorCode::ParseError, std::string("FOLD: ") + e.what());
   }

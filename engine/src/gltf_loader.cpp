@@ -779,6 +779,8 @@ Result<LoadedMesh> loadGltf(const uint8_t* bytes, size_t size, const LoadOptions
     return loadGltfUnguarded(bytes, size, options);
   } catch (const std::bad_alloc&) {
     return fail(ErrorCode::TooLarge, "out of memory while reading the model");
+  } catch (const std::length_error&) {
+    return fail(ErrorCode::TooLarge, "out of memory while reading the model");
   } catch (const std::exception& e) {
     return fail(ErrorCode::ParseError, std::string("glTF parse error: ") + e.what());
   }

@@ -441,18 +441,28 @@ std::optional<int> wholePitches(double mm, double pitchMm) {
   return std::nullopt;
 }
 
-Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptions& options) {
+// In double: a 2 m card at 0.05 mm has 3.2e9 cells, whose bytes overflow a 32-bit size_t.
+static Status checkMapBytes(const Card& card, const MapOptions& options, double columns, double rows) {
+  const double frontRows = std::ceil(card.backHeightMm / options.pitchMm - 1e-9);
+  const double bytes = columns * rows * double(kMapBytesPerCell) + columns * frontRows * double(kFrontBytesPerCell);
+  if (bytes <= double(options.maxMapBytes)) return Status::ok();
+  const auto whole = [](double v) { return std::to_string(static_cast<long long>(std::ceil(v))); };
+  return Status(ErrorCode::TooLarge, "MapOptions.pitchMm = " + std::to_string(options.pitchMm) + " on a " +
+                                         whole(card.widthMm) + " x " + whole(card.backHeightMm + card.floorDepthMm) +
+                                         " mm card gives " + whole(columns * rows) + " cells, whose maps need " +
+                                         whole(bytes / 1e6) + " MB, over maxMapBytes (" +
+                                         whole(double(options.maxMapBytes) / 1e6) +
+                                         " MB): use a coarser pitch or a smaller card");
+}
+
+static Result<Maps45> render45Unguarded(const PlacedMesh& mesh, const Card& card, const MapOptions& options) {
   if (Status s = validate(mesh, card, options); !s.isOk()) return s;
   Maps45 maps;
   maps.pitchMm = options.pitchMm;
   maps.uTopMm = card.backHeightMm;
   const double columns = std::ceil(card.widthMm / options.pitchMm);
   const double rows = std::ceil((card.backHeightMm + card.floorDepthMm) / options.pitchMm);
-  if (columns * rows > double(options.maxCells))
-    return Status(ErrorCode::InvalidArgument,
-                  "MapOptions.pitchMm = " + std::to_string(options.pitchMm) + " gives " +
-                      std::to_string(size_t(columns * rows)) + " cells, over maxCells = " +
-                      std::to_string(options.maxCells));
+  if (Status s = checkMapBytes(card, options, columns, rows); !s.isOk()) return s;
   maps.columns = int(columns);
   maps.rows = int(rows);
   const size_t cells = size_t(maps.columns) * size_t(maps.rows);
@@ -530,6 +540,10 @@ Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptio
   maps.contours = traceContours(mesh, triangles, maps, options.creaseAngleDeg);
   renderFront(triangles, card, maps);
   return maps;
+}
+
+Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptions& options) {
+  return guarded("the 45-degree maps", [&] { return render45Unguarded(mesh, card, options); });
 }
 
 }  // namespace popcard

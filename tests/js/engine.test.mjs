@@ -239,6 +239,17 @@ test('an unknown, mistyped, NaN or out-of-range option is refused by name', () =
   assert.equal(engine.design(bytes, { maps: { pitchMm: 1 }, design: { gapMm: undefined } }).report.foldable, true);
 });
 
+// maps.h maxMapBytes: the maps' bytes are computed from the card and the pitch before anything is
+// allocated; the 141 GB a 2 m card at 0.05 mm would need are refused as TooLarge, not tried.
+test('a card whose maps the heap cannot hold is TooLarge, before it is allocated', () => {
+  const bytes = fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', 'house.glb'));
+  const huge = { card: { widthMm: 2000, backHeightMm: 2000, floorDepthMm: 2000 }, maps: { pitchMm: 0.05 } };
+  assert.throws(() => engine.design(bytes, huge), { code: 'TooLarge', message: /pitchMm .* need 140800 MB, over maxMapBytes/ });
+  assert.throws(() => engine.analyse(bytes, huge), { code: 'TooLarge' });
+  // The session is usable afterwards: the heap did not grow toward its limit.
+  assert.equal(engine.design(bytes, { maps: { pitchMm: 1 } }).report.stable, true);
+});
+
 // engine report_json.h is the one serializer: the page's report and the CLI's --report file of
 // the same design have the same keys, with the same counts, verdicts and texts (numbers within
 // the rounding in which native and wasm maths may differ).

@@ -13,6 +13,12 @@
 
 namespace popcard {
 
+/// Bytes render45 allocates per plan cell: depth (4), normal (12), triangle (4), part (4) and
+/// the depth buffer while rendering (8).
+inline constexpr size_t kMapBytesPerCell = 32;
+/// Bytes per front-view cell: depth (4), normal (12) and its depth buffer (8).
+inline constexpr size_t kFrontBytesPerCell = 24;
+
 struct MapOptions {
   /// Plan pitch in mm per cell, along x and along u; finite, 0.05..5. Default 0.5 mm, chosen
   /// from measured fidelity against time (table in maps.cpp): against a 0.1 mm reference it
@@ -23,9 +29,12 @@ struct MapOptions {
   /// Crease threshold for vector contours, degrees 0..180: an edge between two front-facing
   /// triangles whose normals differ by more than this. Default 30.
   double creaseAngleDeg = 30;
-  /// InvalidArgument (naming pitchMm) when columns x rows would exceed this. Default 50 million
-  /// (~1.6 GB while rendering; the default card at the finest pitch has 21 million).
-  size_t maxCells = 50'000'000;
+  /// The most bytes render45 may allocate for the maps: kMapBytesPerCell per plan cell plus
+  /// kFrontBytesPerCell per front-view cell (columns x frontRows), computed from the card and
+  /// the pitch before anything is allocated; over it, TooLarge naming pitchMm. Default 1 GiB:
+  /// the wasm module's heap is at most 2 GiB and the model and the designer need the rest; the
+  /// default card at the finest pitch (0.05 mm) needs 0.93 GB, a 2 m card at 0.05 mm 141 GB.
+  size_t maxMapBytes = size_t(1) << 30;
 };
 
 /// A polyline in plan coordinates (mm): x along the fold, u = height - depth.
@@ -90,8 +99,9 @@ struct Maps45 {
 /// rasterised the same way along -z (triangles with |N.z| < 1e-6 |N| cover nothing; a centre on
 /// an edge counts as inside). Time is linear in
 /// triangles plus the cells of their plan bounding boxes.
-/// InvalidArgument for a bad card, pitch, crease angle, a grid over maxCells, or mesh arrays of
-/// disagreeing lengths; IndexOutOfRange / NonFiniteVertex for a malformed PlacedMesh.
+/// InvalidArgument for a bad card, pitch, crease angle, or mesh arrays of disagreeing lengths;
+/// IndexOutOfRange / NonFiniteVertex for a malformed PlacedMesh; TooLarge for maps over
+/// maxMapBytes (before allocating) or an allocation that fails all the same.
 Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptions& options = {});
 
 /// Ok when `maps` has the shape render45 gives on `card` at maps.pitchMm: a positive finite

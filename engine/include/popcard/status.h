@@ -2,6 +2,9 @@
 // Nothing in the engine throws across its public interface; the wasm layer relies on it.
 #pragma once
 
+#include <exception>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <variant>
@@ -64,5 +67,23 @@ class Result {
  private:
   std::variant<T, Status> data_;
 };
+
+/// Runs `body` (returning a Status or a Result) and turns an exception that would leave it into
+/// its Status: std::bad_alloc and std::length_error (a container past its size) into TooLarge,
+/// "`what` needs more memory than is available", anything else into Internal. The engine's
+/// public functions that allocate in proportion to their input run their work through it, so
+/// that no exception crosses into a caller or into JS.
+template <typename Body>
+auto guarded(const char* what, Body&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    return Status(ErrorCode::TooLarge, std::string(what) + " needs more memory than is available");
+  } catch (const std::length_error&) {
+    return Status(ErrorCode::TooLarge, std::string(what) + " needs more memory than is available");
+  } catch (const std::exception& e) {
+    return Status(ErrorCode::Internal, std::string(what) + " failed: " + e.what());
+  }
+}
 
 }  // namespace popcard
