@@ -33,40 +33,47 @@ enum class OptionType : uint8_t {
 struct OptionKey {
   std::string_view path;  ///< dotted, from the options object: "design.gapMm"
   OptionType type;
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
+  double min = -std::numeric_limits<double>::infinity();  ///< Number only
+  double max = std::numeric_limits<double>::infinity();   ///< Number only
+  std::string_view wanted;  ///< String and StringOrBoolean: what the message asks for
 };
 
 inline constexpr double kAny = std::numeric_limits<double>::infinity();
 
+inline OptionKey numberKey(std::string_view path, double min, double max) { return {path, OptionType::Number, min, max, {}}; }
+inline OptionKey textKey(std::string_view path, std::string_view wanted, OptionType type = OptionType::String) {
+  return {path, type, -kAny, kAny, wanted};
+}
+inline OptionKey sectionKey(std::string_view path, OptionType type = OptionType::Section) { return {path, type, -kAny, kAny, {}}; }
+
 /// design(), designArrays(), analyse() and analyseArrays(): the options object.
 inline const std::vector<OptionKey>& designOptionTable() {
   static const std::vector<OptionKey> table{
-      {"card", OptionType::StringOrSection},                    // card.h, convert.h readCard
-      {"card.preset", OptionType::String},
-      {"card.widthMm", OptionType::Number, 20, 2000},
-      {"card.backHeightMm", OptionType::Number, 10, 2000},
-      {"card.floorDepthMm", OptionType::Number, 10, 2000},
-      {"card.paper", OptionType::String},
-      {"placement", OptionType::Section},                       // placement.h
-      {"placement.yawDeg", OptionType::Number, -kAny, kAny},
-      {"placement.tiltDeg", OptionType::Number, -90, 90},
-      {"placement.scale", OptionType::Number, 0, kAny},
-      {"placement.fitMargin", OptionType::Number, 0.1, 1},
-      {"maps", OptionType::Section},                            // maps.h
-      {"maps.pitchMm", OptionType::Number, 0.05, 5},
-      {"design", OptionType::Section},                          // design.h DesignOptions
-      {"design.minPatchWidthMm", OptionType::Number, 0.05, 50},
-      {"design.gapMm", OptionType::Number, 0.01, 50},
-      {"design.minFoldLengthMm", OptionType::Number, 0, 50},
-      {"design.supportWidthMm", OptionType::Number, 0.05, 50},
-      {"design.construction", OptionType::String},
-      {"design.vFolds", OptionType::String},
-      {"colour", OptionType::Section},                          // colour_map.h
-      {"colour.use", OptionType::StringOrBoolean},
-      {"colour.pitchMm", OptionType::Number, 0.05, 2},
-      {"colour.shading", OptionType::Number, 0, 1},
-      {"colour.background", OptionType::String},
+      sectionKey("card", OptionType::StringOrSection),  // card.h, convert.h readCard
+      textKey("card.preset", "'auto' or a card preset name such as 'a4'"),
+      numberKey("card.widthMm", 20, 2000),
+      numberKey("card.backHeightMm", 10, 2000),
+      numberKey("card.floorDepthMm", 10, 2000),
+      textKey("card.paper", "a paper preset name such as 'cardstock-250'"),
+      sectionKey("placement"),  // placement.h
+      numberKey("placement.yawDeg", -kAny, kAny),
+      numberKey("placement.tiltDeg", -90, 90),
+      numberKey("placement.scale", 0, kAny),
+      numberKey("placement.fitMargin", 0.1, 1),
+      sectionKey("maps"),  // maps.h
+      numberKey("maps.pitchMm", 0.05, 5),
+      sectionKey("design"),  // design.h DesignOptions
+      numberKey("design.minPatchWidthMm", 0.05, 50),
+      numberKey("design.gapMm", 0.01, 50),
+      numberKey("design.minFoldLengthMm", 0, 50),
+      numberKey("design.supportWidthMm", 0.05, 50),
+      textKey("design.construction", "'auto', 'stairs' or 'boxes'"),
+      textKey("design.vFolds", "'off' or 'auto'"),
+      sectionKey("colour"),  // colour_map.h
+      textKey("colour.use", "'auto', true or false", OptionType::StringOrBoolean),
+      numberKey("colour.pitchMm", 0.05, 2),
+      numberKey("colour.shading", 0, 1),
+      textKey("colour.background", "a colour '#rrggbb'"),
   };
   return table;
 }
@@ -75,13 +82,13 @@ inline const std::vector<OptionKey>& designOptionTable() {
 /// to each); a key a format does not use is ignored by that format.
 inline const std::vector<OptionKey>& exportOptionTable() {
   static const std::vector<OptionKey> table{
-      {"title", OptionType::String},
-      {"page", OptionType::String},            // 'a4' (default) or 'letter'
-      {"colour", OptionType::Boolean},         // print the colour map (default true)
-      {"marks", OptionType::Boolean},          // pdf: registration marks
-      {"layout", OptionType::String},          // cut-svg: 'page'
-      {"foldCuts", OptionType::String},        // fold: 'c' or 'split'
-      {"angleDeg", OptionType::Number, 0, 180},  // glb: exports.h GltfOptions
+      textKey("title", "a string"),
+      textKey("page", "'a4' or 'letter'"),
+      {"colour", OptionType::Boolean, -kAny, kAny, {}},  // print the colour map (default true)
+      {"marks", OptionType::Boolean, -kAny, kAny, {}},   // pdf: registration marks
+      textKey("layout", "'page'"),                       // cut-svg
+      textKey("foldCuts", "'c' or 'split'"),              // fold
+      numberKey("angleDeg", 0, 180),                      // glb: exports.h GltfOptions
   };
   return table;
 }
@@ -141,10 +148,10 @@ inline Status checkValue(const emscripten::val& value, const OptionKey& key, con
           value.as<double>() > key.max)
         return refuse("a finite number" + rangeText(key));
       return Status::ok();
-    case OptionType::String: return type == "string" ? Status::ok() : refuse("a string");
+    case OptionType::String: return type == "string" ? Status::ok() : refuse(std::string(key.wanted));
     case OptionType::Boolean: return type == "boolean" ? Status::ok() : refuse("true or false");
     case OptionType::StringOrBoolean:
-      return type == "string" || type == "boolean" ? Status::ok() : refuse("a string, true or false");
+      return type == "string" || type == "boolean" ? Status::ok() : refuse(std::string(key.wanted));
     case OptionType::StringOrSection:
       if (type == "string") return Status::ok();
       if (!plainObject(value)) return refuse("a string or an object");

@@ -229,7 +229,7 @@ test('an unknown, mistyped, NaN or out-of-range option is refused by name', () =
   refused({ colour: { shading: 2 } }, /^options\.colour\.shading must be a finite number in 0\.\.1, got 2/);
   refused({ card: { widthMm: 10 } }, /^options\.card\.widthMm must be a finite number in 20\.\.2000, got 10/);
   refused({ card: ['a4'] }, /^options\.card must be a string or an object, got an array/);
-  refused({ design: { construction: 3 } }, /^options\.design\.construction must be a string, got 3/);
+  refused({ design: { construction: 3 } }, /^options\.design\.construction must be 'auto', 'stairs' or 'boxes', got 3/);
   refused('a4', /^options must be an object, got 'a4'/);
   assert.throws(() => engine.analyse(bytes, { maps: { pitch: 1 } }), { code: 'InvalidArgument', message: /options\.maps\.pitch is not an option \(known: pitchMm\)/ });
   engine.design(bytes, { maps: { pitchMm: 1 } });
