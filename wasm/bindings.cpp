@@ -221,7 +221,7 @@ class JsProgress {
   explicit JsProgress(const val& onProgress) : onProgress_(onProgress) {}
   bool wanted() const { return onProgress_.typeOf().as<std::string>() == "function"; }
   void loading() const {
-    if (wanted()) onProgress_(std::string("load"), 0.0);
+    if (wanted()) onProgress_(std::string(popcard::designStageName(popcard::DesignStage::Load)), 0.0);
   }
   popcard::DesignProgress engineStages() const {
     if (!wanted()) return {};

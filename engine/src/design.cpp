@@ -276,7 +276,7 @@ Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGu
                                   const detail::Reservation& reserved = {}) {
   const Maps45& maps = inputs.maps;
   const Segmentation& segmentation = inputs.segmentation;
-  reached("slice", 0);
+  reached(designStageName(DesignStage::Slice), 0);
   const double p = maps.pitchMm;
   GridShape shape;
   shape.columns = maps.columns;
@@ -314,7 +314,7 @@ Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGu
     for (int i = 0; i < int(reserved.columns.size()); ++i)
       if (reserved.columns[size_t(i)])
         for (int j = 0; j < shape.rows; ++j) grid.keys[shape.cell(i, j)] = j < shape.topRows ? detail::kBackKey : detail::kFloorKey;
-    reached("stabilise", kSlicedShare);
+    reached(designStageName(DesignStage::Stabilise), kSlicedShare);
     detail::StabiliseOutcome outcome = detail::stabilise(grid, strips, support);
     if (mirror && outcome.proven && !outcome.supports.empty()) {
       PlaneGrid mirrored = grid;
@@ -337,7 +337,7 @@ Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGu
     // and patch frame (cutHoles); if the checks disagree all the same, the design is tried
     // without holes, then without extensions, before any fallback.
     const PlaneGrid stabilised = grid;
-    reached("checks", kStabilisedShare);
+    reached(designStageName(DesignStage::Checks), kStabilisedShare);
     Result<detail::Built> built = Status(ErrorCode::Internal, "not built");
     std::vector<detail::Hole> holes;
     std::vector<detail::CellRegion> thin, openings;
@@ -387,7 +387,7 @@ Result<Design> designConstruction(const FitInputs& inputs, const detail::SliceGu
       }
     }
     // Thesis 5.2.2: weak patches get supports; the result is analysed again either way.
-    reached("strength", kCheckedShare);
+    reached(designStageName(DesignStage::Strength), kCheckedShare);
     auto analysis = analyseStrength(built.value().plan, card.paper, options.strength);
     if (!analysis.isOk()) return analysis.status();
     StrengthReport strength = std::move(analysis).value();
@@ -661,7 +661,7 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
   // fit and construction, and stays only if that card passes the checks and scores better.
   const auto withVStructures = [&](Design& kept) -> Status {
     if (options.vFolds != VFolds::Auto) return Status::ok();
-    reached("v-folds", 0.97);
+    reached(designStageName(DesignStage::VFolds), 0.97);
     detail::VStageSettings settings;
     settings.gapMm = options.gapMm;
     settings.minPatchWidthMm = options.minPatchWidthMm;
@@ -778,7 +778,7 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
     if (!one.isOk()) return one;
     if (Status s = withVStructures(one.value()); !s.isOk()) return s;
     one.value().report.grade = gradeDesign(one.value().report);
-    reached("done", 1);
+    reached(designStageName(DesignStage::Done), 1);
     return one;
   }
   DesignOptions surfaceFirst = options;
@@ -794,7 +794,7 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
   // their stages, its boxes only that they start.
   const double stairsShare = refit ? kStaircaseShare / 2 : kStaircaseShare;
   const DesignProgress refitStarts = [&reached, stairsShare](std::string_view, double) {
-    reached("refit", stairsShare);
+    reached(designStageName(DesignStage::Refit), stairsShare);
   };
   auto others = std::async(kOtherThread, [&] {
     std::vector<Result<Design>> made;
@@ -805,7 +805,7 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
   std::vector<Result<Design>> mine;
   mine.push_back(thicker(measured(options, Construction::Staircase, share(0, stairsShare)), Construction::Staircase));
   if (refit) mine.push_back(measured(surfaceFirst, Construction::Box, refitStarts));
-  reached("compare", refit ? 0.5 : kStaircaseShare);
+  reached(designStageName(DesignStage::Compare), refit ? 0.5 : kStaircaseShare);
   std::vector<Result<Design>> theirs = others.get();
   // In the order ties keep them: staircases, the thesis' construction, before boxes, and the
   // default fit before the surface-first one.
@@ -829,7 +829,7 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
     const auto clears = [&bar](const Result<Design>& candidate) { return bar->clearedBy(candidate.value().report); };
     const auto mendable = [&bar](const Result<Design>& candidate) { return bar->mendable(candidate.value().report); };
     if (std::none_of(cards.begin(), cards.end(), clears) && std::any_of(cards.begin(), cards.end(), mendable)) {
-      reached("rescue", kRescueShare);
+      reached(designStageName(DesignStage::Rescue), kRescueShare);
       DesignOptions coarse = options;
       coarse.stripGapMm = options.beatBaselineStripGapMm;
       auto staircases = std::async(kOtherThread, [&] { return measured(coarse, Construction::Staircase, silent, true); });
@@ -867,7 +867,7 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
       cards[best] = std::move(symmetric);
   }
   if (Status s = withVStructures(cards[best].value()); !s.isOk()) return s;
-  reached("done", 1);
+  reached(designStageName(DesignStage::Done), 1);
   cards[best].value().report.grade = gradeDesign(cards[best].value().report);
   return std::move(cards[best]);
 }
@@ -886,16 +886,16 @@ Result<CardChoice> chooseCard(const Mesh& mesh, const Card& given, const DesignF
 
 static Result<Design> designFromMeshUnguarded(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options) {
   StageReporter reached(options.progress);
-  reached("place", 0);
+  reached(designStageName(DesignStage::Place), 0);
   auto chosen = chooseCard(mesh, given, options);
   if (!chosen.isOk()) return chosen.status();
   const Card& card = chosen.value().card;
   auto placed = placeOnCard(mesh, card, options.placement);
   if (!placed.isOk()) return placed.status();
-  reached("maps", kPlacedShare);
+  reached(designStageName(DesignStage::Maps), kPlacedShare);
   auto maps = render45(placed.value(), card, options.maps);
   if (!maps.isOk()) return maps.status();
-  reached("segment", kMappedShare);
+  reached(designStageName(DesignStage::Segment), kMappedShare);
   auto segments = segment(maps.value(), options.segment);
   if (!segments.isOk()) return segments.status();
   DesignOptions design = options.design;

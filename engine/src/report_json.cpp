@@ -122,21 +122,6 @@ Json reportJson(const DesignReport& r, const Plan& plan, const ReportColour& col
 
 }  // namespace
 
-const char* changeKindName(DesignChange::Kind kind) {
-  switch (kind) {
-    case DesignChange::Kind::Dropped: return "dropped";
-    case DesignChange::Kind::Flattened: return "flattened";
-    case DesignChange::Kind::Leg: return "leg";
-    case DesignChange::Kind::Beam: return "beam";
-    case DesignChange::Kind::Fallback: return "fallback";
-    case DesignChange::Kind::Hole: return "hole";
-    case DesignChange::Kind::Strengthened: return "strengthened";
-    case DesignChange::Kind::Sill: return "sill";
-    case DesignChange::Kind::VStructure: return "vStructure";
-  }
-  return "unknown";
-}
-
 Result<std::string> designReportJson(const DesignReport& report, const Plan& plan, const ReportColour& colour) {
   try {
     // Replace, not throw, on invalid UTF-8: a reason quoting a glTF name is the model's text.

@@ -108,10 +108,20 @@ const char* vFoldsName(VFolds vFolds);
 /// The mode of that name; nullopt for any other text.
 std::optional<VFolds> vFoldsNamed(std::string_view name);
 
-/// Told when a stage of a design starts: its name and the share of a typical run's time spent
-/// before it, in [0, 1]. Within one run the fractions only grow; the last call is ("done", 1).
-/// Called on the designing thread; it must not throw.
+/// Told when a stage of a design starts: its name (designStageName) and the share of a typical
+/// run's time spent before it, in [0, 1]. Within one run the fractions only grow; the last call
+/// is ("done", 1). Called on the designing thread; it must not throw.
 using DesignProgress = std::function<void(std::string_view stage, double fraction)>;
+
+/// The stages a design run tells, in run order: Load (reading the model: the wasm layer's, before
+/// designFromMesh), designFromMesh's Place, Maps and Segment, then designParallel's Slice,
+/// Stabilise, Checks and Strength per construction, Refit and Compare (Construction::Auto),
+/// Rescue (Auto when no card beats the naive one), VFolds (VFolds::Auto) and Done.
+enum class DesignStage : uint8_t { Load, Place, Maps, Segment, Slice, Stabilise, Checks, Strength, Refit, Compare, Rescue, VFolds, Done };
+
+/// The name DesignProgress gives a stage: "load", "place", "maps", "segment", "slice",
+/// "stabilise", "checks", "strength", "refit", "compare", "rescue", "v-folds", "done".
+const char* designStageName(DesignStage stage);
 
 struct DesignOptions {
   /// w_min: the smallest extent of a patch band along u and of a strip along x, mm; at least
@@ -246,6 +256,10 @@ struct DesignChange {
   int32_t segmentId = -1;  ///< the segment, for Dropped and Flattened; else -1
   std::string reason;
 };
+
+/// The name of a change kind in the design report (report_json.h) and the page: "dropped",
+/// "flattened", "leg", "beam", "fallback", "hole", "strengthened", "sill", "vStructure".
+const char* changeKindName(DesignChange::Kind kind);
 
 /// The bending of one structure patch of the returned plan (see PatchStrength).
 struct PatchDeflection {

@@ -11,10 +11,6 @@
 
 namespace popcard {
 
-/// The report's name of a change kind: "dropped", "flattened", "leg", "beam", "fallback",
-/// "hole", "strengthened", "sill", "vStructure" (JS spelling, as the page's findings read it).
-const char* changeKindName(DesignChange::Kind kind);
-
 /// What the report's "colour" object says: whether a colour map was printed (map, null when
 /// none) and what colour the model has (sources); warning, when not empty, why colours asked
 /// for by default could not be made (the card then prints plain).
