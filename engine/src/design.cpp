@@ -236,8 +236,9 @@ std::optional<Construction> constructionNamed(std::string_view name) {
   return std::nullopt;
 }
 
-Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
-                              const DesignOptions& options) {
+// designParallel's work; the public entry at the end of the file guards it (status.h guarded).
+static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmentation& segmentation, const Card& card,
+                                              const DesignOptions& options) {
   if (Status s = validate(maps, segmentation, card, options); !s.isOk()) return s;
   StageReporter reached(options.progress);
   const auto share = [&reached](double from, double to) -> DesignProgress {
@@ -251,7 +252,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   // fit and construction, and stays only if that card passes the checks and scores better.
   const auto withVStructures = [&](Design& kept, const Fit& keptFit) -> Status {
     if (options.vFolds != VFolds::Auto) return Status::ok();
-    reached("v-folds", 0.97);
+    reached(designStageName(DesignStage::VFolds), 0.97);
     detail::VStageSettings settings;
     settings.gapMm = options.gapMm;
     settings.minPatchWidthMm = options.minPatchWidthMm;
@@ -390,7 +391,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
   // on the calling thread: its staircases report their stages, its boxes only that they start.
   const double stairsShare = refit ? kStaircaseShare / 2 : kStaircaseShare;
   const DesignProgress refitStarts = [&reached, stairsShare](std::string_view, double) {
-    reached("refit", stairsShare);
+    reached(designStageName(DesignStage::Refit), stairsShare);
   };
   std::vector<Candidate> candidates;
   if (!autoConstruction) {
@@ -402,7 +403,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     if (refit) candidates.push_back({fit(surfaceFirst, Construction::Box, false), Lane::Calling, refitStarts});
   }
   std::vector<Result<Design>> cards = buildAll(fitter, candidates, [&] {
-    if (autoConstruction) reached("compare", refit ? 0.5 : kStaircaseShare);
+    if (autoConstruction) reached(designStageName(DesignStage::Compare), refit ? 0.5 : kStaircaseShare);
   });
   for (const Result<Design>& made : cards)
     if (!made.isOk()) return made.status();
@@ -418,7 +419,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     const auto clears = [&bar](const Result<Design>& candidate) { return bar->clearedBy(candidate.value().report); };
     const auto mendable = [&bar](const Result<Design>& candidate) { return bar->mendable(candidate.value().report); };
     if (std::none_of(cards.begin(), cards.end(), clears) && std::any_of(cards.begin(), cards.end(), mendable)) {
-      reached("rescue", kRescueShare);
+      reached(designStageName(DesignStage::Rescue), kRescueShare);
       DesignTuning coarse = tuning;
       coarse.stripGapMm = tuning.beatBaselineStripGapMm;
       const std::vector<Candidate> rescue{{fit(coarse, Construction::Staircase, false, true), Lane::Other, silent},
@@ -453,7 +454,7 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     }
   }
   if (Status s = withVStructures(cards[best].value(), keptFit); !s.isOk()) return s;
-  reached("done", 1);
+  reached(designStageName(DesignStage::Done), 1);
   cards[best].value().report.grade = gradeDesign(cards[best].value().report);
   return std::move(cards[best]);
 }
@@ -470,18 +471,18 @@ Result<CardChoice> chooseCard(const Mesh& mesh, const Card& given, const DesignF
   return CardChoice{preset.value().on(given.paper), preset.value().name};
 }
 
-Result<Design> designFromMesh(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options) {
+static Result<Design> designFromMeshUnguarded(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options) {
   StageReporter reached(options.progress);
-  reached("place", 0);
+  reached(designStageName(DesignStage::Place), 0);
   auto chosen = chooseCard(mesh, given, options);
   if (!chosen.isOk()) return chosen.status();
   const Card& card = chosen.value().card;
   auto placed = placeOnCard(mesh, card, options.placement);
   if (!placed.isOk()) return placed.status();
-  reached("maps", kPlacedShare);
+  reached(designStageName(DesignStage::Maps), kPlacedShare);
   auto maps = render45(placed.value(), card, options.maps);
   if (!maps.isOk()) return maps.status();
-  reached("segment", kMappedShare);
+  reached(designStageName(DesignStage::Segment), kMappedShare);
   auto segments = segment(maps.value(), options.segment);
   if (!segments.isOk()) return segments.status();
   DesignOptions design = options.design;
@@ -500,6 +501,16 @@ Result<Design> designFromMesh(const Mesh& mesh, const Card& given, const DesignF
     report.grade = gradeDesign(report, measurePlacementFit(mesh, placed.value(), card));
   }
   return designed;
+}
+
+// Allocation failure on a huge card or model is an answer (TooLarge), not an exception.
+Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
+                              const DesignOptions& options) {
+  return guarded("the design", [&] { return designParallelUnguarded(maps, segmentation, card, options); });
+}
+
+Result<Design> designFromMesh(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options) {
+  return guarded("the design", [&] { return designFromMeshUnguarded(mesh, given, options); });
 }
 
 }  // namespace popcard

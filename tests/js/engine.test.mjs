@@ -5,6 +5,8 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
+import os from 'node:os';
+import { popcard } from './cli.mjs';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const wasmDir = process.env.POPCARD_WASM_DIR ?? path.join(repoRoot, 'build', 'wasm', 'wasm');
@@ -207,4 +209,68 @@ test('design.vFolds: auto lists the v candidates of a triangular block and keeps
   assert.equal(report.changes.filter((c) => c.kind === 'vStructure').length, report.vStructureCount);
   assert.throws(() => engine.designArrays(positions, indices, { design: { vFolds: 'on' } }),
     { code: 'InvalidArgument', message: /design\.vFolds must be 'off' or 'auto'/ });
+});
+
+// wasm/option_table.h: every key is checked before any is read, so a misspelt key is refused by
+// name instead of leaving its option at the default.
+test('an unknown, mistyped, NaN or out-of-range option is refused by name', () => {
+  const bytes = fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', 'house.glb'));
+  const refused = (options, message) =>
+    assert.throws(() => engine.design(bytes, options), (error) => {
+      assert.ok(error instanceof PopcardError);
+      assert.equal(error.code, 'InvalidArgument');
+      assert.match(error.message, message);
+      return true;
+    });
+  refused({ design: { gapMM: 2 } }, /^options\.design\.gapMM is not an option \(known: minPatchWidthMm, gapMm, /);
+  refused({ desing: {} }, /^options\.desing is not an option \(known: card, placement, maps, design, colour\)/);
+  refused({ maps: { pitchMm: '1' } }, /^options\.maps\.pitchMm must be a finite number in 0\.05\.\.5, got '1'/);
+  refused({ placement: { yawDeg: NaN } }, /^options\.placement\.yawDeg must be a finite number, got NaN/);
+  refused({ colour: { shading: 2 } }, /^options\.colour\.shading must be a finite number in 0\.\.1, got 2/);
+  refused({ card: { widthMm: 10 } }, /^options\.card\.widthMm must be a finite number in 20\.\.2000, got 10/);
+  refused({ card: ['a4'] }, /^options\.card must be a string or an object, got an array/);
+  refused({ design: { construction: 3 } }, /^options\.design\.construction must be 'auto', 'stairs' or 'boxes', got 3/);
+  refused('a4', /^options must be an object, got 'a4'/);
+  assert.throws(() => engine.analyse(bytes, { maps: { pitch: 1 } }), { code: 'InvalidArgument', message: /options\.maps\.pitch is not an option \(known: pitchMm\)/ });
+  engine.design(bytes, { maps: { pitchMm: 1 } });
+  assert.throws(() => engine.exportFile('pdf', { paper: 'letter' }), { code: 'InvalidArgument', message: /options\.paper is not an option \(known: title, page, colour, marks, layout, foldCuts, angleDeg\)/ });
+  assert.throws(() => engine.exportFile('glb', { angleDeg: 200 }), { code: 'InvalidArgument', message: /options\.angleDeg must be a finite number in 0\.\.180, got 200/ });
+  // Undefined is a missing key (a spread of optional fields writes them).
+  assert.equal(engine.design(bytes, { maps: { pitchMm: 1 }, design: { gapMm: undefined } }).report.foldable, true);
+});
+
+// maps.h maxMapBytes: the maps' bytes are computed from the card and the pitch before anything is
+// allocated; the 141 GB a 2 m card at 0.05 mm would need are refused as TooLarge, not tried.
+test('a card whose maps the heap cannot hold is TooLarge, before it is allocated', () => {
+  const bytes = fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', 'house.glb'));
+  const huge = { card: { widthMm: 2000, backHeightMm: 2000, floorDepthMm: 2000 }, maps: { pitchMm: 0.05 } };
+  assert.throws(() => engine.design(bytes, huge), { code: 'TooLarge', message: /pitchMm .* need 140800 MB, over maxMapBytes/ });
+  assert.throws(() => engine.analyse(bytes, huge), { code: 'TooLarge' });
+  // The session is usable afterwards: the heap did not grow toward its limit.
+  assert.equal(engine.design(bytes, { maps: { pitchMm: 1 } }).report.stable, true);
+});
+
+// engine report_json.h is the one serializer: the page's report and the CLI's --report file of
+// the same design have the same keys, with the same counts, verdicts and texts (numbers within
+// the rounding in which native and wasm maths may differ).
+test("the wasm report and the CLI's --report file are the same JSON", () => {
+  const file = path.join(repoRoot, 'tests', 'data', 'models', 'torus.glb');
+  const reportFile = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'popcard-report-')), 'torus.json');
+  const run = popcard('design', file, '--pitch', '1', '--report', reportFile);
+  assert.equal(run.status, 0, run.stderr);
+  const cli = JSON.parse(fs.readFileSync(reportFile, 'utf8'));
+  const { report } = engine.design(fs.readFileSync(file), { maps: { pitchMm: 1 } });
+  const same = (a, b, where) => {
+    if (typeof a === 'number' && typeof b === 'number') {
+      assert.ok(Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a)), `${where}: ${a} vs ${b}`);
+    } else if (typeof a === 'object' && a !== null) {
+      assert.deepEqual(Object.keys(b ?? {}), Object.keys(a), where);
+      for (const key of Object.keys(a)) same(a[key], b[key], `${where}.${key}`);
+    } else {
+      assert.equal(b, a, where);
+    }
+  };
+  same(cli, report, 'report');
+  assert.ok(report.changes.some((c) => c.kind === 'hole'), 'the torus has its hole, spelt as the page reads it');
+  assert.ok(report.stripCount > 0 && report.strength.length > 0 && typeof report.changes[0].segmentId === 'number');
 });

@@ -211,7 +211,7 @@ struct Ladder {
       if (reserved.columns[size_t(i)])
         for (int j = 0; j < shape.rows; ++j)
           out.grid.keys[shape.cell(i, j)] = j < shape.topRows ? kBackKey : kFloorKey;
-    reached("stabilise", kSlicedShare);
+    reached(designStageName(DesignStage::Stabilise), kSlicedShare);
     out.outcome = stabilise(out.grid, strips, support);
     if (mirror && out.outcome.proven && !out.outcome.supports.empty()) {
       PlaneGrid mirrored = out.grid;
@@ -262,7 +262,7 @@ struct Ladder {
         ++rung;
         continue;
       }
-      reached("checks", kStabilisedShare);
+      reached(designStageName(DesignStage::Checks), kStabilisedShare);
       if (Status s = finish(out); !s.isOk()) return s;
       if (out.built.valid) return out;
       if (last) return Status(ErrorCode::Internal, "the box fallback failed the checks: " + out.built.why);
@@ -284,7 +284,7 @@ Result<Design> designConstruction(const FitInputs& inputs, const SliceGuides& gu
                                   const Reservation& reserved = {}) {
   const Maps45& maps = inputs.maps;
   const Segmentation& segmentation = inputs.segmentation;
-  reached("slice", 0);
+  reached(designStageName(DesignStage::Slice), 0);
   const double p = maps.pitchMm;
   GridShape shape;
   shape.columns = maps.columns;
@@ -341,7 +341,7 @@ Result<Design> designConstruction(const FitInputs& inputs, const SliceGuides& gu
     }
   }
   // Thesis 5.2.2: weak patches get supports; the result is analysed again either way.
-  reached("strength", kCheckedShare);
+  reached(designStageName(DesignStage::Strength), kCheckedShare);
   auto analysis = analyseStrength(built.plan, card.paper, options.strength);
   if (!analysis.isOk()) return analysis.status();
   StrengthReport strength = std::move(analysis).value();
