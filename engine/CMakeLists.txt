@@ -8,7 +8,7 @@ add_library(popcard_engine
   src/placement.cpp
   src/maps.cpp
   src/segment.cpp
-  src/plan.cpp src/motion.cpp src/plan_geometry.cpp src/foldability.cpp src/stability.cpp src/motion_checks.cpp src/rigidity.cpp src/plan_from_grid.cpp
+  src/plan.cpp src/motion.cpp src/plan_geometry.cpp src/foldability.cpp src/stability.cpp src/motion_checks.cpp src/check_plan.cpp src/rigidity.cpp src/plan_from_grid.cpp
   src/export_graph.cpp src/export_fold.cpp src/export_svg.cpp src/export_pdf.cpp src/export_dxf.cpp src/export_gltf.cpp
   src/slice.cpp src/connect.cpp src/contour_image.cpp src/stabilise.cpp src/strengthen.cpp src/smooth_holes.cpp src/sills.cpp src/extend.cpp src/widen.cpp src/design.cpp
   src/fidelity.cpp src/fidelity_raster.cpp src/baseline.cpp src/grade.cpp src/vstage.cpp

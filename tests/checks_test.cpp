@@ -4,6 +4,8 @@
 #include <string>
 
 #include "popcard/checks.h"
+#include "popcard/exports.h"
+#include "support/files.h"
 #include "support/oa_plans.h"
 
 using namespace popcard;
@@ -300,4 +302,38 @@ TEST_CASE("bad options and plans without B and F", "[checks]") {
   CHECK(report.count(ViolationKind::BadReference) == 1);
   const auto empty = foldability(Plan{});
   CHECK(!empty.foldable());
+}
+
+TEST_CASE("checkPlan picks the parallel rules or the general ones as popcard check does", "[checks]") {
+  const auto read = [](const std::string& name) {
+    const auto bytes = readBytes(dataPath("fold/" + name));
+    REQUIRE(!bytes.empty());
+    auto plan = planFromFold(std::string(bytes.begin(), bytes.end()));
+    REQUIRE(plan.isOk());
+    return plan.value();
+  };
+  const Plan box = built(boxPlan());
+  CHECK(isParallelPlan(box));
+  const auto parallel = checkPlan(box);
+  REQUIRE(parallel.isOk());
+  CHECK(parallel.value().parallel);
+  CHECK(parallel.value().ok());
+
+  const auto vFold = checkPlan(read("v-fold-crease.fold"));
+  REQUIRE(vFold.isOk());
+  CHECK(!vFold.value().parallel);
+  CHECK(vFold.value().ok());
+  // The parallel rules alone would refuse it: its folds are not along x.
+  CHECK(!checkFoldability(read("v-fold-crease.fold")).value().foldable());
+
+  const Plan swappedPlan = read("v-fold-swapped-crease.fold");
+  const auto swapped = checkPlan(swappedPlan);
+  REQUIRE(swapped.isOk());
+  CHECK(!swapped.value().ok());
+  CHECK(swapped.value().foldability.count(ViolationKind::WrongAssignment) == 3);
+  for (const Violation& v : swapped.value().foldability.violations) CHECK(v.foldIds.size() == 1);
+
+  CheckOptions bad;
+  bad.toleranceMm = 0;
+  CHECK(checkPlan(box, bad).status().code() == ErrorCode::InvalidArgument);
 }

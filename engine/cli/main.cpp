@@ -224,36 +224,7 @@ popcard::Result<popcard::Plan> readFoldFile(const std::string& path) {
   return popcard::planFromFold(textOf(bytes.value()));
 }
 
-// The verdict of both checks, printed and as the exit status of 'check'.
-struct CheckOutcome {
-  popcard::FoldabilityReport foldability;
-  popcard::StabilityReport stability;
-  bool ok() const { return foldability.foldable() && stability.stable; }
-};
-
-// Every patch on a V/H plane and every fold along x: parallel OA.
-bool isParallel(const popcard::Plan& plan) {
-  for (const auto& p : plan.patches)
-    if (!popcard::parallelPlaneOf(p.frame)) return false;
-  for (const auto& f : plan.folds)
-    if (std::fabs(f.b.u - f.a.u) > 1e-3) return false;
-  return true;
-}
-
-popcard::Result<CheckOutcome> runChecks(const popcard::Plan& plan) {
-  popcard::CheckOptions options;
-  options.allowNonParallel = !isParallel(plan);
-  auto foldability = popcard::checkFoldability(plan, options);
-  if (!foldability.isOk()) return foldability.status();
-  CheckOutcome outcome{foldability.value(), {}};
-  // Stability needs one Back and one Floor on parallel planes; a plan that fails foldability
-  // may not have them, and then it is simply not stable.
-  auto stability = popcard::checkStability(plan, options);
-  if (stability.isOk()) outcome.stability = stability.value();
-  return outcome;
-}
-
-void printChecks(const popcard::Plan& plan, const CheckOutcome& outcome) {
+void printChecks(const popcard::Plan& plan, const popcard::PlanVerdict& outcome) {
   std::printf("patches %zu\nfolds %zu\ncuts %zu\nholes %zu\n", plan.patches.size(), plan.folds.size(),
               plan.cuts.size(), plan.holes.size());
   std::printf("foldable %s\n", outcome.foldability.foldable() ? "yes" : "no");
@@ -278,7 +249,7 @@ int runCheck(const std::vector<std::string>& args) {
   }
   auto plan = readFoldFile(args[0]);
   if (!plan.isOk()) return printError(plan.status());
-  auto outcome = runChecks(plan.value());
+  auto outcome = popcard::checkPlan(plan.value());
   if (!outcome.isOk()) return printError(outcome.status());
   printChecks(plan.value(), outcome.value());
   return outcome.value().ok() ? 0 : 1;

@@ -131,4 +131,25 @@ struct StabilityReport {
 /// non-positive card dimensions; UnsupportedFeature when a patch is not on a V or H plane.
 Result<StabilityReport> checkStability(const Plan& plan, const CheckOptions& options = {});
 
+/// True when every patch is on a V/H plane (parallelPlaneOf) and every fold runs along x,
+/// both within toleranceMm: a plan of parallel OA, which the parallel rules decide.
+bool isParallelPlan(const Plan& plan, double toleranceMm = 1e-3);
+
+/// Both verdicts on a plan of unknown kind, e.g. one read from a FOLD file.
+struct PlanVerdict {
+  /// isParallelPlan at toleranceMm: the parallel rules were applied; otherwise the general
+  /// layer (allowNonParallel).
+  bool parallel = false;
+  FoldabilityReport foldability;
+  /// Not stable (all defaults) when stability cannot be computed, e.g. a plan without one Back
+  /// and one Floor, which foldability reports.
+  StabilityReport stability;
+  bool ok() const { return foldability.foldable() && stability.stable; }
+};
+
+/// Decides any plan as `popcard check` does: checkFoldability and checkStability with
+/// allowNonParallel set exactly when the plan is not parallel OA (options.allowNonParallel is
+/// ignored). InvalidArgument for options out of range.
+Result<PlanVerdict> checkPlan(const Plan& plan, CheckOptions options = {});
+
 }  // namespace popcard
