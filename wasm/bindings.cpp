@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "convert.h"
+#include "poses.h"
 #include "popcard/colour_map.h"
 #include "popcard/maps.h"
 #include "popcard/mesh.h"
@@ -237,6 +238,33 @@ class Session {
     return designMesh(loaded.value(), options, progress);
   }
 
+  // Reads a FOLD file (with or without a folded frame) and decides it as `popcard check` does;
+  // its plan then stands in for a design (exports, motion), with no report or strength.
+  val openFold(const std::string& text, double stepDeg) {
+    auto plan = popcard::planFromFold(text);
+    if (!plan.isOk()) return errorValue(plan.status());
+    auto file = popcard::wasm::foldFileValue(plan.value(), stepDeg);
+    if (!file.isOk()) return errorValue(file.status());
+    colour_.reset();
+    design_ = popcard::Design{std::move(plan).value(), {}, {}};
+    fromFold_ = true;
+    return okValue(file.value());
+  }
+
+  // The last design's (or FOLD file's) per-patch poses every stepDeg (wasm/poses.h).
+  val motion(double stepDeg) {
+    if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
+    auto motion = popcard::wasm::motionValue(design_->plan, stepDeg);
+    return motion.isOk() ? okValue(motion.value()) : errorValue(motion.status());
+  }
+
+  // The engine's poseAt on the last design at one angle, unsampled.
+  val poseAt(double angleDeg) {
+    if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
+    auto pose = popcard::wasm::poseAtValue(design_->plan, angleDeg);
+    return pose.isOk() ? okValue(pose.value()) : errorValue(pose.status());
+  }
+
   val exportFile(const std::string& format, const val& options) {
     if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
     if (format == "glb") {
@@ -254,6 +282,7 @@ class Session {
   // only); the designer's own analysis, not a second one.
   val strength() {
     if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
+    if (fromFold_) return errorValue({popcard::ErrorCode::InvalidArgument, "a FOLD file has no strength analysis"});
     return okValue(popcard::wasm::strengthValue(design_->strength, paper_));
   }
 
@@ -267,6 +296,7 @@ class Session {
   val designMesh(const popcard::LoadedMesh& loaded, const val& options, const JsProgress& progress) {
     design_.reset();
     colour_.reset();
+    fromFold_ = false;
     std::string preset;
     const auto card = popcard::wasm::readCard(options, preset);
     if (!card.isOk()) return errorValue(card.status());
@@ -311,6 +341,7 @@ class Session {
   std::optional<popcard::Design> design_;
   std::optional<popcard::ColourMap> colour_;
   popcard::Paper paper_;
+  bool fromFold_ = false;  // design_ is a FOLD file's plan (openFold), not a design
 };
 
 }  // namespace
@@ -322,7 +353,10 @@ EMSCRIPTEN_BINDINGS(popcard) {
       .function("designArrays", &Session::designArrays)
       .function("exportFile", &Session::exportFile)
       .function("strength", &Session::strength)
-      .function("colourMap", &Session::colourMap);
+      .function("colourMap", &Session::colourMap)
+      .function("openFold", &Session::openFold)
+      .function("motion", &Session::motion)
+      .function("poseAt", &Session::poseAt);
   emscripten::function("analyse", &analyseModel);
   emscripten::function("cardPresets", &popcard::wasm::cardPresetsValue);
   emscripten::function("analyseArrays", &analyseArrays);

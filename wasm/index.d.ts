@@ -251,6 +251,32 @@ export interface DesignProgress {
 
 export type ExportFormat = 'pdf' | 'svg' | 'cut-svg' | 'dxf' | 'fold' | 'glb';
 
+/** The opening motion sampled from 0 to 180 degrees (motion(), openFold()). */
+export interface Motion {
+  anglesDeg: Float64Array;
+  /** plan.patches order */
+  patchIds: Int32Array;
+  /** per angle, per patch: rotation row-major (9) and translation mm (3) from the 90-degree place; NaN where there is no configuration */
+  poses: Float32Array;
+  /** the sampled range around 90 degrees where the plan has a configuration */
+  openFromDeg: number;
+  openToDeg: number;
+  /** the engine's reason the motion stops short, or '' */
+  lockMessage: string;
+}
+
+/** checkPlan's verdict on a FOLD file, as `popcard check` gives it. */
+export interface FoldVerdict {
+  /** the parallel rules decided it; otherwise the general ones */
+  parallel: boolean;
+  foldable: boolean;
+  stable: boolean;
+  degreesOfFreedom: number;
+  movablePatches: Int32Array;
+  /** folds: indices into plan.folds */
+  violations: { kind: string; message: string; patchIds: Int32Array; folds: Int32Array }[];
+}
+
 export interface CardPreset {
   name: string;
   label: string;
@@ -274,6 +300,12 @@ export interface Popcard {
   colourMap(): ColourMap | null;
   /** colour: false leaves the colours off the PDF, print SVG and GLB; marks: PDF registration marks; layout: 'page' puts the cutting SVG on the print's page */
   exportFile(format: ExportFormat, options?: { title?: string; page?: 'a4' | 'letter'; angleDeg?: number; foldCuts?: 'c' | 'split'; colour?: boolean; marks?: boolean; layout?: 'card' | 'page' }): Uint8Array;
+  /** reads a FOLD file (with or without a folded frame) and decides it; its plan stands in for the last design */
+  openFold(text: string | Uint8Array | ArrayBuffer, stepDeg?: number): { plan: Plan; verdict: FoldVerdict; motion: Motion | null; motionMessage: string };
+  /** the last design's motion every stepDeg (default 2) */
+  motion(stepDeg?: number): Motion;
+  /** the engine's poseAt on the last design: 12 numbers per patch as in Motion.poses */
+  poseAt(angleDeg: number): Float64Array;
   dispose(): void;
 }
 

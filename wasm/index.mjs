@@ -162,6 +162,40 @@ class Popcard {
   }
 
   /**
+   * Reads a FOLD file (text or bytes; with a folded frame, or a crease pattern only, whose
+   * standing card the engine finds) and decides it as `popcard check` does. Returns {plan (as
+   * design() gives it), verdict: {parallel, foldable, stable, degreesOfFreedom, movablePatches,
+   * violations: [{kind, message, patchIds, folds (indices into plan.folds)}]}, motion (as
+   * motion() gives it, every stepDeg; null when the plan has none), motionMessage}. The plan
+   * then stands in for the last design: exportFile() and motion() use it; strength() refuses it.
+   */
+  openFold(text, stepDeg = 2) {
+    const source = typeof text === 'string' ? text : new TextDecoder().decode(asBytes(text, 'text'));
+    if (source.length === 0) throw invalid('text is empty: no FOLD data was given');
+    checkStep(stepDeg);
+    return unwrap(this.#session.openFold(source, stepDeg));
+  }
+
+  /**
+   * The last design's opening motion sampled every stepDeg (dividing 180) from 0 to 180
+   * degrees: {anglesDeg, patchIds (plan.patches order), poses: Float32Array, openFromDeg,
+   * openToDeg, lockMessage}. poses holds, angle by angle and patch by patch, 12 numbers: the
+   * rotation (row-major 3 x 3) and translation (mm) that move the patch from its 90-degree
+   * place to that angle (NaN where the plan has no configuration; openFromDeg..openToDeg is
+   * the range around 90 degrees that has one, lockMessage the engine's reason otherwise).
+   */
+  motion(stepDeg = 2) {
+    checkStep(stepDeg);
+    return unwrap(this.#session.motion(stepDeg));
+  }
+
+  /** The engine's poseAt on the last design: Float64Array of 12 numbers per patch, as motion(). */
+  poseAt(angleDeg) {
+    if (typeof angleDeg !== 'number' || !Number.isFinite(angleDeg)) throw invalid('angleDeg must be a finite number');
+    return unwrap(this.#session.poseAt(angleDeg));
+  }
+
+  /**
    * A template of the last design as bytes: format 'pdf' ({page: 'a4'|'letter', title, marks:
    * true for print-then-cut registration marks}), 'svg' (print), 'cut-svg' (cutting machines;
    * {layout: 'page'} puts the lines where the print of that page and title has them), 'dxf',
@@ -191,6 +225,11 @@ function withProgress(onProgress, run) {
   });
   if (failure) throw failure.error;
   return unwrap(result);
+}
+
+function checkStep(stepDeg) {
+  if (typeof stepDeg !== 'number' || !(stepDeg > 0) || !Number.isFinite(stepDeg))
+    throw invalid(`stepDeg must be a positive number that divides 180, got ${stepDeg}`);
 }
 
 // Options are plain objects of plain objects of finite numbers; anything else is named.
