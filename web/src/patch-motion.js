@@ -9,7 +9,8 @@ export const POSE_FLOATS = 12;  // rotation row-major (9), translation mm (3)
 // The unit quaternion [x, y, z, w] of a row-major rotation matrix r (9 numbers at offset o),
 // by the largest of the four diagonal combinations (Shepperd's method), which keeps it exact.
 function quaternionOf(r, o) {
-  const [m00, m01, m02, m10, m11, m12, m20, m21, m22] = [0, 1, 2, 3, 4, 5, 6, 7, 8].map((k) => r[o + k]);
+  const m00 = r[o], m01 = r[o + 1], m02 = r[o + 2], m10 = r[o + 3], m11 = r[o + 4], m12 = r[o + 5];
+  const m20 = r[o + 6], m21 = r[o + 7], m22 = r[o + 8];
   const trace = m00 + m11 + m22;
   if (trace > 0) {
     const s = 2 * Math.sqrt(trace + 1);

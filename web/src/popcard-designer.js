@@ -16,7 +16,7 @@ const OPTION_FIELDS = {
   card: ['widthMm', 'backHeightMm', 'floorDepthMm'],
   placement: ['yawDeg', 'tiltDeg', 'scale', 'fitMargin'],
   maps: ['pitchMm'],
-  design: ['minPatchWidthMm', 'gapMm', 'minFoldLengthMm', 'supportWidthMm'],
+  design: ['minPatchWidthMm', 'gapMm', 'minFoldLengthMm', 'supportWidthMm', 'vFolds'],
   colour: ['use', 'pitchMm', 'shading', 'background'],
 };
 
@@ -24,6 +24,7 @@ const OPTION_FIELDS = {
 const FIELD_RULES = {
   'colour.use': [(v) => v === 'auto' || typeof v === 'boolean', "'auto', true or false"],
   'colour.background': [(v) => typeof v === 'string' && /^#[0-9a-fA-F]{6}$/.test(v), "a colour '#rrggbb'"],
+  'design.vFolds': [(v) => v === 'off' || v === 'auto', "'off' or 'auto' (slanted folds where they help)"],
 };
 
 function invalid(message) {
@@ -237,7 +238,7 @@ export class PopcardDesigner extends HTMLElement {
         files[format] = await engine.call('exportFile', [format, exportOptions]);
       }
       if (exports.length > 0) progress({ stage: 'export', fraction: 1 });
-      this.#cardView.show(result.plan);
+      this.#cardView.show(result.plan, result.motion);
       this.#cardView.setColour(colourCanvas(result.plan, await engine.call('colourMap', [])));
       this.#showVerdict(result.report);
       this.#report = result.report;
