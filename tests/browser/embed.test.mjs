@@ -145,6 +145,8 @@ test('malformed messages get a popcard:error naming the field, and the frame kee
     [{ type: 'popcard:design', id: 5, model: 'bunny', options: { maps: { pitchMm: -1 } } }, 'InvalidArgument', /pitchMm/],
     [{ type: 'popcard:design', id: 6, model: 'garbage', name: 'broken.glb' }, 'BadMagic', /./],
     [{ type: 'popcard:design', id: 7, model: 'bunny', name: 42 }, 'InvalidArgument', /name must be a string/],
+    [{ type: 'popcard:design', id: 8, model: 'bunny', options: { design: { vFolds: 'sometimes' } } }, 'InvalidArgument', /options\.design\.vFolds must be 'off' or 'auto'/],
+    [{ type: 'popcard:design', id: 9, model: 'bunny', options: { design: { vFoldz: 'auto' } } }, 'InvalidArgument', /options\.design\.vFoldz is not an option/],
   ];
   for (const [message, code, pattern] of cases) {
     await postToFrame(page, message);
@@ -159,7 +161,7 @@ test('malformed messages get a popcard:error naming the field, and the frame kee
   await postToFrame(page, 'popcard:design');
   const notAnObject = await waitForMessage(page, { type: 'popcard:error', id: null }, 1);
   assert.match(notAnObject.data.message, /the message must be an object with a type field/);
-  await postToFrame(page, { type: 'popcard:design', id: 'small', model: 'bunny', name: 'bunny.glb', options: { card: 'small', placement: { yawDeg: 30 } } });
+  await postToFrame(page, { type: 'popcard:design', id: 'small', model: 'bunny', name: 'bunny.glb', options: { card: 'small', placement: { yawDeg: 30 }, design: { vFolds: 'auto' } } });
   const small = await waitForMessage(page, { type: 'popcard:result', id: 'small' });
   assert.equal(small.data.plan.widthMm, 150);
   assert.equal(small.data.report.foldable && small.data.report.stable, true);

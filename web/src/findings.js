@@ -59,6 +59,25 @@ export class Findings {
     document.body.dataset.strength = 'ready';
   }
 
+  /**
+   * An opened FOLD file {plan, verdict}: no strength analysis or designer's notes, only what the
+   * checks found (the verdict lists it in full).
+   */
+  showFold(result) {
+    ++this.#run;
+    this.#report = null;
+    this.#strength = null;
+    this.#overlay.setDesign(null, null);
+    this.#refresh();
+    document.body.dataset.strength = 'none';
+    fillList($('strength-report'), [['Strength', 'not analysed for a FOLD file']]);
+    const item = document.createElement('li');
+    const count = result.verdict.violations.length;
+    item.textContent = count === 0 ? 'The engine\'s checks found nothing wrong with this crease pattern.'
+      : `The engine's checks found ${count} problem${count === 1 ? '' : 's'}: see the verdict.`;
+    $('findings').replaceChildren(item);
+  }
+
   #layers() {
     return Object.fromEntries(Object.entries(LAYER_TOGGLES).map(([layer, id]) => [layer, $(id).checked]));
   }

@@ -12,7 +12,7 @@ import { drawMaps } from './maps-view.js';
 import { decodeWithThree, fetchSameOrigin, formatOfName, modelFromFiles, needsThreeDecoding } from './model-input.js';
 import { engineOptions, readOptions, sameCard } from './options-form.js';
 import { TemplateZoom } from './template-zoom.js';
-import { renderVerdict } from './verdict.js';
+import { renderFoldVerdict, renderVerdict } from './verdict.js';
 import { ModelViewer } from './viewer.js';
 import { rememberModel, resetPlacement, restoreSavedWork, revertOptions, watchOptionState } from './work-state.js';
 
@@ -30,6 +30,13 @@ const cardView = new CardView($('card-view'));
 const progress = new DesignProgress($('progress-bar'), $('progress'), $('design-status'));
 const findings = new Findings(engine, cardView);
 const templateZoom = new TemplateZoom();
+// What the card view shows, for tests and the curious: the patch poses on show, the outline as
+// it stands (mm), and the engine's own poseAt on the card on show (wasm poseAt, unsampled).
+Object.assign($('card-view'), {
+  patchPoses: () => cardView.patchPoses(),
+  pointsMm: () => cardView.pointsMm(),
+  enginePoseAt: (angleDeg) => engine.call('poseAt', [angleDeg]).then((pose) => Array.from(pose)),
+});
 
 // A model: {name, buffer, mesh: three.js-decoded {object, positions, indices} or null, object:
 // what the model view shows}.
@@ -59,6 +66,14 @@ const ADVICE = {
   TooLarge: 'The model is too large. Simplify it (fewer triangles) and try again.',
   UnsupportedFeature: 'The model uses a feature Popcard cannot read yet.',
   InvalidArgument: 'An option is out of range. Reset the options and try again.',
+};
+
+// The same for a FOLD file (a crease pattern from Popcard or another origami program).
+const FOLD_ADVICE = {
+  ParseError: 'This is not a FOLD file Popcard can read: it needs vertices_coords, edges_vertices, ' +
+    'edges_assignment and faces_vertices. Save it again from your origami program.',
+  UnsupportedFeature: 'Popcard could not work out from the creases alone how the card stands. Save the file ' +
+    'with its folded form (a frame of class "foldedForm"), as Popcard\'s own FOLD files have.',
 };
 
 /**
@@ -163,6 +178,13 @@ function colourSummary(colour) {
   return showsColour() ? `printed, from ${sources.join(' and ') || 'the model'}` : 'off (plain card)';
 }
 
+// How many v-structures (slanted pieces on folds at an angle to the middle fold) the card has.
+function slantedFolds(report) {
+  if ((shownOptions ?? readOptions()).vFolds !== 'auto') return 'off';
+  const count = report.vStructureCount ?? 0;
+  return count === 0 ? 'none helped this model' : `${count} v-shaped ${count === 1 ? 'piece' : 'pieces'} for slanted faces`;
+}
+
 function showReport(report, plan) {
   shownReport = report;
   renderVerdict($('verdict'), report);
@@ -175,6 +197,7 @@ function showReport(report, plan) {
     ['Pieces', String(report.patchCount)],
     ['Supports added', String(supports)],
     ['Built from', report.construction === 'boxes' ? 'boxes' : 'steps'],
+    ['Slanted folds', slantedFolds(report)],
     ['Card', cardUsed(report, plan)],
     ['Differs from the model', differences(report.fidelity)],
     ['Silhouette agreement', silhouettes(report.fidelity)],
@@ -269,7 +292,8 @@ async function design() {
     if (run !== designRun) return false;
     shownModel = model;
     shownOptions = state;
-    cardView.show(result.plan);
+    cardView.show(result.plan, result.motion);
+    setAngle(Number(angle.value));
     shownColour = { plan: result.plan, map: await engine.call('colourMap', []) };
     if (run !== designRun) return false;
     cardView.setColour(showsColour() ? colourCanvas(result.plan, shownColour.map) : null);
@@ -338,6 +362,10 @@ async function loadModel(fileName, buffer, { restored = false, chosen = false } 
     showError(fileName, { code: 'TooLarge', message: `The file has ${(buffer.byteLength / 2 ** 20).toFixed(0)} MiB; the limit is 512 MiB.` });
     return;
   }
+  if (/\.fold$/i.test(fileName)) {
+    await loadFold(fileName, buffer);
+    return;
+  }
   const loading = ++loadRun;
   $('model-name').textContent = fileName;
   showNotice(null);
@@ -389,8 +417,72 @@ async function loadModel(fileName, buffer, { restored = false, chosen = false } 
   if ($('maps-debug').open) await showMaps();
 }
 
+// The folds the checks name, as indices into plan.folds.
+function flaggedFolds(verdict) {
+  return [...new Set(verdict.violations.flatMap((violation) => [...violation.folds]))];
+}
+
+function showFoldReport(result) {
+  const { plan, verdict } = result;
+  const range = cardView.openRange;
+  fillList($('report'), [
+    ['Foldable', verdict.foldable ? 'yes' : 'no'],
+    ['Stable', verdict.stable ? 'yes' : `no (${verdict.degreesOfFreedom} ways to move)`],
+    ['Checked with', verdict.parallel ? 'the rules for folds parallel to the middle fold' : 'the rules for folds in any direction'],
+    ['Opens', range && (range.fromDeg > 0 || range.toDeg < 180) ? `only from ${range.fromDeg}° to ${range.toDeg}°` : 'from closed to flat'],
+    ['Pieces', String(plan.patches.length)],
+    ['Folds', String(plan.folds.length)],
+    ['Cuts', String(plan.cuts.length)],
+    ['Card', `${plan.widthMm.toFixed(0)} × ${plan.backHeightMm.toFixed(0)} + ${plan.floorDepthMm.toFixed(0)} mm`],
+  ]);
+  fillList($('stats'), []);
+}
+
+/**
+ * Opens a FOLD file: the engine reads it (with or without its folded form), decides it with the
+ * checks `popcard check` runs, and its card shows, moving as the engine's motion says, with the
+ * folds the checks name marked. A file that cannot be read leaves the card on show as it was.
+ */
+async function loadFold(fileName, buffer) {
+  const run = ++designRun;
+  loadRun++;
+  document.body.dataset.status = 'designing';
+  hideError();
+  showNotice(null);
+  progress.show({ stage: 'load', fraction: 0 });
+  try {
+    const result = await engine.design((fresh) => fresh.call('openFold', [buffer.slice(0)]));
+    if (run !== designRun) return;
+    currentModel = shownModel = { name: fileName, buffer, mesh: null, object: null, fold: true };
+    shownOptions = readOptions();
+    shownColour = null;
+    shownReport = null;
+    currentMaps = null;
+    $('model-name').textContent = fileName;
+    cardView.show(result.plan, result.motion, { flaggedFolds: flaggedFolds(result.verdict), wholeSheet: true });
+    cardView.setColour(null);
+    setAngle(Number(angle.value));
+    renderFoldVerdict($('verdict'), result.verdict, cardView.openRange, result.motionMessage);
+    showFoldReport(result);
+    $('card-name').textContent = `Card of the crease pattern ${fileName}`;
+    findings.showFold(result);
+    // The model view shows the card itself standing: a FOLD file has no other model.
+    const standing = await engine.call('exportFile', ['glb', { angleDeg: 90 }]);
+    viewer.showObject(await viewer.parse(standing.buffer));
+    await showTemplate();
+    if (run !== designRun) return;
+    setDownloadsEnabled(true);
+    progress.hide();
+    document.body.dataset.status = 'ready';
+    rememberModel(fileName, buffer);
+  } catch (error) {
+    if (run !== designRun) return;
+    showError(fileName, { ...error, advice: error.advice ?? FOLD_ADVICE[error.code] }, 'open');
+  }
+}
+
 async function showMaps() {
-  if (!currentModel) return;
+  if (!currentModel || currentModel.fold) return;
   if (!currentMaps) {
     const { mesh } = currentModel;
     currentMaps = mesh
@@ -410,7 +502,7 @@ async function download(format) {
   const bytes = await engine.call('exportFile', [format, { title: templateTitle(), page, colour: showsColour() }]);
   const link = document.createElement('a');
   link.href = URL.createObjectURL(new Blob([bytes], { type }));
-  link.download = templateTitle().replace(/\.(glb|gltf|obj|stl|ply)$/i, '') + suffix;
+  link.download = templateTitle().replace(/\.(glb|gltf|obj|stl|ply|fold)$/i, '') + suffix;
   link.click();
   setTimeout(() => URL.revokeObjectURL(link.href), 10000);
 }
@@ -420,8 +512,11 @@ async function download(format) {
 const angle = $('angle');
 function setAngle(value) {
   angle.value = String(value);
-  $('angle-value').textContent = `${Math.round(value)}°`;
   cardView.setAngle(Number(value));
+  // A card that locks on the way shows the angle where it stops.
+  const range = cardView.openRange;
+  const shown = range ? Math.min(range.toDeg, Math.max(range.fromDeg, value)) : value;
+  $('angle-value').textContent = shown === value ? `${Math.round(value)}°` : `${Math.round(shown)}° (stops)`;
 }
 angle.addEventListener('input', () => setAngle(Number(angle.value)));
 
@@ -480,6 +575,10 @@ watchOptionState(() => {
   currentMaps = null;
   showNotice(null);
   viewer.setTurn(Number($('yaw').value));
+  if (currentModel?.fold) {
+    showNotice('The options design cards from 3D models; a FOLD file shows as it is. Choose a model to use them.');
+    return;
+  }
   if (currentModel) design();
 });
 $('downloads').addEventListener('click', (event) => {

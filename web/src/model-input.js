@@ -212,7 +212,7 @@ export async function fetchSameOrigin(address) {
   return { name: decodeURIComponent(url.pathname.split('/').pop() || 'model'), buffer: await response.arrayBuffer() };
 }
 
-const MODEL_EXTENSIONS = ['glb', 'gltf', 'obj', 'stl', 'ply'];
+const MODEL_EXTENSIONS = ['glb', 'gltf', 'obj', 'stl', 'ply', 'fold'];
 const IMAGE_TYPES = { png: 'image/png', jpg: 'image/jpeg', jpeg: 'image/jpeg', webp: 'image/webp', ktx2: 'image/ktx2' };
 
 const extensionOf = (name) => /\.([a-z0-9]+)$/i.exec(name)?.[1]?.toLowerCase() ?? '';

@@ -5,7 +5,7 @@ import { DEFAULT_CARD, cardOption } from './card-sizes.js';
 
 export const DEFAULT_OPTIONS = {
   size: DEFAULT_CARD, widthMm: 277, heightMm: 190, paper: 'cardstock-250', yawDeg: 0,
-  autoScale: true, scale: 1000, minPatchWidthMm: 2, pitchMm: 0.5, construction: 'auto', colour: true,
+  autoScale: true, scale: 1000, minPatchWidthMm: 2, pitchMm: 0.5, construction: 'auto', vFolds: 'off', colour: true,
 };
 
 const ENGINE_SUPPORT_WIDTH_MM = 3;  // DesignOptions.supportWidthMm's default (design.h)
@@ -24,6 +24,7 @@ export function readOptions() {
     minPatchWidthMm: $('min-patch').valueAsNumber,
     pitchMm: Number($('pitch').value),
     construction: $('construction').value,
+    vFolds: $('v-folds').value,
     colour: $('colour').checked,
   };
 }
@@ -40,6 +41,7 @@ export function writeOptions(state) {
   selectValue('paper', options.paper, DEFAULT_OPTIONS.paper);
   selectValue('pitch', options.pitchMm, DEFAULT_OPTIONS.pitchMm);
   selectValue('construction', options.construction, DEFAULT_OPTIONS.construction);
+  selectValue('v-folds', options.vFolds, DEFAULT_OPTIONS.vFolds);
   $('card-width').value = String(options.widthMm);
   $('card-height').value = String(options.heightMm);
   $('yaw').value = String(options.yawDeg);
@@ -100,6 +102,7 @@ export function engineOptions(state) {
       minPatchWidthMm: state.minPatchWidthMm,
       supportWidthMm: Math.max(ENGINE_SUPPORT_WIDTH_MM, state.minPatchWidthMm),
       construction: state.construction,
+      vFolds: state.vFolds,
     },
   };
 }
