@@ -93,6 +93,12 @@ test('the page opens a v-fold crease pattern, animates it from the engine\'s pos
   }
   await showAngle(page, 45);
   assert.ok(await depthOnShow(page) > 20, 'at 45° the card stands');
+  // It is the saved work now: a reload opens it again.
+  await page.waitForTimeout(500);
+  await page.reload();
+  await page.waitForFunction(() => document.getElementById('model-name').textContent === 'v-fold-crease.fold' &&
+    document.body.dataset.status === 'ready', null, { timeout: 60000 });
+  assert.equal(await page.locator('#verdict').getAttribute('data-verdict'), 'works');
   assert.deepEqual(errors, []);
   await page.close();
 });

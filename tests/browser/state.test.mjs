@@ -40,7 +40,7 @@ async function nextReport(page, before) {
 }
 
 const optionValues = (page) => page.evaluate(() => Object.fromEntries(
-  ['card-size', 'paper', 'yaw', 'min-patch', 'pitch', 'auto-scale'].map((id) => {
+  ['card-size', 'paper', 'yaw', 'min-patch', 'pitch', 'auto-scale', 'v-folds'].map((id) => {
     const control = document.getElementById(id);
     return [id, control.type === 'checkbox' ? control.checked : control.value];
   })));
@@ -109,13 +109,16 @@ test('a reload restores the model and the options', async () => {
   report = await nextReport(page, report);
   await page.locator('#yaw').fill('30');
   report = await nextReport(page, report);
+  await page.selectOption('#v-folds', 'auto');
+  report = await nextReport(page, report);
   const options = await optionValues(page);
-  assert.deepEqual({ paper: options.paper, pitch: options.pitch, yaw: options.yaw }, { paper: 'cardstock-300', pitch: '1', yaw: '30' });
+  assert.deepEqual({ paper: options.paper, pitch: options.pitch, yaw: options.yaw, vFolds: options['v-folds'] },
+    { paper: 'cardstock-300', pitch: '1', yaw: '30', vFolds: 'auto' });
   const strength = await page.locator('#strength-report').textContent();
   assert.match(strength, /300 g\/m²/);
   for (let tries = 0; ; tries++) {
     const saved = await savedWork(page);
-    if (saved?.name === 'house.glb' && saved.options?.yawDeg === 30) {
+    if (saved?.name === 'house.glb' && saved.options?.yawDeg === 30 && saved.options?.vFolds === 'auto') {
       assert.equal(saved.bytes, fs.statSync(path.join(models, 'house.glb')).size);
       break;
     }
