@@ -132,6 +132,16 @@ test('openFold decides the hand-made crease patterns as popcard check does', () 
   assert.ok(Number.isNaN(broken.motion.poses[0]), 'a pose where the plan has none');
 });
 
+test('an opened FOLD file exports like a design, and its own FOLD export reads back with the same verdict', () => {
+  const opened = engine.openFold(fs.readFileSync(path.join(foldDir, 'v-fold-crease.fold')));
+  for (const format of ['pdf', 'svg', 'cut-svg', 'dxf', 'glb']) assert.ok(engine.exportFile(format).length > 500, format);
+  assert.throws(() => engine.strength(), (error) => error.code === 'InvalidArgument' && /FOLD file/.test(error.message));
+  const again = engine.openFold(engine.exportFile('fold'));
+  assert.deepEqual(again.verdict, opened.verdict);
+  assert.equal(again.plan.patches.length, opened.plan.patches.length);
+  assert.equal(again.plan.folds.length, opened.plan.folds.length);
+});
+
 test('a damaged FOLD file is a ParseError, and the design before it stays', () => {
   engine.design(fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', 'house.glb')));
   const before = engine.poseAt(30);
