@@ -111,8 +111,9 @@ mat4 patchPose() {
   return mat4(r0.x, r1.x, r2.x, 0.0, r0.y, r1.y, r2.y, 0.0, r0.z, r1.z, r2.z, 0.0, r0.w, r1.w, r2.w, 1.0);
 }
 ${shader.vertexShader}`
-      .replace('#include <beginnormal_vertex>', '#include <beginnormal_vertex>\nobjectNormal = mat3(patchPose()) * objectNormal;')
-      .replace('#include <begin_vertex>', '#include <begin_vertex>\ntransformed = (patchPose() * vec4(transformed, 1.0)).xyz;');
+      .replace('void main() {', 'void main() {\nmat4 pose = patchPose();')
+      .replace('#include <beginnormal_vertex>', '#include <beginnormal_vertex>\nobjectNormal = mat3(pose) * objectNormal;')
+      .replace('#include <begin_vertex>', '#include <begin_vertex>\ntransformed = (pose * vec4(transformed, 1.0)).xyz;');
   };
   material.customProgramCacheKey = () => 'posed-by-patch';
   return material;
