@@ -466,9 +466,12 @@ async function loadFold(fileName, buffer) {
     showFoldReport(result);
     $('card-name').textContent = `Card of the crease pattern ${fileName}`;
     findings.showFold(result);
-    // The model view shows the card itself standing: a FOLD file has no other model.
-    const standing = await engine.call('exportFile', ['glb', { angleDeg: 90 }]);
-    viewer.showObject(await viewer.parse(standing.buffer));
+    // The model view shows the card itself standing: a FOLD file has no other model. A card
+    // the engine cannot stand at 90 degrees leaves that view as it was; the verdict says why.
+    const standing = await engine.call('exportFile', ['glb', { angleDeg: 90 }])
+      .then((glb) => viewer.parse(glb.buffer)).catch(() => null);
+    if (run !== designRun) return;
+    if (standing) viewer.showObject(standing);
     await showTemplate();
     if (run !== designRun) return;
     setDownloadsEnabled(true);
