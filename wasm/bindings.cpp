@@ -14,6 +14,7 @@
 
 #include "convert.h"
 #include "option_table.h"
+#include "poses.h"
 #include "popcard/colour_map.h"
 #include "popcard/maps.h"
 #include "popcard/mesh.h"
@@ -260,6 +261,39 @@ class Session {
     });
   }
 
+  // Reads a FOLD file (with or without a folded frame) and decides it as `popcard check` does;
+  // its plan then stands in for a design (exports, motion), with no report or strength.
+  val openFold(const std::string& text, double stepDeg) {
+    return answer("the FOLD file", [&] {
+      auto plan = popcard::planFromFold(text);
+      if (!plan.isOk()) return errorValue(plan.status());
+      auto file = popcard::wasm::foldFileValue(plan.value(), stepDeg);
+      if (!file.isOk()) return errorValue(file.status());
+      colour_.reset();
+      design_ = popcard::Design{std::move(plan).value(), {}, {}};
+      fromFold_ = true;
+      return okValue(file.value());
+    });
+  }
+
+  // The last design's (or FOLD file's) per-patch poses every stepDeg (wasm/poses.h).
+  val motion(double stepDeg) {
+    return answer("the motion", [&] {
+      if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
+      auto motion = popcard::wasm::motionValue(design_->plan, stepDeg);
+      return motion.isOk() ? okValue(motion.value()) : errorValue(motion.status());
+    });
+  }
+
+  // The engine's poseAt on the last design at one angle, unsampled.
+  val poseAt(double angleDeg) {
+    return answer("the pose", [&] {
+      if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
+      auto pose = popcard::wasm::poseAtValue(design_->plan, angleDeg);
+      return pose.isOk() ? okValue(pose.value()) : errorValue(pose.status());
+    });
+  }
+
   val exportFile(const std::string& format, const val& options) {
     return answer("the export", [&] {
       if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
@@ -281,6 +315,7 @@ class Session {
   // only); the designer's own analysis, not a second one.
   val strength() {
     if (!design_) return errorValue({popcard::ErrorCode::InvalidArgument, "nothing is designed yet"});
+    if (fromFold_) return errorValue({popcard::ErrorCode::InvalidArgument, "a FOLD file has no strength analysis"});
     return okValue(popcard::wasm::strengthValue(design_->strength, paper_));
   }
 
@@ -296,6 +331,7 @@ class Session {
     colour_.reset();
     const popcard::Status checked = popcard::wasm::checkOptions(options, popcard::wasm::designOptionTable());
     if (!checked.isOk()) return errorValue(checked);
+    fromFold_ = false;
     std::string preset;
     const auto card = popcard::wasm::readCard(options, preset);
     if (!card.isOk()) return errorValue(card.status());
@@ -338,6 +374,7 @@ class Session {
   std::optional<popcard::Design> design_;
   std::optional<popcard::ColourMap> colour_;
   popcard::Paper paper_;
+  bool fromFold_ = false;  // design_ is a FOLD file's plan (openFold), not a design
 };
 
 }  // namespace
@@ -349,7 +386,10 @@ EMSCRIPTEN_BINDINGS(popcard) {
       .function("designArrays", &Session::designArrays)
       .function("exportFile", &Session::exportFile)
       .function("strength", &Session::strength)
-      .function("colourMap", &Session::colourMap);
+      .function("colourMap", &Session::colourMap)
+      .function("openFold", &Session::openFold)
+      .function("motion", &Session::motion)
+      .function("poseAt", &Session::poseAt);
   emscripten::function("analyse", &analyseModel);
   emscripten::function("cardPresets", &popcard::wasm::cardPresetsValue);
   emscripten::function("analyseArrays", &analyseArrays);
