@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <regex>
+#include <sstream>
 
 #include "popcard/checks.h"
 #include "popcard/exports.h"
@@ -15,6 +17,7 @@
 #include "popcard/placement.h"
 #include "popcard/plan_from_grid.h"
 #include "popcard/segment.h"
+#include "popcard/strength.h"
 #include "support/slanted_models.h"
 #include "design_stages.h"
 #include "popcard/design.h"
@@ -516,4 +519,215 @@ TEST_CASE("v-stage: nested paths stabilised by restored ridges (spec 4.4, 9.1)",
     CHECK(!loose.value().stable);
     CHECK(loose.value().degreesOfFreedom == 2);
   }
+}
+
+TEST_CASE("v-stage: a fan of two levels becomes a v-path with restored ridges (spec 3.4, 4.4, 5.5)", "[vstage]") {
+  CheckOptions general;
+  general.allowNonParallel = true;
+  struct Expected {
+    const char* name;
+    double xO;
+    int heading;
+    std::vector<double> rays;  // the model's plan rays, degrees
+  };
+  const Expected cases[] = {{"v-path-2", 138, 1, {45, 30, 10, -5, -30}}, {"v-path-2-left", 150, -1, {40, 26, 10, -2, -26}}};
+  for (const Expected& e : cases) {
+    INFO(e.name);
+    const auto models = test::slantedModels();
+    const auto model = std::find_if(models.begin(), models.end(), [&](const test::SlantedModel& m) { return m.name == e.name; });
+    REQUIRE(model != models.end());
+    const detail::VStage stage = stageOf(model->mesh, model->placement);
+    for (const detail::VRejection& r : stage.rejected) UNSCOPED_INFO("segment " << r.segmentId << ": " << r.reason);
+    REQUIRE(stage.structures.size() == 1);
+    const VStructure& v = stage.structures[0];
+    REQUIRE(v.isPath());
+    CHECK(v.pathAngles.alphaDeg.size() == 2);
+    CHECK(v.pathSegments.size() == 4);
+    CHECK(v.heading == e.heading);
+    CHECK(v.xOMm == Approx(e.xO).margin(1));
+    // The measured rays, averaged (Prop. 4.1 holds after it), within a degree of the model's.
+    const std::vector<double> rays = detail::vPathRaysDeg(v.pathAngles);
+    REQUIRE(rays.size() == 5);
+    for (size_t k = 0; k < rays.size(); ++k) CHECK(rays[k] == Approx(e.rays[k]).margin(1));
+    CHECK(v.pathAngles.omegaAlphaDeg == Approx(sum(v.pathAngles.betaDeg)).margin(1e-9));
+    CHECK(v.pathAngles.omegaBetaDeg == Approx(sum(v.pathAngles.alphaDeg)).margin(1e-9));
+    const std::vector<double> psi = detail::nestedRidgesDeg(v.pathAngles);
+    CHECK(psi[1] == Approx(rays[2]).margin(1e-9));
+    CHECK(psi[0] > rays[3]);
+    CHECK(psi[0] < rays[1]);
+    // Rings of max(w_min, R/6) inwards from the fan's radius (45 and 50 mm).
+    REQUIRE(v.pathRadiiMm.size() == 2);
+    CHECK(v.pathRadiiMm[1] == Approx(e.heading > 0 ? 45 : 50).margin(2));
+    CHECK(v.pathRadiiMm[1] - v.pathRadiiMm[0] == Approx(std::max(2.0, v.pathRadiiMm[1] / 6)).margin(1e-9));
+    // On the bare card: foldable along the whole motion and rigid (0 DOF with the restored ridge).
+    auto plan = detail::insertFound(bareCard(), v);
+    INFO(plan.status().message());
+    REQUIRE(plan.isOk());
+    REQUIRE(plan.value().patches.size() == 6);
+    auto fold = checkFoldability(plan.value(), general);
+    REQUIRE(fold.isOk());
+    for (const Violation& violation : fold.value().violations)
+      FAIL_CHECK(violationKindName(violation.kind) << ": " << violation.message);
+    auto rigid = checkStability(plan.value(), general);
+    REQUIRE(rigid.isOk());
+    CHECK(rigid.value().stable);
+    CHECK(rigid.value().degreesOfFreedom == 0);
+    // Its 45-degree image covers part of its cut-out; the rest is the exposed hole.
+    const Segmented s = segmentedModel(model->mesh, model->placement);
+    const detail::VView view = detail::viewVStructure(v, s.maps);
+    size_t shown = 0;
+    for (float depth : view.shownDepthMm) shown += !std::isnan(depth);
+    CHECK(shown > 0);
+    CHECK(view.exposedHoleAreaMm2 > 0);
+  }
+}
+
+TEST_CASE("v-stage: every slanted face of the turned house says why it is no v-structure (spec 9.3)", "[vstage]") {
+  const auto models = test::slantedModels();
+  const auto house = std::find_if(models.begin(), models.end(), [](const test::SlantedModel& m) { return m.name == "house-turned-30"; });
+  REQUIRE(house != models.end());
+  const Segmented s = segmentedModel(house->mesh, house->placement);
+  const detail::VStage stage = detail::findVStructures(s.maps, s.segmentation, Card{}, detail::VStageSettings{});
+  CHECK(stage.structures.empty());
+  REQUIRE(!stage.rejected.empty());
+  for (const detail::VRejection& r : stage.rejected) {
+    INFO("segment " << r.segmentId << ": " << r.reason);
+    CHECK(r.reason.find("no two of its") == 0);
+    CHECK(r.reason.find("parallel in the plan") != std::string::npos);
+  }
+}
+
+TEST_CASE("v-stage: a slanted patch sags under gravity resolved on its plane (spec 6, strength)", "[vstage]") {
+  // The classic 45/45 v: A's printed normal (-2/3, 2/3, -1/3), B's (-2/3, -1/3, 2/3) (spec 2.2).
+  // Standing (gravity along -y) the load normal to A is 2/3 of the paper's weight and to B 1/3;
+  // lying on the back (gravity along -z) 1/3 and 2/3. Each is a plate clamped along its side
+  // fold and the ridge, linear in its load: A standing sags twice as much as A lying, B lying
+  // twice as much as B standing.
+  VStructure v = structure(138, 45, 45, 40);
+  const auto [lo, hi] = detail::sweptXRange(v);
+  v.reservedMinMm = lo - 2, v.reservedMaxMm = hi + 2;
+  auto plan = detail::insertVStructure(bareCard(), v);
+  REQUIRE(plan.isOk());
+  auto strength = analyseStrength(plan.value(), Paper{}, StrengthOptions{});
+  INFO(strength.status().message());
+  REQUIRE(strength.isOk());
+  const Plan& p = plan.value();
+  const PatchStrength* a = nullptr;
+  const PatchStrength* b = nullptr;
+  for (const PatchStrength& s : strength.value().patches) {
+    const auto patch = std::find_if(p.patches.begin(), p.patches.end(), [&](const Patch& q) { return q.id == s.patchId; });
+    REQUIRE(patch != p.patches.end());
+    (patch->frame.printedNormal().y > 0 ? a : b) = &s;
+  }
+  REQUIRE(a);
+  REQUIRE(b);
+  CHECK(a->standingMaxMm > 0);
+  CHECK(a->standingMaxMm == Approx(2 * a->lyingMaxMm).epsilon(1e-9));
+  CHECK(b->lyingMaxMm == Approx(2 * b->standingMaxMm).epsilon(1e-9));
+  // The same triangle lying flat as a floor-parallel (H) patch carries the full weight standing:
+  // 3/2 of A's standing sag.
+  Plan flat = p;
+  for (Patch& q : flat.patches)
+    if (q.id == a->patchId) q.frame = parallelFrame({Orientation::H, 10});
+  auto flatStrength = analyseStrength(flat, Paper{}, StrengthOptions{});
+  REQUIRE(flatStrength.isOk());
+  for (const PatchStrength& s : flatStrength.value().patches)
+    if (s.patchId == a->patchId) CHECK(s.standingMaxMm * (2.0 / 3) == Approx(a->standingMaxMm).epsilon(1e-9));
+}
+
+namespace {
+
+using Polyline = std::vector<PlanPoint>;
+
+double distanceToPolylines(PlanPoint p, const std::vector<Polyline>& lines) {
+  double best = 1e300;
+  for (const Polyline& line : lines)
+    for (size_t k = 0; k + 1 < line.size(); ++k) {
+      const PlanPoint a = line[k], b = line[k + 1];
+      const double dx = b.x - a.x, du = b.u - a.u, len2 = dx * dx + du * du;
+      const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.u - a.u) * du) / len2, 0.0, 1.0) : 0;
+      best = std::min(best, std::hypot(p.x - a.x - t * dx, p.u - a.u - t * du));
+    }
+  return best;
+}
+
+// The polylines of one layer of the cutting SVG, back in plan mm: SVG (m + x, H - (m + F + u)).
+std::vector<Polyline> svgLayer(const std::string& svg, const std::string& id, double heightMm, double floorMm) {
+  const size_t open = svg.find("<g id=\"" + id + "\"");
+  REQUIRE(open != std::string::npos);
+  const std::string body = svg.substr(open, svg.find("</g>", open) - open);
+  std::vector<Polyline> out;
+  const std::regex path("d=\"([^\"]*)\""), point("[ML]([-0-9.]+) ([-0-9.]+)");
+  for (auto it = std::sregex_iterator(body.begin(), body.end(), path); it != std::sregex_iterator(); ++it) {
+    const std::string d = (*it)[1];
+    Polyline line;
+    for (auto q = std::sregex_iterator(d.begin(), d.end(), point); q != std::sregex_iterator(); ++q)
+      line.push_back({std::stod((*q)[1]) - CutSvgOptions{}.marginMm,
+                      heightMm - std::stod((*q)[2]) - CutSvgOptions{}.marginMm - floorMm});
+    out.push_back(line);
+  }
+  return out;
+}
+
+// The POLYLINEs of a DXF layer, in plan mm (DXF y = u + floor depth).
+std::vector<Polyline> dxfLayer(const std::string& dxf, const std::string& layer, double floorMm) {
+  std::istringstream in(dxf);
+  std::vector<std::pair<int, std::string>> groups;
+  for (std::string code, value; std::getline(in, code) && std::getline(in, value);) groups.push_back({std::stoi(code), value});
+  std::vector<Polyline> out;
+  bool inside = false;
+  for (size_t i = 0; i + 1 < groups.size(); ++i) {
+    if (groups[i] == std::pair<int, std::string>{0, "POLYLINE"}) {
+      inside = groups[i + 1].second == layer;
+      if (inside) out.emplace_back();
+    }
+    if (inside && groups[i] == std::pair<int, std::string>{0, "VERTEX"}) {
+      double x = 0, y = 0;
+      for (size_t k = i + 1; k < groups.size() && groups[k].first != 0; ++k) {
+        if (groups[k].first == 10) x = std::stod(groups[k].second);
+        if (groups[k].first == 20) y = std::stod(groups[k].second);
+      }
+      out.back().push_back({x, y - floorMm});
+    }
+    if (groups[i] == std::pair<int, std::string>{0, "SEQEND"}) inside = false;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("v-stage: a v-path's folds print in their own mountain or valley layer (SVG, DXF)", "[vstage]") {
+  // The three-level stack of spec 9.1: side folds valley, mountain, valley by level, ridges
+  // the other, the restored ridges mountain (level 1) and valley (level 2).
+  detail::VPath path;
+  path.xOMm = 138;
+  path.angles = {50, 40, {15, 12, 13}, {15, 15, 20}};
+  path.radiiMm = {34, 42, 50};
+  auto built = detail::insertVPath(bareCard(), path, 138 - 52, 138 + 52);
+  REQUIRE(built.isOk());
+  const Plan& plan = built.value();
+  auto svg = exportCutSvg(plan);
+  REQUIRE(svg.isOk());
+  auto dxf = exportDxf(plan);
+  REQUIRE(dxf.isOk());
+  const double height = plan.backHeightMm + plan.floorDepthMm + 2 * CutSvgOptions{}.marginMm;
+  const std::vector<Polyline> svgMountains = svgLayer(svg.value(), "score-mountain", height, plan.floorDepthMm);
+  const std::vector<Polyline> svgValleys = svgLayer(svg.value(), "score-valley", height, plan.floorDepthMm);
+  const std::vector<Polyline> dxfMountains = dxfLayer(dxf.value(), "MOUNTAIN", plan.floorDepthMm);
+  const std::vector<Polyline> dxfValleys = dxfLayer(dxf.value(), "VALLEY", plan.floorDepthMm);
+  size_t mountains = 0, valleys = 0;
+  for (const Fold& f : plan.folds) {
+    if (std::fabs(f.a.u) < 1e-9 && std::fabs(f.b.u) < 1e-9) continue;  // the central fold's pieces
+    const PlanPoint mid{(f.a.x + f.b.x) / 2, (f.a.u + f.b.u) / 2};
+    const bool mountain = f.kind == FoldKind::Mountain;
+    INFO("fold " << f.id << (mountain ? " M" : " V") << " at (" << mid.x << ", " << mid.u << ")");
+    (mountain ? mountains : valleys)++;
+    CHECK(distanceToPolylines(mid, mountain ? svgMountains : svgValleys) < 2e-3);
+    CHECK(distanceToPolylines(mid, mountain ? svgValleys : svgMountains) > 0.1);
+    CHECK(distanceToPolylines(mid, mountain ? dxfMountains : dxfValleys) < 2e-3);
+    CHECK(distanceToPolylines(mid, mountain ? dxfValleys : dxfMountains) > 0.1);
+  }
+  // Level 1's sides (V V), level 2's (M M), level 3's (V V); ridges: restored M, V, last M.
+  CHECK(valleys == 5);
+  CHECK(mountains == 4);
 }

@@ -685,7 +685,9 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
     reserved.columns.assign(size_t(maps.columns), false);
     reserved.shownDepthMm.assign(maps.depthMm.size(), std::nanf(""));
     for (const detail::VStructure& v : stage.structures) {
-      const std::string where = "v-structure at x " + detail::mm(v.xOMm) + " mm (base angles " + detail::mm(v.omegaAlphaDeg) +
+      const std::string where = (v.isPath() ? "v-path of " + std::to_string(v.pathAngles.alphaDeg.size()) + " v-structures"
+                                             : std::string("v-structure")) +
+                                " at x " + detail::mm(v.xOMm) + " mm (base angles " + detail::mm(v.omegaAlphaDeg) +
                                 "/" + detail::mm(v.omegaBetaDeg) + " deg, heading " + (v.heading > 0 ? "+x" : "-x") + ")";
       detail::Reservation trial = reserved;
       const int i0 = std::max(0, int(std::floor(v.reservedMinMm / maps.pitchMm)));
@@ -701,12 +703,12 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       Plan plan = card2.value().plan;
       std::string why;
       for (const detail::VStructure& w : built) {
-        auto placed = detail::insertVStructure(plan, w);
+        auto placed = detail::insertFound(plan, w);
         if (!placed.isOk()) why = placed.status().message();
         else plan = std::move(placed).value();
       }
       if (why.empty()) {
-        auto placed = detail::insertVStructure(plan, v);
+        auto placed = detail::insertFound(plan, v);
         if (!placed.isOk()) why = "the parallel card reaches into its interval (" + placed.status().message() + ")";
         else plan = std::move(placed).value();
       }
@@ -761,8 +763,12 @@ Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentati
       ch.kind = DesignChange::Kind::VStructure;
       ch.segmentId = v.segmentA;
       ch.xMinMm = v.reservedMinMm, ch.xMaxMm = v.reservedMaxMm;
-      ch.reason = where + ", averaged by at most " + detail::mm(v.largestChangeDeg) + " deg, shows segments " +
-                  std::to_string(v.segmentA) + " and " + std::to_string(v.segmentB) + "; " +
+      std::string shown = std::to_string(v.segmentA) + " and " + std::to_string(v.segmentB);
+      if (v.isPath()) {
+        shown.clear();
+        for (int32_t segment : v.pathSegments) shown += (shown.empty() ? "" : ", ") + std::to_string(segment);
+      }
+      ch.reason = where + ", averaged by at most " + detail::mm(v.largestChangeDeg) + " deg, shows segments " + shown + "; " +
                   detail::mm(view.exposedHoleAreaMm2) + " mm^2 of its cut-out is see-through at 45 deg";
       structures.push_back(ch);
       report.changes.insert(report.changes.end(), structures.begin(), structures.end());

@@ -134,14 +134,6 @@ bool spliceNotch(PlanRing& ring, const PlanRing& notch) {
   return false;
 }
 
-bool insideTriangle(PlanPoint p, const PlanPoint& a, const PlanPoint& b, const PlanPoint& c) {
-  const auto side = [](PlanPoint o, PlanPoint d, PlanPoint q) { return (d.x - o.x) * (q.u - o.u) - (d.u - o.u) * (q.x - o.x); };
-  // Points on an edge (a ray through the ridge) count as inside, within rounding.
-  const double eps = 1e-9 * (std::fabs(side(a, b, c)) + 1);
-  const double s1 = side(a, b, p), s2 = side(b, c, p), s3 = side(c, a, p);
-  return (s1 >= -eps && s2 >= -eps && s3 >= -eps) || (s1 <= eps && s2 <= eps && s3 <= eps);
-}
-
 // A model segment's cells as 3D points and its best plane.
 struct FacePlane {
   Vec3 normal{0, 0, 1};  // unit, towards the 45-degree viewer
@@ -394,21 +386,21 @@ Result<Plan> insertVStructure(const Plan& plan, const VStructure& v) {
   return std::move(out);
 }
 
-Result<Plan> insertVPath(const Plan& plan, const VPath& path, double reservedMinMm, double reservedMaxMm) {
-  const size_t n = path.angles.alphaDeg.size();
-  const std::vector<double> rho = vPathRaysDeg(path.angles);
-  const std::vector<double> psi = nestedRidgesDeg(path.angles);
-  if (n == 0 || path.angles.betaDeg.size() != n || path.radiiMm.size() != n)
-    return Status(ErrorCode::InvalidArgument, "VPath: n patch angles of each kind and n radii");
-  const double s = path.heading < 0 ? -1 : 1;
-  const PlanPoint o{path.xOMm, 0};
-  const auto dir = [s](double angleDeg) { return PlanPoint{s * std::cos(rad(angleDeg)), std::sin(rad(angleDeg))}; };
-  const auto at = [&](double angleDeg, double r) { return along(o, dir(angleDeg), r); };
-  // Every boundary at a radius has a vertex at every ray it passes, so neighbours share them.
-  std::vector<double> angles(rho.begin(), rho.end());
-  angles.insert(angles.end(), psi.begin(), psi.end() - 1);
-  std::sort(angles.begin(), angles.end());
-  const auto arc = [&](double from, double to, double r) {  // inclusive, in the order from -> to
+namespace {
+
+// A path's plan (spec 3.4, 4.4): its rays, virtual ridges, and patches q_1..q_2n with their
+// 90-degree frames (Theorem V3, level by level) and plan polygons; ids and roles unset.
+struct PathLayout {
+  std::vector<double> rho, psi, angles;  // angles: every ray a boundary at a radius passes, sorted
+  PlanPoint o;
+  double s = 1;
+  std::vector<Patch> patches;
+
+  PlanPoint dir(double angleDeg) const { return {s * std::cos(rad(angleDeg)), std::sin(rad(angleDeg))}; }
+  PlanPoint at(double angleDeg, double r) const { return along(o, dir(angleDeg), r); }
+  // The boundary at radius r from ray `from` to ray `to` (inclusive), with a vertex at every ray
+  // it passes, so neighbours share them.
+  std::vector<PlanPoint> arc(double from, double to, double r) const {
     std::vector<PlanPoint> out;
     const double lo = std::min(from, to), hi = std::max(from, to);
     std::vector<double> between{from};
@@ -418,14 +410,21 @@ Result<Plan> insertVPath(const Plan& plan, const VPath& path, double reservedMin
     between.push_back(to);
     for (double a : between) out.push_back(at(a, r));
     return out;
-  };
-  const double rOut = path.radiiMm.back();
-  PlanRing outline{o};
-  for (const PlanPoint& p : arc(rho[2 * n], rho[0], rOut)) outline.push_back(p);
-  auto carved = carve(plan, counterClockwise(outline), reservedMinMm, reservedMaxMm);
-  if (!carved.isOk()) return carved.status();
-  Carved& c = carved.value();
-  Plan& out = c.plan;
+  }
+};
+
+PathLayout layoutOf(const VPath& path) {
+  const size_t n = path.angles.alphaDeg.size();
+  PathLayout out;
+  out.rho = vPathRaysDeg(path.angles);
+  out.psi = nestedRidgesDeg(path.angles);
+  out.o = {path.xOMm, 0};
+  out.s = path.heading < 0 ? -1 : 1;
+  out.angles.assign(out.rho.begin(), out.rho.end());
+  out.angles.insert(out.angles.end(), out.psi.begin(), out.psi.end() - 1);
+  std::sort(out.angles.begin(), out.angles.end());
+  const std::vector<double>& rho = out.rho;
+  const std::vector<double>& psi = out.psi;
   // Frames, level by level (Theorem V3): level k stands on level k-1's ridge, its side folds on
   // the rays rho_(k-1) and rho_(2n+1-k) of the patches below.
   const auto linear = [](const PlaneFrame& f, PlanPoint d) {
@@ -435,37 +434,59 @@ Result<Plan> insertVPath(const Plan& plan, const VPath& path, double reservedMin
   below.xAxis = {1, 0, 0}, below.uAxis = {0, 1, 0};
   PlaneFrame belowB;  // the floor at 90 degrees: (x, u) -> (x, 0, -u)
   belowB.xAxis = {1, 0, 0}, belowB.uAxis = {0, 0, -1};
-  Vec3 base(s, 0, 0);
-  std::vector<Patch> patches(2 * n);
+  Vec3 base(out.s, 0, 0);
+  out.patches.resize(2 * n);
   const Vec3 o3(path.xOMm, 0, 0);
   for (size_t k = 1; k <= n; ++k) {
-    const Vec3 ea = linear(below, dir(rho[k - 1])), eb = linear(belowB, dir(rho[2 * n + 1 - k]));
+    const Vec3 ea = linear(below, out.dir(rho[k - 1])), eb = linear(belowB, out.dir(rho[2 * n + 1 - k]));
     const Vec3 m = (ea + eb).normalized();
     const Vec3 ridge = 2 * base.dot(m) * m - base;
-    Patch& qa = patches[k - 1];
-    Patch& qb = patches[2 * n - k];
-    qa.frame = frameOfTwoHinges(o, o3, dir(rho[k - 1]), ea, dir(psi[k - 1]), ridge);
-    qb.frame = frameOfTwoHinges(o, o3, dir(rho[2 * n + 1 - k]), eb, dir(psi[k - 1]), ridge);
+    Patch& qa = out.patches[k - 1];
+    Patch& qb = out.patches[2 * n - k];
+    qa.frame = frameOfTwoHinges(out.o, o3, out.dir(rho[k - 1]), ea, out.dir(psi[k - 1]), ridge);
+    qb.frame = frameOfTwoHinges(out.o, o3, out.dir(rho[2 * n + 1 - k]), eb, out.dir(psi[k - 1]), ridge);
     below = qa.frame, belowB = qb.frame, base = ridge;
     // Level k reaches radius r_(n-k+1); levels below n extend in their ring to meet on psi_k.
     const double outer = path.radiiMm[n - k], inner = k < n ? path.radiiMm[n - k - 1] : 0;
-    PlanRing ra{o}, rb{o};
+    PlanRing ra{out.o}, rb{out.o};
     if (k == n) {
-      for (const PlanPoint& p : arc(rho[k], rho[k - 1], outer)) ra.push_back(p);
-      for (const PlanPoint& p : arc(rho[2 * n + 1 - k], rho[2 * n - k], outer)) rb.push_back(p);
+      for (const PlanPoint& p : out.arc(rho[k], rho[k - 1], outer)) ra.push_back(p);
+      for (const PlanPoint& p : out.arc(rho[2 * n + 1 - k], rho[2 * n - k], outer)) rb.push_back(p);
     } else {
-      for (const PlanPoint& p : arc(rho[k], psi[k - 1], inner)) ra.push_back(p);
-      for (const PlanPoint& p : arc(psi[k - 1], rho[k - 1], outer)) ra.push_back(p);
-      for (const PlanPoint& p : arc(rho[2 * n + 1 - k], psi[k - 1], outer)) rb.push_back(p);
-      for (const PlanPoint& p : arc(psi[k - 1], rho[2 * n - k], inner)) rb.push_back(p);
+      for (const PlanPoint& p : out.arc(rho[k], psi[k - 1], inner)) ra.push_back(p);
+      for (const PlanPoint& p : out.arc(psi[k - 1], rho[k - 1], outer)) ra.push_back(p);
+      for (const PlanPoint& p : out.arc(rho[2 * n + 1 - k], psi[k - 1], outer)) rb.push_back(p);
+      for (const PlanPoint& p : out.arc(psi[k - 1], rho[2 * n - k], inner)) rb.push_back(p);
     }
     qa.polygon.outer = counterClockwise(ra);
     qb.polygon.outer = counterClockwise(rb);
   }
+  return out;
+}
+
+}  // namespace
+
+Result<Plan> insertVPath(const Plan& plan, const VPath& path, double reservedMinMm, double reservedMaxMm) {
+  const size_t n = path.angles.alphaDeg.size();
+  if (n == 0 || path.angles.betaDeg.size() != n || path.radiiMm.size() != n)
+    return Status(ErrorCode::InvalidArgument, "VPath: n patch angles of each kind and n radii");
+  const PathLayout layout = layoutOf(path);
+  const std::vector<double>& rho = layout.rho;
+  const std::vector<double>& psi = layout.psi;
+  const PlanPoint o = layout.o;
+  const auto at = [&layout](double angleDeg, double r) { return layout.at(angleDeg, r); };
+  const double rOut = path.radiiMm.back();
+  PlanRing outline{o};
+  for (const PlanPoint& p : layout.arc(rho[2 * n], rho[0], rOut)) outline.push_back(p);
+  auto carved = carve(plan, counterClockwise(outline), reservedMinMm, reservedMaxMm);
+  if (!carved.isOk()) return carved.status();
+  Carved& c = carved.value();
+  Plan& out = c.plan;
   for (size_t k = 0; k < 2 * n; ++k) {
-    patches[k].id = c.nextPatch + int32_t(k);
-    patches[k].role = PatchRole::Structure;
-    out.patches.push_back(patches[k]);
+    Patch q = layout.patches[k];
+    q.id = c.nextPatch + int32_t(k);
+    q.role = PatchRole::Structure;
+    out.patches.push_back(std::move(q));
   }
   const auto id = [&](size_t q) { return c.nextPatch + int32_t(q - 1); };  // q_1 .. q_2n
   // Side folds carry their base's assignment, ridges the other (spec 2.1): level 1's sides are
@@ -482,14 +503,28 @@ Result<Plan> insertVPath(const Plan& plan, const VPath& path, double reservedMin
     out.folds.push_back({c.nextFold++, at(psi[k - 1], r), at(psi[k - 1], path.radiiMm[n - k]), id(k), id(2 * n + 1 - k),
                          ridgeOf(k)});
     Cut inner;
-    for (const PlanPoint& p : arc(rho[2 * n - k], rho[k], r)) inner.points.push_back(p);
+    for (const PlanPoint& p : layout.arc(rho[2 * n - k], rho[k], r)) inner.points.push_back(p);
     out.cuts.push_back(inner);
   }
   out.folds.push_back({c.nextFold++, o, at(rho[n], path.radiiMm[0]), id(n), id(n + 1), ridgeOf(n)});
   Cut outer;
-  for (const PlanPoint& p : arc(rho[0], rho[2 * n], rOut)) outer.points.push_back(p);
+  for (const PlanPoint& p : layout.arc(rho[0], rho[2 * n], rOut)) outer.points.push_back(p);
   out.cuts.push_back(outer);
   return std::move(out);
+}
+
+VPath pathOf(const VStructure& v) {
+  VPath path;
+  path.xOMm = v.xOMm;
+  path.heading = v.heading;
+  path.angles = v.pathAngles;
+  path.radiiMm = v.pathRadiiMm;
+  return path;
+}
+
+Result<Plan> insertFound(const Plan& plan, const VStructure& v) {
+  if (v.isPath()) return insertVPath(plan, pathOf(v), v.reservedMinMm, v.reservedMaxMm);
+  return insertVStructure(plan, v);
 }
 
 VView viewVStructure(const VStructure& v, const Maps45& maps) {
@@ -497,24 +532,37 @@ VView viewVStructure(const VStructure& v, const Maps45& maps) {
   const size_t cells = size_t(maps.columns) * size_t(maps.rows);
   out.shownDepthMm.assign(cells, std::nanf(""));
   out.shownPatch.assign(cells, -1);
-  const VFrames frames = vFrames(v);
-  const VCorners k = vCorners(v);
   struct Sheet {
-    const PlaneFrame* frame;
-    PlanPoint p, q, r;
+    PlaneFrame frame;
+    std::vector<PlanRing> rings;
   };
-  const Sheet sheets[2] = {{&frames.a, k.o, k.cEnd, k.aEnd}, {&frames.b, k.o, k.bEnd, k.cEnd}};
-  const double xLo = std::min({k.o.x, k.aEnd.x, k.bEnd.x, k.cEnd.x}) - maps.pitchMm;
-  const double xHi = std::max({k.o.x, k.aEnd.x, k.bEnd.x, k.cEnd.x}) + maps.pitchMm;
-  const int iLo = std::max(0, int(std::floor(xLo / maps.pitchMm)));
-  const int iHi = std::min(maps.columns - 1, int(std::ceil(xHi / maps.pitchMm)));
+  std::vector<Sheet> sheets;
+  if (v.isPath()) {
+    for (const Patch& q : layoutOf(pathOf(v)).patches) sheets.push_back({q.frame, {q.polygon.outer}});
+  } else {
+    const VFrames frames = vFrames(v);
+    const VCorners k = vCorners(v);
+    sheets.push_back({frames.a, {{k.o, k.cEnd, k.aEnd}}});
+    sheets.push_back({frames.b, {{k.o, k.bEnd, k.cEnd}}});
+  }
+  for (const Sheet& f : sheets) out.frames.push_back(f.frame);
+  // Points on a boundary (a ray through a ridge) count as inside, within rounding.
+  const auto inside = [](const Sheet& f, PlanPoint q) {
+    const Containment c = contain(f.rings, q);
+    return c.inside || c.boundaryDistance <= 1e-9;
+  };
+  double xLo = v.xOMm, xHi = v.xOMm;
+  for (const Sheet& f : sheets)
+    for (const PlanPoint& q : f.rings.front()) xLo = std::min(xLo, q.x), xHi = std::max(xHi, q.x);
+  const int iLo = std::max(0, int(std::floor((xLo - maps.pitchMm) / maps.pitchMm)));
+  const int iHi = std::min(maps.columns - 1, int(std::ceil((xHi + maps.pitchMm) / maps.pitchMm)));
   for (int j = 0; j < maps.rows; ++j)
     for (int i = iLo; i <= iHi; ++i) {
       const double x = maps.cellX(i), u = maps.cellU(j);
       double best = std::nan("");
       int8_t which = -1;
       for (const Sheet& f : sheets) {
-        const PlaneFrame& fr = *f.frame;
+        const PlaneFrame& fr = f.frame;
         const Vec3 n(fr.printedNormal().x, fr.printedNormal().y, fr.printedNormal().z);
         const Vec3 o(fr.originMm.x, fr.originMm.y, fr.originMm.z);
         const double along = n.y() + n.z();
@@ -523,19 +571,18 @@ VView viewVStructure(const VStructure& v, const Maps45& maps) {
         const double s = (n.dot(o) - n.x() * x - n.y() * u) / along;
         const Vec3 hit = Vec3(x, u + s, s) - o;
         const PlanPoint plan{hit.dot(Vec3(fr.xAxis.x, fr.xAxis.y, fr.xAxis.z)), hit.dot(Vec3(fr.uAxis.x, fr.uAxis.y, fr.uAxis.z))};
-        if (insideTriangle(plan, f.p, f.q, f.r) && !(s <= best)) best = s, which = int8_t(&f - sheets);
+        if (inside(f, plan) && !(s <= best)) best = s, which = int8_t(&f - sheets.data());
       }
       if (std::isnan(best)) continue;
       out.shownDepthMm[size_t(j) * size_t(maps.columns) + size_t(i)] = float(best);
       out.shownPatch[size_t(j) * size_t(maps.columns) + size_t(i)] = which;
     }
-  // The paper that left the back and the floor: the cells inside the structure's two patches.
+  // The paper that left the back and the floor: the cells inside the structure's patches.
   size_t exposed = 0;
   for (int j = 0; j < maps.rows; ++j)
     for (int i = iLo; i <= iHi; ++i) {
       const PlanPoint c{maps.cellX(i), maps.cellU(j)};
-      const bool paper = insideTriangle(c, sheets[0].p, sheets[0].q, sheets[0].r) ||
-                         insideTriangle(c, sheets[1].p, sheets[1].q, sheets[1].r);
+      const bool paper = std::any_of(sheets.begin(), sheets.end(), [&](const Sheet& f) { return inside(f, c); });
       if (paper && std::isnan(out.shownDepthMm[size_t(j) * size_t(maps.columns) + size_t(i)])) ++exposed;
     }
   out.exposedHoleAreaMm2 = double(exposed) * maps.pitchMm * maps.pitchMm;
@@ -615,6 +662,228 @@ VStage findVStructures(const Maps45& maps, const Segmentation& segmentation, con
   const auto reject = [&](int32_t s, const std::string& reason) {
     if (why[size_t(s)].empty()) why[size_t(s)] = reason;
   };
+  std::vector<std::vector<int32_t>> foundFaces;  // per found structure, every face it shows
+  const auto small = [&](int32_t s) {
+    return double(faces.faces[size_t(s)].cells) * p * p < settings.minPatchWidthMm * settings.minPatchWidthMm;
+  };
+  // A line of the model at 90 degrees: a point on it and its unit direction.
+  struct Line {
+    Vec3 point, dir;
+  };
+  const auto meet = [](const FacePlane& f, const FacePlane& g) {
+    const Vec3 d = f.normal.cross(g.normal);
+    const Vec3 q = (f.offset * g.normal.cross(d) + g.offset * d.cross(f.normal)) / d.squaredNorm();
+    return Line{q, d.normalized()};
+  };
+  const auto cellsAlong = [&](int32_t s, auto&& kind) {
+    std::vector<size_t> out;
+    for (const auto& [n, count] : neighbours[size_t(s)])
+      if (kind(n)) out.insert(out.end(), contact[{s, n}].begin(), contact[{s, n}].end());
+    return out;
+  };
+  const auto reachAlong = [&](const std::vector<size_t>& cellsOn, const Vec3& o3, const Vec3& dir) {
+    double best = 0;
+    for (size_t c : cellsOn) best = std::max(best, (cellPoint(maps, c) - o3).dot(dir));
+    return best;
+  };
+  // Spec 3.4, 5.2.2-5.3 for n = 2, 3: a chain back -> s_1 -> ... -> s_2n -> floor of planar faces
+  // whose inner ones meet neither base, all its lines (the side folds on the back and the floor
+  // and the creases between consecutive faces) through one point O of the central fold. The
+  // chain whose angles the averaging changes least is kept; false with the reason otherwise
+  // (empty when s1 starts no such chain).
+  const auto pathFrom = [&](int32_t s1, std::string& reason) {
+    std::vector<std::vector<int32_t>> chains;
+    std::vector<int32_t> chain{s1};
+    const std::function<void()> grow = [&] {
+      for (const auto& [n, count] : neighbours[size_t(chain.back())]) {
+        if (faces.faces[size_t(n)].base != Face::Base::None || count < minEdges || small(n) ||
+            std::find(chain.begin(), chain.end(), n) != chain.end() || touches(n, isBack))
+          continue;
+        chain.push_back(n);
+        if (touches(n, isFloor)) {
+          if (chain.size() >= 4 && chain.size() % 2 == 0) chains.push_back(chain);
+        } else if (chain.size() < 6) {
+          grow();
+        }
+        chain.pop_back();
+      }
+    };
+    grow();
+    bool have = false;
+    VStructure best;
+    std::vector<int32_t> bestFaces;
+    for (const std::vector<int32_t>& c : chains) {
+      const size_t m = c.size(), n = m / 2;
+      std::string chainName = "the chain of " + std::to_string(m) + " faces from x " + mm(extent(c.front()).first) + " mm";
+      const auto fail = [&](const std::string& because) {
+        if (reason.empty()) reason = chainName + " is no v-path: " + because;
+      };
+      double worstRms = 0;
+      for (int32_t f : c) worstRms = std::max(worstRms, planes[size_t(f)].rmsMm);
+      if (worstRms > settings.gapMm) {
+        fail("its surface is not planar within G (" + mm(worstRms) + " mm rms)");
+        continue;
+      }
+      const FacePlane& first = planes[size_t(c.front())];
+      const FacePlane& last = planes[size_t(c.back())];
+      Vec3 da(first.normal.y(), -first.normal.x(), 0), db(-last.normal.z(), 0, last.normal.x());
+      if (da.norm() < 1e-9 || db.norm() < 1e-9 || std::fabs(first.normal.x()) < 1e-9 || std::fabs(last.normal.x()) < 1e-9) {
+        fail("its end faces run along the central fold");
+        continue;
+      }
+      da.normalize(), db.normalize();
+      if (da.y() < 0) da = -da;
+      if (db.z() < 0) db = -db;
+      const double parallel = std::sin(rad(settings.parallelDeg));
+      if (da.y() < parallel || db.z() < parallel || (da.x() > 0) != (db.x() > 0)) {
+        fail("its folds on the back and the floor run along the central fold or lean opposite ways");
+        continue;
+      }
+      std::vector<Line> lines{{Vec3(first.offset / first.normal.x(), 0, 0), da}};
+      bool parallelFaces = false;
+      for (size_t k = 0; k + 1 < m; ++k) {
+        const FacePlane& f = planes[size_t(c[k])];
+        const FacePlane& g = planes[size_t(c[k + 1])];
+        if (f.normal.cross(g.normal).norm() < 1e-6) parallelFaces = true;
+        else lines.push_back(meet(f, g));
+      }
+      lines.push_back({Vec3(last.offset / last.normal.x(), 0, 0), db});
+      if (parallelFaces) {
+        fail("two consecutive faces are parallel");
+        continue;
+      }
+      // O: on the central fold, least squares to every line (spec 5.3).
+      double num = 0, den = 0;
+      for (const Line& l : lines) {
+        const Vec3 a = Vec3::UnitX() - l.dir.x() * l.dir;
+        const Vec3 b = l.point - l.point.dot(l.dir) * l.dir;
+        num += a.dot(b), den += a.squaredNorm();
+      }
+      const double xO = num / den;
+      const Vec3 o3(xO, 0, 0);
+      double apart = 0;
+      for (const Line& l : lines) {
+        const Vec3 w = o3 - l.point;
+        apart = std::max(apart, (w - w.dot(l.dir) * l.dir).norm());
+      }
+      const double concurrentMm = settings.gapMm + 2 * p;
+      if (apart > concurrentMm) {
+        fail("its lines do not meet in one point of the central fold (" + mm(apart) + " mm apart, at most " + mm(concurrentMm) +
+             "), so they are no v-path at one vertex");
+        continue;
+      }
+      // Every crease pointing away from O, to the cells along it.
+      const int heading = da.x() > 0 ? 1 : -1;
+      std::vector<Vec3> dirs{da};
+      std::vector<double> reach{reachAlong(cellsAlong(c.front(), isBack), o3, da)};
+      for (size_t k = 0; k + 1 < m; ++k) {
+        std::vector<size_t> along = contact[{c[k], c[k + 1]}];
+        along.insert(along.end(), contact[{c[k + 1], c[k]}].begin(), contact[{c[k + 1], c[k]}].end());
+        Vec3 mean = Vec3::Zero();
+        for (size_t cell : along) mean += cellPoint(maps, cell);
+        Vec3 d = lines[k + 1].dir;
+        if (!along.empty() && d.dot(mean / double(along.size()) - o3) < 0) d = -d;
+        dirs.push_back(d);
+        reach.push_back(reachAlong(along, o3, d));
+      }
+      dirs.push_back(db);
+      reach.push_back(reachAlong(cellsAlong(c.back(), isFloor), o3, db));
+      VPathAngles measured;
+      const Vec3 ahead(heading, 0, 0);
+      measured.omegaAlphaDeg = angleBetweenDeg(ahead, da);
+      measured.omegaBetaDeg = angleBetweenDeg(ahead, db);
+      for (size_t k = 0; k < m; ++k)
+        (k % 2 == 0 ? measured.alphaDeg : measured.betaDeg).push_back(angleBetweenDeg(dirs[k], dirs[k + 1]));
+      const VPathAngles adjusted = averageVPath(measured);
+      double change = std::max(std::fabs(adjusted.omegaAlphaDeg - measured.omegaAlphaDeg),
+                               std::fabs(adjusted.omegaBetaDeg - measured.omegaBetaDeg));
+      for (size_t k = 0; k < n; ++k)
+        change = std::max({change, std::fabs(adjusted.alphaDeg[k] - measured.alphaDeg[k]),
+                           std::fabs(adjusted.betaDeg[k] - measured.betaDeg[k])});
+      chainName += " (x_O " + mm(xO) + " mm)";
+      if (change > settings.maxChangeDeg) {
+        fail("its angles are " + mm(change) + " deg from Prop. 4.1 (at most " + mm(settings.maxChangeDeg) + " allowed)");
+        continue;
+      }
+      std::vector<double> all{adjusted.omegaAlphaDeg, adjusted.omegaBetaDeg};
+      all.insert(all.end(), adjusted.alphaDeg.begin(), adjusted.alphaDeg.end());
+      all.insert(all.end(), adjusted.betaDeg.begin(), adjusted.betaDeg.end());
+      if (*std::min_element(all.begin(), all.end()) < settings.minAngleDeg || *std::max_element(all.begin(), all.end()) >= 90) {
+        fail("after averaging an angle leaves [" + mm(settings.minAngleDeg) + ", 90) deg");
+        continue;
+      }
+      // The nested reading (spec 3.4): every virtual ridge strictly inside its level, by alpha_min,
+      // and every level's base angles below 90 degrees.
+      const std::vector<double> rho = vPathRaysDeg(adjusted), psi = nestedRidgesDeg(adjusted);
+      bool nested = true;
+      for (size_t k = 1; k < n && nested; ++k)
+        nested = psi[k - 1] > rho[2 * n - k] + settings.minAngleDeg && psi[k - 1] < rho[k] - settings.minAngleDeg;
+      for (size_t k = 1; k <= n && nested; ++k) {
+        const double base = k == 1 ? 0 : psi[k - 2];
+        nested = rho[k - 1] - base < 90 && base - rho[2 * n + 1 - k] < 90;
+      }
+      if (!nested) {
+        fail("its nested reading has a virtual ridge outside its level (spec 3.4)");
+        continue;
+      }
+      bool standing = false;
+      for (int32_t f : c)
+        for (const auto& [nb, count] : neighbours[size_t(f)])
+          if (!standing && std::find(c.begin(), c.end(), nb) == c.end() && faces.faces[size_t(nb)].base == Face::Base::None &&
+              !small(nb) && planes[size_t(f)].normal.dot(planes[size_t(nb)].centroid) - planes[size_t(f)].offset > settings.gapMm) {
+            fail("the surface at x " + mm(extent(nb).first) + "-" + mm(extent(nb).second) +
+                 " mm stands on it: no parallel structure can stand on a v patch");
+            standing = true;
+          }
+      if (standing) continue;
+      // One radius for the outer level's rays (insertVPath), rings of max(w_min, R/6) inwards.
+      const double rOut = std::min(reach.front(), reach.back());
+      const double ring = std::max(settings.minPatchWidthMm, rOut / 6);
+      const double rInner = rOut - double(n - 1) * ring;
+      const double shortest = std::max(settings.minFoldLengthMm, 3 * settings.minPatchWidthMm);
+      if (rInner < shortest || *std::min_element(reach.begin() + 1, reach.end() - 1) < shortest) {
+        fail("its innermost level would be shorter than " + mm(shortest) + " mm");
+        continue;
+      }
+      // Every point stays at its distance from O (spec 3.6): the ball bounds sheet, closed card and swept range.
+      if (xO - rOut < 0 || xO + rOut > card.widthMm || rOut > card.closedLimitMm()) {
+        fail("its paper would leave the sheet or the closed card");
+        continue;
+      }
+      if (have && change >= best.largestChangeDeg) continue;
+      VStructure v;
+      v.xOMm = xO;
+      v.heading = heading;
+      v.omegaAlphaDeg = adjusted.omegaAlphaDeg;
+      v.omegaBetaDeg = adjusted.omegaBetaDeg;
+      v.segmentA = faces.faces[size_t(c.front())].segment;
+      v.segmentB = faces.faces[size_t(c.back())].segment;
+      v.faceA = c.front();
+      v.faceB = c.back();
+      v.largestChangeDeg = change;
+      v.sideALengthMm = v.sideBLengthMm = v.ridgeLengthMm = rOut;
+      v.reservedMinMm = std::max(0.0, xO - rOut - settings.minPatchWidthMm);
+      v.reservedMaxMm = std::min(card.widthMm, xO + rOut + settings.minPatchWidthMm);
+      v.pathAngles = adjusted;
+      for (size_t k = 0; k < n; ++k) v.pathRadiiMm.push_back(rOut - double(n - 1 - k) * ring);
+      v.pathSegments.clear();
+      for (int32_t f : c) v.pathSegments.push_back(faces.faces[size_t(f)].segment);
+      best = v;
+      have = true;
+      bestFaces = c;
+    }
+    if (!have) {
+      for (const std::vector<int32_t>& c : chains)
+        for (int32_t f : c) reject(f, reason);
+      return false;
+    }
+    double area = 0;
+    for (int32_t f : bestFaces) area += double(faces.faces[size_t(f)].cells);
+    found.push_back(best);
+    foundArea.push_back(area);
+    foundFaces.push_back(bestFaces);
+    return true;
+  };
   for (size_t sa = 0; sa < nSeg; ++sa) {
     const Face& A = faces.faces[sa];
     if (A.base != Face::Base::None || double(A.cells) * p * p < settings.minPatchWidthMm * settings.minPatchWidthMm) continue;
@@ -636,7 +905,11 @@ VStage findVStructures(const Maps45& maps, const Segmentation& segmentation, con
       if (touches(n, isFloor) && !touches(n, isBack)) sb = n, shared = count;
     }
     if (sb < 0) {
-      reject(int32_t(sa), "no face next to it meets the floor, so it has no partner for a v-structure");
+      std::string reason;
+      if (!pathFrom(int32_t(sa), reason))
+        reject(int32_t(sa), reason.empty() ? "no face next to it meets the floor, and no chain of 4 or 6 faces leads from it to "
+                                             "the floor, so it has no partner for a v-structure or a v-path"
+                                           : reason);
       continue;
     }
     const FacePlane& fa = planes[sa];
@@ -770,27 +1043,32 @@ VStage findVStructures(const Maps45& maps, const Segmentation& segmentation, con
     v.reservedMaxMm = std::min(card.widthMm, sweptMax + settings.minPatchWidthMm);
     found.push_back(v);
     foundArea.push_back(double(A.cells + faces.faces[size_t(sb)].cells));
+    foundFaces.push_back({int32_t(sa), sb});
   }
   // Spec 5.2.4: reservations may not overlap; the larger structure keeps its interval.
   std::vector<size_t> order(found.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return foundArea[a] > foundArea[b]; });
+  std::vector<size_t> kept;
   for (size_t k : order) {
     const VStructure& v = found[k];
     const VStructure* blocking = nullptr;
-    for (const VStructure& kept : stage.structures)
-      if (v.reservedMinMm < kept.reservedMaxMm && kept.reservedMinMm < v.reservedMaxMm) blocking = &kept;
+    for (const VStructure& other : stage.structures)
+      if (v.reservedMinMm < other.reservedMaxMm && other.reservedMinMm < v.reservedMaxMm) blocking = &other;
     if (blocking) {
-      const std::string reason = "its interval overlaps the larger v-structure at x " + mm(blocking->xOMm) + " mm";
-      reject(v.faceA, reason), reject(v.faceB, reason);
+      const std::string reason = "its interval overlaps the larger v-" + std::string(blocking->isPath() ? "path" : "structure") +
+                                 " at x " + mm(blocking->xOMm) + " mm";
+      for (int32_t f : foundFaces[k]) reject(f, reason);
       continue;
     }
     stage.structures.push_back(v);
+    kept.push_back(k);
   }
   std::sort(stage.structures.begin(), stage.structures.end(),
             [](const VStructure& a, const VStructure& b) { return a.xOMm < b.xOMm; });
   std::vector<bool> used(nSeg, false);
-  for (const VStructure& v : stage.structures) used[size_t(v.faceA)] = used[size_t(v.faceB)] = true;
+  for (size_t k : kept)
+    for (int32_t f : foundFaces[k]) used[size_t(f)] = true;
   const double reportedMm2 = 9 * settings.minPatchWidthMm * settings.minPatchWidthMm;
   for (size_t s = 0; s < nSeg; ++s) {
     const Face& g = faces.faces[s];
@@ -799,6 +1077,43 @@ VStage findVStructures(const Maps45& maps, const Segmentation& segmentation, con
     const Vec3 n = meanNormal[s].normalized();
     if (std::max(std::fabs(n.y()), std::fabs(n.z())) > std::cos(rad(kSurfaceAngleDeg))) continue;
     const auto [x0, x1] = extent(int32_t(s));
+    // Def. 4.1(4), spec 3.2, 9.3: a v patch's fold lines all pass through its vertex O on the
+    // central fold (or, nested, on its base hinge through O), at its patch angle of at least
+    // alpha_min. A face no two of whose crease lines meet on the central fold at such an angle
+    // (a parallelogram in the plan, as every face of a box turned about the vertical) can be no
+    // v patch, whatever its neighbours.
+    std::vector<Line> lines;
+    for (const auto& [nb, count] : neighbours[s])
+      if (count >= minEdges && planes[s].normal.cross(planes[size_t(nb)].normal).norm() > 1e-6)
+        lines.push_back(meet(planes[s], planes[size_t(nb)]));
+    size_t parallelPairs = 0, pairs = 0;
+    double nearestOffFoldMm = 1e300;
+    for (size_t a = 0; a < lines.size(); ++a)
+      for (size_t b = a + 1; b < lines.size(); ++b) {
+        ++pairs;
+        const Vec3 &da = lines[a].dir, &db = lines[b].dir;
+        const double c = da.dot(db);
+        if (deg(std::acos(std::min(1.0, std::fabs(c)))) < settings.minAngleDeg) {
+          ++parallelPairs;
+          continue;
+        }
+        // Where they cross (both lie in the face's plane): the closest point of line a to line b.
+        const Vec3 w = lines[a].point - lines[b].point;
+        const double t = (c * db.dot(w) - da.dot(w)) / (1 - c * c);
+        const Vec3 q = lines[a].point + t * da;
+        nearestOffFoldMm = std::min(nearestOffFoldMm, std::hypot(q.y(), q.z()));
+      }
+    const double concurrentMm = settings.gapMm + 2 * p;
+    if (pairs > 0 && nearestOffFoldMm > concurrentMm) {
+      std::string lineWhy = "no two of its " + std::to_string(lines.size()) + " crease lines meet on the central fold: " +
+                            std::to_string(parallelPairs) + " of " + std::to_string(pairs) +
+                            " pairs are parallel in the plan (less than alpha_min = " + mm(settings.minAngleDeg) + " deg apart)";
+      if (parallelPairs < pairs) lineWhy += ", the others cross at least " + mm(nearestOffFoldMm) + " mm off it";
+      lineWhy += "; a v patch's folds all pass through its vertex on the central fold (Def. 4.1(4), spec 3.2, 9.3)";
+      if (!why[s].empty()) lineWhy += "; and " + why[s];
+      stage.rejected.push_back({g.segment, x0, x1, lineWhy});
+      continue;
+    }
     const std::string reason = !why[s].empty() ? why[s]
                                : touches(int32_t(s), isFloor)
                                    ? "it meets the floor, but no face next to it meets the back alone to make a v with it"

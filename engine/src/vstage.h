@@ -3,10 +3,11 @@
 // plane (never a V or an H), designed from the model and merged into the parallel card.
 //
 // findVStructures finds single v-structures on the central fold (spec 5.5: n = 1 needs no
-// stabilisation; a concurrent pair on B and F is rigid). Paths of n > 1 structures have their
-// averaging, nested reading and restored-ridge plans here (averageVPath, nestedRidgesDeg,
-// insertVPath), but the stage does not yet look for chains of more than two faces, so the
-// designer never builds one; faces in such a chain are reported with why they were not used.
+// stabilisation; a concurrent pair on B and F is rigid) and paths of n = 2 or 3 structures at
+// one vertex (chains of 2n faces from the back to the floor whose lines all meet at one point
+// of the central fold, spec 3.4), which it stabilises with restored ridges (spec 4.4). Where
+// candidates overlap, the larger keeps its place (spec 5.2.4); the split of overlapping paths
+// into shorter ones (spec 5.4) is not done: the smaller is reported with the reason.
 #pragma once
 
 #include <cstdint>
@@ -63,6 +64,13 @@ struct VStructure {
   /// paper can go while the card folds, bounded as by sweptXRange (tighter than the ball of
   /// spec 3.6 about O, and as safe).
   double reservedMinMm = 0, reservedMaxMm = 0;
+  /// A path of n > 1 structures at O instead (spec 3.4): its averaged angles (pathAngles.alphaDeg
+  /// has n entries; empty for a single structure), the radii of its levels (as VPath::radiiMm)
+  /// and the segments of its 2n faces in order from the back.
+  VPathAngles pathAngles;
+  std::vector<double> pathRadiiMm;
+  std::vector<int32_t> pathSegments;
+  bool isPath() const { return pathAngles.alphaDeg.size() > 1; }
 };
 
 /// The plan points of a structure: O, the ends of a, c and b.
@@ -111,8 +119,14 @@ struct VStage {
 /// (and not the floor), next to one that meets the floor (and not the back) along a crease,
 /// both planar within G, with nothing standing on them, gives a single v-structure: its side
 /// folds are where the two faces' planes cut the back and the floor, its patch angles the 3D
-/// angles between those lines and the faces' common line, then averaged (5.3). Candidates
-/// whose reservations overlap keep the larger (5.2.4). Deterministic.
+/// angles between those lines and the faces' common line, then averaged (5.3). A face on the
+/// back without such a partner starts chains of 4 or 6 faces to the floor (inner faces meeting
+/// neither base): one whose lines all pass within G + 2 pitches of one point O of the central
+/// fold, whose averaged angles stay in [alpha_min, 90) and whose nested reading holds (3.4)
+/// becomes a v-path, the one changed least by the averaging when several do; its levels share
+/// the radius R of the shorter side fold, in rings of max(w_min, R/6) (4.4), and it reserves
+/// the ball about O (3.6). Candidates whose reservations overlap keep the larger (5.2.4).
+/// Every slanted face not used gets a reason. Deterministic.
 VStage findVStructures(const Maps45& maps, const Segmentation& segmentation, const Card& card,
                        const VStageSettings& settings);
 
@@ -148,13 +162,21 @@ struct VPath {
 /// insertVStructure over [reservedMinMm, reservedMaxMm]; InvalidArgument for a malformed path.
 Result<Plan> insertVPath(const Plan& plan, const VPath& path, double reservedMinMm, double reservedMaxMm);
 
-/// For the plan cell centres of `maps` that a structure's paper shows in the 45-degree view at
+/// The path a found structure holds (VStructure::isPath).
+VPath pathOf(const VStructure& v);
+
+/// A found structure, single or path, added to the plan over its reserved interval
+/// (insertVStructure or insertVPath).
+Result<Plan> insertFound(const Plan& plan, const VStructure& v);
+
+/// For the plan cell centres of `maps` that a structure's (or a path's) paper shows in the 45-degree view at
 /// 90 degrees (ray cast along (0,-1,-1), spec 8), the depth s it shows there, else NaN; and the
 /// exposed-hole area: the plan area of its paper (the cut-out of back and floor) whose 45-degree
 /// pixels no patch of it covers, mm^2 (spec 8).
 struct VView {
   std::vector<float> shownDepthMm;  ///< per cell of maps; NaN where the structure is not seen
-  std::vector<int8_t> shownPatch;   ///< per cell: 0 patch A, 1 patch B, -1 neither
+  std::vector<int8_t> shownPatch;   ///< per cell: the index in `frames` of the patch seen, -1 none
+  std::vector<PlaneFrame> frames;   ///< its patches' 90-degree frames: A, B; or a path's q_1..q_2n
   double exposedHoleAreaMm2 = 0;
 };
 VView viewVStructure(const VStructure& v, const Maps45& maps);

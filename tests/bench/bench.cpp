@@ -267,8 +267,7 @@ double slantedSurfaceDifference(const popcard::Maps45& maps, const std::vector<p
   const popcard::FidelityOptions tolerances;
   const double cosAngle = std::cos(tolerances.surfaceNormalDeg * std::acos(-1.0) / 180);
   std::vector<popcard::detail::VView> views;
-  std::vector<popcard::detail::VFrames> frames;
-  for (const auto& v : structures) views.push_back(popcard::detail::viewVStructure(v, maps)), frames.push_back(popcard::detail::vFrames(v));
+  for (const auto& v : structures) views.push_back(popcard::detail::viewVStructure(v, maps));
   size_t slanted = 0, shown = 0;
   for (size_t c = 0; c < maps.depthMm.size(); ++c) {
     if (maps.triangle[c] < 0) continue;
@@ -278,7 +277,7 @@ double slantedSurfaceDifference(const popcard::Maps45& maps, const std::vector<p
     for (size_t k = 0; k < views.size(); ++k) {
       const int8_t patch = views[k].shownPatch[c];
       if (patch < 0 || std::fabs(views[k].shownDepthMm[c] - maps.depthMm[c]) > tolerances.surfaceToleranceMm) continue;
-      const popcard::Point3 n = (patch == 0 ? frames[k].a : frames[k].b).printedNormal();
+      const popcard::Point3 n = views[k].frames[size_t(patch)].printedNormal();
       if (n.x * nx + n.y * ny + n.z * nz >= cosAngle) {
         ++shown;
         break;

@@ -231,7 +231,7 @@ int main(int argc, char** argv) {
       const popcard::detail::VStage stage =
           popcard::detail::findVStructures(maps.value(), seg.value(), card, popcard::detail::VStageSettings{});
       popcard::Plan plan = bareCard(card, maps.value().pitchMm);
-      for (const auto& v : stage.structures) plan = popcard::detail::insertVStructure(plan, v).value();
+      for (const auto& v : stage.structures) plan = popcard::detail::insertFound(plan, v).value();
       render(sheetsOf(plan), dir + "/" + model.name + "-vstructures.png");
       auto fold = popcard::exportFold(plan);
       if (!fold.isOk()) return 1;

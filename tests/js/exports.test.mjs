@@ -148,24 +148,27 @@ test('export: a FOLD file becomes a one-page A4 PDF and a valid GLB at any angle
   assert.equal(report.issues.numErrors, 0, JSON.stringify(report.issues.messages));
 });
 
-test('v-structures: the tree of tetrahedra\'s FOLD file checks, and its GLB is valid at 30, 90 and 150 degrees', async () => {
-  // tests/data/fold/vstage-tree.fold: the three v-structures the v-stage finds on the tree of
-  // tests/support/slanted_models.h, in a bare card (written by popcard_vfold_pictures).
-  const tree = path.join(repoRoot, 'tests', 'data', 'fold', 'vstage-tree.fold');
-  const check = popcard('check', tree);
-  assert.equal(check.status, 0, check.stdout + check.stderr);
-  assert.match(check.stdout, /foldable yes\n/);
-  assert.match(check.stdout, /stable yes\n/);
-  assert.match(check.stdout, /degrees_of_freedom 0\n/);
-  // Side folds fold by 2 atan K at 90 degrees, not 90 (spec 2.2): none of them is +-90.
-  const fold = JSON.parse(fs.readFileSync(tree, 'utf8'));
-  const slanted = fold.edges_foldAngle.filter((a, k) => fold.edges_assignment[k] === 'V' && Math.abs(Math.abs(a) - 90) > 1);
-  assert.ok(slanted.length >= 6, JSON.stringify(fold.edges_foldAngle));
-  for (const angle of [30, 90, 150]) {
-    const glb = path.join(out, `tree-${angle}.glb`);
-    const exported = popcard('export', tree, '--gltf', glb, '--angle', String(angle));
-    assert.equal(exported.status, 0, exported.stderr);
-    const report = await validator.validateBytes(new Uint8Array(fs.readFileSync(glb)));
-    assert.equal(report.issues.numErrors, 0, `${angle}: ${JSON.stringify(report.issues.messages)}`);
-  }
-});
+// tests/data/fold/vstage-*.fold: the v-structures the v-stage finds on the slanted models of
+// tests/support/slanted_models.h, in a bare card (written by popcard_vfold_pictures): the tree of
+// tetrahedra, the series of blocks, and the fan of two levels (a v-path with a restored ridge).
+for (const [name, slantedSides] of [['tree', 6], ['blocks', 8], ['v-path-2', 2]]) {
+  test(`v-structures: the ${name}'s FOLD file checks, and its GLB is valid at 30, 90 and 150 degrees`, async () => {
+    const file = path.join(repoRoot, 'tests', 'data', 'fold', `vstage-${name}.fold`);
+    const check = popcard('check', file);
+    assert.equal(check.status, 0, check.stdout + check.stderr);
+    assert.match(check.stdout, /foldable yes\n/);
+    assert.match(check.stdout, /stable yes\n/);
+    assert.match(check.stdout, /degrees_of_freedom 0\n/);
+    // Side folds fold by 2 atan K at 90 degrees, not 90 (spec 2.2, 2.6): none of them is +-90.
+    const fold = JSON.parse(fs.readFileSync(file, 'utf8'));
+    const slanted = fold.edges_foldAngle.filter((a, k) => fold.edges_assignment[k] === 'V' && Math.abs(Math.abs(a) - 90) > 1);
+    assert.ok(slanted.length >= slantedSides, JSON.stringify(fold.edges_foldAngle));
+    for (const angle of [30, 90, 150]) {
+      const glb = path.join(out, `${name}-${angle}.glb`);
+      const exported = popcard('export', file, '--gltf', glb, '--angle', String(angle));
+      assert.equal(exported.status, 0, exported.stderr);
+      const report = await validator.validateBytes(new Uint8Array(fs.readFileSync(glb)));
+      assert.equal(report.issues.numErrors, 0, `${angle}: ${JSON.stringify(report.issues.messages)}`);
+    }
+  });
+}

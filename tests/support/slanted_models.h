@@ -76,6 +76,61 @@ inline Mesh triangularBlocksMesh(const std::vector<TriangularBlock>& blocks) {
   return mesh;
 }
 
+/// A fan of 2n triangles at O = (xOMm, 0, 0) standing as a v-path of n structures stands at 90
+/// degrees (v-folds spec 3.4, Figs. 4.16-4.19's nested blocks): plan rays rho_0 = omegaAlpha,
+/// rho_k = rho_(k-1) minus the patch angles alpha_1, beta_1, alpha_2, ... in turn; each level a
+/// v-structure on the (virtual) ridge of the level below. Built here from spherical geometry,
+/// independently of the engine: level k's ridge is its base direction turned half about the
+/// bisector of its side folds (Theorem V1 on a hinge), and the next level's side folds turn from
+/// this level's in the planes of its two patches. The angles must meet Prop. 4.1.
+struct VPathFan {
+  double xOMm = 138;
+  int heading = 1;
+  double omegaAlphaDeg = 45;
+  std::vector<double> alphaDeg{15, 15}, betaDeg{20, 25};
+  double radiusMm = 45;
+};
+
+inline Mesh vPathFanMesh(const VPathFan& fan) {
+  using namespace slanted_detail;
+  const double kDeg = 3.14159265358979323846 / 180;
+  const size_t n = fan.alphaDeg.size();
+  const double s = fan.heading < 0 ? -1 : 1;
+  std::vector<double> rho{fan.omegaAlphaDeg};
+  for (size_t k = 0; k < n; ++k) rho.push_back(rho.back() - fan.alphaDeg[k]), rho.push_back(rho.back() - fan.betaDeg[k]);
+  const auto unit = [](V3 v) { return mul(v, 1 / std::sqrt(dot(v, v))); };
+  // The direction at `angleDeg` from `from` towards `towards`, in their plane.
+  const auto turn = [&](V3 from, V3 towards, double angleDeg) {
+    const V3 perp = unit(sub(towards, mul(from, dot(from, towards))));
+    return add(mul(from, std::cos(angleDeg * kDeg)), mul(perp, std::sin(angleDeg * kDeg)));
+  };
+  std::vector<V3> d(2 * n + 1);
+  d[0] = {s * std::cos(rho[0] * kDeg), std::sin(rho[0] * kDeg), 0};
+  d[2 * n] = {s * std::cos(rho[2 * n] * kDeg), 0, -std::sin(rho[2 * n] * kDeg)};
+  V3 base{s, 0, 0};
+  for (size_t k = 1; k <= n; ++k) {
+    const V3 a = d[k - 1], b = d[2 * n + 1 - k];
+    const V3 m = unit(add(a, b));
+    const V3 ridge = sub(mul(m, 2 * dot(base, m)), base);
+    if (k == n) {
+      d[n] = ridge;
+    } else {
+      d[k] = turn(a, ridge, rho[k - 1] - rho[k]);
+      d[2 * n - k] = turn(b, ridge, rho[2 * n - k] - rho[2 * n + 1 - k]);
+    }
+    base = ridge;
+  }
+  Mesh mesh;
+  const V3 o{fan.xOMm, 0, 0};
+  const V3 viewer{0, 1, 1};
+  std::vector<V3> rim;
+  for (const V3& dir : d) rim.push_back(add(o, mul(dir, fan.radiusMm)));
+  // The fan alone, facing the 45-degree viewer: a cap over its rim would stand in front of the
+  // mountain-folded levels, which no v-path can carry (spec 5.2.3).
+  for (size_t k = 0; k < 2 * n; ++k) triangle(mesh, o, rim[k], rim[k + 1], sub(o, viewer));
+  return mesh;
+}
+
 /// Placement that keeps a mesh already in card mm as it is.
 inline PlacementOptions asIs() {
   PlacementOptions p;
@@ -130,6 +185,9 @@ inline std::vector<SlantedModel> slantedModels() {
   TriangularBlock middle{118, 1, 45, 25, 45, 35, 50, {0, 0, 0}};
   TriangularBlock right{190, 1, 35, 30, 30, 30, 32, {0, 0, 0}};
   out.push_back({"tree", triangularBlocksMesh({left, middle, right}), asIs()});
+  // Paths of two v-structures at one vertex (spec 9.1's n = 2 angles), either heading.
+  out.push_back({"v-path-2", vPathFanMesh({138, 1, 45, {15, 15}, {20, 25}, 45}), asIs()});
+  out.push_back({"v-path-2-left", vPathFanMesh({150, -1, 40, {14, 12}, {16, 24}, 50}), asIs()});
   PlacementOptions turned;
   turned.yawDeg = 30;
   out.push_back({"house-turned-30", gableHouseMesh(), turned});
