@@ -152,7 +152,7 @@ test('export: a FOLD file becomes a one-page A4 PDF and a valid GLB at any angle
 // tests/support/slanted_models.h, in a bare card (written by popcard_vfold_pictures): the tree of
 // tetrahedra, the series of blocks, and the fan of two levels (a v-path with a restored ridge).
 for (const [name, slantedSides] of [['tree', 6], ['blocks', 8], ['v-path-2', 2]]) {
-  test(`v-structures: the ${name}'s FOLD file checks, and its GLB is valid at 30, 90 and 150 degrees`, async () => {
+  test(`v-structures: vstage-${name}.fold checks, and its GLB is valid at 30, 90 and 150 degrees`, async () => {
     const file = path.join(repoRoot, 'tests', 'data', 'fold', `vstage-${name}.fold`);
     const check = popcard('check', file);
     assert.equal(check.status, 0, check.stdout + check.stderr);
