@@ -41,7 +41,7 @@ void requireGrowingFractions(const Reports& reports) {
 
 TEST_CASE("designFromMesh reports every stage in order with growing fractions", "[progress]") {
   const std::vector<std::string> expected{"place",  "maps",     "segment", "slice", "stabilise",
-                                          "checks", "strength", "refit",   "compare", "done"};
+                                          "checks", "strength", "refit",   "compare", "v-folds", "done"};
   for (const auto& model : test::sharedModels()) {
     INFO(model.file);
     Reports reports;
@@ -52,7 +52,7 @@ TEST_CASE("designFromMesh reports every stage in order with growing fractions", 
     REQUIRE(design.isOk());
     // Only on the torus does no card of the default fits beat the naive card.
     std::vector<std::string> stages = expected;
-    if (std::string(model.file) == "torus.glb") stages.insert(stages.end() - 1, "rescue");
+    if (std::string(model.file) == "torus.glb") stages.insert(stages.end() - 2, "rescue");
     CHECK(stagesOf(reports) == stages);
     requireGrowingFractions(reports);
   }
@@ -69,7 +69,8 @@ TEST_CASE("designParallel reports its own stages from 0 to 1", "[progress]") {
   DesignOptions options;
   options.progress = recordInto(reports);
   REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
-  const std::vector<std::string> twoFits{"slice", "stabilise", "checks", "strength", "refit", "compare", "done"};
+  // "v-folds": VFolds::Auto, the default, tries v-structures on the card kept.
+  const std::vector<std::string> twoFits{"slice", "stabilise", "checks", "strength", "refit", "compare", "v-folds", "done"};
   CHECK(stagesOf(reports) == twoFits);
   CHECK(reports.front().second == 0);
   requireGrowingFractions(reports);
@@ -79,7 +80,7 @@ TEST_CASE("designParallel reports its own stages from 0 to 1", "[progress]") {
   REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
   CHECK(stagesOf(reports) == twoFits);
   // With a second fit equal to the first, or none, there is nothing to refit.
-  const std::vector<std::string> oneFit{"slice", "stabilise", "checks", "strength", "compare", "done"};
+  const std::vector<std::string> oneFit{"slice", "stabilise", "checks", "strength", "compare", "v-folds", "done"};
   reports.clear();
   options.surfaceFirstFrontWeight = options.frontWeight;
   REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
@@ -95,7 +96,7 @@ TEST_CASE("designParallel reports its own stages from 0 to 1", "[progress]") {
     reports.clear();
     options.construction = construction;
     REQUIRE(designParallel(maps.value(), segments.value(), Card{}, options).isOk());
-    CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "done"});
+    CHECK(stagesOf(reports) == std::vector<std::string>{"slice", "stabilise", "checks", "strength", "v-folds", "done"});
     requireGrowingFractions(reports);
   }
 }

@@ -364,6 +364,8 @@ TEST_CASE("v-stage: vFolds Auto returns only checked cards, never worse than Off
     INFO(model.name);
     DesignFromMeshOptions options;
     options.placement = model.placement;
+    CHECK(options.design.vFolds == VFolds::Auto);  // the default
+    options.design.vFolds = VFolds::Off;
     auto off = designFromMesh(model.mesh, card, options);
     REQUIRE(off.isOk());
     options.design.vFolds = VFolds::Auto;
@@ -396,11 +398,21 @@ TEST_CASE("v-stage: vFolds Auto returns only checked cards, never worse than Off
       CHECK(ch.xMaxMm > ch.xMinMm);
       CHECK(!ch.reason.empty());
     }
-    if (model.name == "blocks" || model.name == "tree" || model.name.rfind("block-", 0) == 0) {
+    if (model.name == "blocks" || model.name == "tree" || model.name.rfind("block-", 0) == 0 ||
+        model.name.rfind("v-path", 0) == 0) {
       // Each block is a v candidate; those not kept say why.
       size_t tried = 0;
-      for (const DesignChange& ch : r.vCandidates) tried += ch.reason.rfind("v-structure at x", 0) == 0;
+      for (const DesignChange& ch : r.vCandidates)
+        tried += ch.reason.rfind("v-structure at x", 0) == 0 || ch.reason.rfind("v-path of", 0) == 0;
       CHECK(tried + r.vStructureCount >= (model.name == "blocks" ? 4u : model.name == "tree" ? 3u : 1u));
+    }
+    if (model.name.rfind("v-path", 0) == 0) {
+      // The fan of two levels is kept as one v-path (it scores better: the bench's table).
+      CHECK(r.vStructureCount == 1);
+      size_t paths = 0;
+      for (const DesignChange& ch : r.changes)
+        paths += ch.kind == DesignChange::Kind::VStructure && ch.reason.rfind("v-path of 2 v-structures", 0) == 0;
+      CHECK(paths == 1);
     }
     if (model.name == "gable-house") {
       // Spec 9.3: a ridge along the fold selects nothing, and the card is the Off card.
@@ -412,19 +424,19 @@ TEST_CASE("v-stage: vFolds Auto returns only checked cards, never worse than Off
   }
 }
 
-TEST_CASE("v-stage: the structures found on the slanted models fold side by side, and read back from FOLD", "[vstage]") {
+TEST_CASE("v-stage: the structures and paths found on the slanted models fold side by side, and read back from FOLD", "[vstage]") {
   // Their reserved intervals (the swept x-range of their paper) are disjoint, so the general
   // checks find no collision between neighbours at any sampled angle.
   CheckOptions general;
   general.allowNonParallel = true;
   for (const test::SlantedModel& model : test::slantedModels()) {
-    if (model.name != "blocks" && model.name != "tree") continue;
+    if (model.name != "blocks" && model.name != "tree" && model.name.rfind("v-path", 0) != 0) continue;
     INFO(model.name);
     const detail::VStage stage = stageOf(model.mesh, model.placement);
-    REQUIRE(stage.structures.size() >= 3);
+    REQUIRE(stage.structures.size() >= (model.name.rfind("v-path", 0) == 0 ? 1u : 3u));
     Plan plan = bareCard();
     for (const VStructure& v : stage.structures) {
-      auto placed = detail::insertVStructure(plan, v);
+      auto placed = detail::insertFound(plan, v);
       REQUIRE(placed.isOk());
       plan = std::move(placed).value();
     }

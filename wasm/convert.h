@@ -148,8 +148,8 @@ val copyToJs(const std::vector<T>& values) {
 
 namespace popcard::wasm {
 
-/// design.construction: 'auto' (default), 'stairs' or 'boxes'; design.vFolds: 'off' (default)
-/// or 'auto'; InvalidArgument naming the field for another value.
+/// design.construction: 'auto' (default), 'stairs' or 'boxes'; design.vFolds: 'auto' (default)
+/// or 'off'; InvalidArgument naming the field for another value.
 inline Result<DesignFromMeshOptions> readDesignOptions(const val& options) {
   DesignFromMeshOptions out;
   out.placement = readPlacement(options);

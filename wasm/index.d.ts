@@ -38,7 +38,8 @@ export interface Options {
     supportWidthMm?: number;
     construction?: 'auto' | 'stairs' | 'boxes';
     /** 'auto' also tries v-structures (non-parallel folds) for slanted faces meeting back and
-     *  floor, each kept only when the card passes the checks and scores better; default 'off' */
+     *  floor, each kept only when the card passes the checks and scores better (default);
+     *  'off': parallel folds only */
     vFolds?: 'off' | 'auto';
   };
   /**

@@ -108,7 +108,7 @@ class Popcard {
    * patches ({id, role, frame: {origin, xAxis, uAxis}, outer: Float64Array of x,u pairs in mm,
    * holes}), folds ({a, b, patchA, patchB, kind}) and cuts. options as for analyse, plus
    * design: {minPatchWidthMm, gapMm, minFoldLengthMm, supportWidthMm, construction: 'auto' |
-   * 'stairs' | 'boxes', vFolds: 'off' | 'auto'}, colour: {use: 'auto' (default: when the model has colour) | true | false,
+   * 'stairs' | 'boxes', vFolds: 'auto' (default) | 'off'}, colour: {use: 'auto' (default: when the model has colour) | true | false,
    * pitchMm (0.05..2, default 0.1), shading (0..1, default 0), background ('#rrggbb', default
    * '#ffffff')}. report.colour says whether colours were printed and from what ({used, factor,
    * texture, vertexColours, pitchMm, columns, rows, modelPixels}, and with use 'auto' a warning

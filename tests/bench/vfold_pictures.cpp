@@ -1,6 +1,6 @@
 // popcard_vfold_pictures: pictures of the slanted models (tests/support/slanted_models.h) for
 // docs/images, seen from the 45-degree direction turned 25 degrees about the vertical, at 90
-// degrees: the model (on a bare card), its vFolds Off card, and the v-stage's structures in a
+// degrees: the model (on a bare card), its vFolds Off and Auto cards, and the v-stage's structures in a
 // bare card (their 90-degree frames, vstage.h; white where the see-through cut-outs are). Needs no kinematics: every patch is drawn from its own frame.
 // Also writes MODEL-vstructures.fold, that bare card with the structures (exportFold): the
 // source of tests/data/fold/vstage-tree.fold. Writes PNG files (RGB, stored deflate blocks: large but needing no library; the ones in
@@ -223,9 +223,14 @@ int main(int argc, char** argv) {
       render(modelSheets, dir + "/" + model.name + "-model.png");
       popcard::DesignFromMeshOptions options;
       options.placement = model.placement;
+      options.design.vFolds = popcard::VFolds::Off;
       auto off = popcard::designFromMesh(model.mesh, card, options);
       if (!off.isOk()) return 1;
       render(sheetsOf(off.value().plan), dir + "/" + model.name + "-card-off.png");
+      options.design.vFolds = popcard::VFolds::Auto;
+      auto on = popcard::designFromMesh(model.mesh, card, options);
+      if (!on.isOk()) return 1;
+      render(sheetsOf(on.value().plan), dir + "/" + model.name + "-card-auto.png");
       auto maps = popcard::render45(placed.value(), card);
       auto seg = popcard::segment(maps.value());
       const popcard::detail::VStage stage =

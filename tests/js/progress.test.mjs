@@ -12,7 +12,7 @@ const wasmDir = process.env.POPCARD_WASM_DIR ?? path.join(repoRoot, 'build', 'wa
 const { createPopcard } = await import(pathToFileURL(path.join(wasmDir, 'index.mjs')).href);
 const engine = await createPopcard();
 const model = (file) => fs.readFileSync(path.join(repoRoot, 'tests', 'data', 'models', file));
-const STAGES = ['load', 'place', 'maps', 'segment', 'slice', 'stabilise', 'checks', 'strength', 'refit', 'compare', 'done'];
+const STAGES = ['load', 'place', 'maps', 'segment', 'slice', 'stabilise', 'checks', 'strength', 'refit', 'compare', 'v-folds', 'done'];
 // On the A4 card, where every card of the house beats the naive one (no 'rescue' stage).
 const coarse = { card: 'a4', maps: { pitchMm: 1 } };
 

@@ -13,6 +13,7 @@ const STAGE_WORDS = {
   refit: 'Fitting the card closer to the model\'s surface',
   compare: 'Trying other ways to build the card and keeping the one most like your model',
   rescue: 'Trying simpler versions of the card, with fewer cuts',
+  'v-folds': 'Trying slanted folds for the model\'s slanted faces',
   done: 'Drawing the card',
 };
 

@@ -90,17 +90,18 @@ std::optional<Construction> constructionNamed(std::string_view name);
 /// central fold joined by a ridge at an angle to it, each in its own slanted plane, for model
 /// faces that meet the back and the floor and that no V or H patch shows.
 enum class VFolds : uint8_t {
-  Off,   ///< parallel OA only (default, until the bench shows Auto never makes a card worse)
-  /// The v-stage finds single v-structures from the segmented maps (faces meeting the back and
-  /// the floor along creases, planar within gapMm, angles averaged to meet Prop. 4.1 within
-  /// 10 degrees, each at least 8 degrees); each one reserves the x-interval its paper can
-  /// sweep while the card folds, where the parallel card keeps plain back and floor. One at a
-  /// time, the card with it is kept only when it passes the general checks (checks.h with
-  /// allowNonParallel: foldable along the whole motion, and rigid) and its score
-  /// (Construction::Auto's) improves by at least 1 point. The score needs the fidelity metrics
-  /// of the card, which measureFidelity gives only for V and H patches today
-  /// (UnsupportedFeature): until it handles slanted patches no structure is kept, the card is
-  /// the Off card, and the report says so for each candidate (DesignReport::vCandidates).
+  Off,  ///< parallel OA only
+  /// The default. The v-stage finds single v-structures and paths of 2 or 3 at one vertex
+  /// from the segmented maps (faces meeting the back and the floor along creases, planar
+  /// within gapMm, their lines through one point of the central fold, angles averaged to meet
+  /// Prop. 4.1 within 10 degrees, each at least 8 degrees; paths stabilised by restored
+  /// ridges); each one reserves the x-interval its paper can sweep while the card folds, where
+  /// the parallel card keeps plain back and floor. One at a time, the card with it is kept only
+  /// when it passes the general checks (checks.h with allowNonParallel: foldable along the
+  /// whole motion, and rigid) and its score (Construction::Auto's) improves by at least 1
+  /// point, so no card is worse by the score than the Off card; a model without such faces
+  /// gets exactly the Off card. The report says, for each slanted region, why it did or did
+  /// not become one (DesignReport::vCandidates).
   Auto,
 };
 /// "off" or "auto": the names of the CLI's --vfolds and the wasm API's design.vFolds.
@@ -204,8 +205,8 @@ struct DesignOptions {
   int maxCorrectionRounds = 20;
   /// Staircases, boxes, or both, each fitted twice, and keep the best card (Auto, default).
   Construction construction = Construction::Auto;
-  /// Non-parallel folds: Off (default) or Auto (see VFolds).
-  VFolds vFolds = VFolds::Off;
+  /// Non-parallel folds: Auto (default) or Off (see VFolds).
+  VFolds vFolds = VFolds::Auto;
   /// Stage reports of designParallel: "slice", "stabilise", "checks", "strength" (of the
   /// staircase construction's default fit, under Auto), "refit" (Auto with a surface-first
   /// fit: the cards are fitted again, surface first), "compare" (Auto only: the last cards are
