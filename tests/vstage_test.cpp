@@ -743,3 +743,37 @@ TEST_CASE("v-stage: a v-path's folds print in their own mountain or valley layer
   CHECK(valleys == 5);
   CHECK(mountains == 4);
 }
+
+TEST_CASE("v-stage: the v-path of n = 2 (spec 9.1) folds; without its restored ridge it has 2 DOF", "[vstage]") {
+  // Rays 45, 30, 10, -5, -30 from O = (30, 0): alpha = (15, 15), beta = (20, 25); Kawasaki holds.
+  detail::VPath path;
+  path.xOMm = 30;
+  path.angles = {45, 30, {15, 15}, {20, 25}};
+  path.radiiMm = {36, 45};
+  CheckOptions general;
+  general.allowNonParallel = true;
+  auto plan = detail::insertVPath(bareCard(), path, 0, 77);
+  INFO(plan.status().message());
+  REQUIRE(plan.isOk());
+  auto fold = checkFoldability(plan.value(), general);
+  REQUIRE(fold.isOk());
+  for (const Violation& violation : fold.value().violations)
+    FAIL_CHECK(violationKindName(violation.kind) << ": " << violation.message);
+  auto rigid = checkStability(plan.value(), general);
+  REQUIRE(rigid.isOk());
+  CHECK(rigid.value().degreesOfFreedom == 0);
+  // The plain 4-path: the restored ridge (the one fold off the central fold that starts off O) cut.
+  Plan loose = plan.value();
+  const auto ring = std::find_if(loose.folds.begin(), loose.folds.end(),
+                                 [&](const Fold& f) { return std::fabs(f.a.u) > 1 && std::hypot(f.a.x - path.xOMm, f.a.u) > 1; });
+  REQUIRE(ring != loose.folds.end());
+  loose.cuts.push_back({{ring->a, ring->b}});
+  loose.folds.erase(ring);
+  auto stillFolds = checkFoldability(loose, general);
+  REQUIRE(stillFolds.isOk());
+  CHECK(stillFolds.value().foldable());
+  auto free = checkStability(loose, general);
+  REQUIRE(free.isOk());
+  CHECK(!free.value().stable);
+  CHECK(free.value().degreesOfFreedom == 2);
+}
