@@ -602,11 +602,15 @@ TEST_CASE("v-stage: every slanted face of the turned house says why it is no v-s
   const detail::VStage stage = detail::findVStructures(s.maps, s.segmentation, Card{}, detail::VStageSettings{});
   CHECK(stage.structures.empty());
   REQUIRE(!stage.rejected.empty());
+  // Each face's lines are parallel (the front wall's top and bottom edges) or cross off the
+  // central fold (at the house's corners): no vertex O on the fold, Def. 4.1(4).
+  size_t withParallel = 0;
   for (const detail::VRejection& r : stage.rejected) {
     INFO("segment " << r.segmentId << ": " << r.reason);
     CHECK(r.reason.find("no two of its") == 0);
-    CHECK(r.reason.find("parallel in the plan") != std::string::npos);
+    withParallel += r.reason.find(" 0 of ") == std::string::npos;
   }
+  CHECK(withParallel >= 1);
 }
 
 TEST_CASE("v-stage: a slanted patch sags under gravity resolved on its plane (spec 6, strength)", "[vstage]") {

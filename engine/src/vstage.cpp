@@ -1,5 +1,5 @@
 // The v-stage (v-folds spec 5.2-5.6, vstage.h): model faces meeting the back and the floor
-// become single v-structures on the central fold.
+// become single v-structures on the central fold, or nested paths of them at one vertex.
 //
 // The spec's step 1 fits lines to segment boundaries in the 45-degree image. For the side
 // folds the image is the plan (they lie on the back and the floor), but the ridge's image is
