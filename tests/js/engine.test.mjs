@@ -180,7 +180,7 @@ test('the report says whether the card beats the naive one, and the torus gets a
   assert.equal(stairsAlone.beatsBaseline, false);
 });
 
-test('design.vFolds: auto lists the v candidates of a triangular block and keeps only checked cards', () => {
+test('design.vFolds: auto (the default) lists the v candidates of a triangular block and keeps only checked cards', () => {
   // A tetrahedron in the corner of back and floor (tests/support/slanted_models.h's block): O on
   // the fold, one edge up the back at 40 degrees, one out along the floor at 30 degrees, and the
   // tip where a v-structure's ridge points for those angles; glTF frame (+Y up, +Z front).
@@ -192,10 +192,14 @@ test('design.vFolds: auto lists the v candidates of a triangular block and keeps
   const o = [0, 0, 0], a = ea.map((v) => 0.045 * v), b = eb.map((v) => 0.045 * v), t = r.map((v) => 0.045 * v);
   const positions = new Float32Array([...o, ...a, ...t, ...o, ...t, ...b, ...a, ...b, ...t, ...o, ...b, ...a]);
   const indices = new Uint32Array([0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]);
-  const off = engine.designArrays(positions, indices, { maps: { pitchMm: 1 } }).report;
+  const off = engine.designArrays(positions, indices, { maps: { pitchMm: 1 }, design: { vFolds: 'off' } }).report;
   assert.equal(off.vStructureCount, 0);
   assert.deepEqual(off.vCandidates, []);
+  // 'auto' is the default: the same report with or without naming it.
   const { report } = engine.designArrays(positions, indices, { maps: { pitchMm: 1 }, design: { vFolds: 'auto' } });
+  const byDefault = engine.designArrays(positions, indices, { maps: { pitchMm: 1 } }).report;
+  assert.equal(byDefault.vStructureCount, report.vStructureCount);
+  assert.deepEqual(byDefault.vCandidates, report.vCandidates);
   assert.equal(report.foldable, true);
   assert.equal(report.stable, true);
   const tried = report.vCandidates.filter((c) => c.reason.startsWith('v-structure at x'));
