@@ -155,8 +155,10 @@ test('a damaged FOLD file gets a clear message and the card on show stays', asyn
   await page.close();
 });
 
-test('with slanted folds on, the tree of tetrahedra\'s card has v-structures moving as the engine\'s poseAt', async () => {
+test('with slanted folds on (the default), the tree of tetrahedra\'s card has v-structures moving as the engine\'s poseAt', async () => {
   const { page, errors } = await openApp(app);
+  assert.equal(await page.locator('#v-folds').inputValue(), 'auto');
+  await page.selectOption('#v-folds', 'off');
   await page.setInputFiles('#file-input', path.join(repoRoot, 'tests', 'data', 'models', 'slanted', 'tree.obj'));
   await page.waitForFunction(() => document.getElementById('model-name').textContent === 'tree.obj', null, { timeout: 60000 });
   await waitReady(page);

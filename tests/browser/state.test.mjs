@@ -109,16 +109,16 @@ test('a reload restores the model and the options', async () => {
   report = await nextReport(page, report);
   await page.locator('#yaw').fill('30');
   report = await nextReport(page, report);
-  await page.selectOption('#v-folds', 'auto');
+  await page.selectOption('#v-folds', 'off');
   report = await nextReport(page, report);
   const options = await optionValues(page);
   assert.deepEqual({ paper: options.paper, pitch: options.pitch, yaw: options.yaw, vFolds: options['v-folds'] },
-    { paper: 'cardstock-300', pitch: '1', yaw: '30', vFolds: 'auto' });
+    { paper: 'cardstock-300', pitch: '1', yaw: '30', vFolds: 'off' });
   const strength = await page.locator('#strength-report').textContent();
   assert.match(strength, /300 g\/m²/);
   for (let tries = 0; ; tries++) {
     const saved = await savedWork(page);
-    if (saved?.name === 'house.glb' && saved.options?.yawDeg === 30 && saved.options?.vFolds === 'auto') {
+    if (saved?.name === 'house.glb' && saved.options?.yawDeg === 30 && saved.options?.vFolds === 'off') {
       assert.equal(saved.bytes, fs.statSync(path.join(models, 'house.glb')).size);
       break;
     }

@@ -5,7 +5,7 @@ import { DEFAULT_CARD, cardOption } from './card-sizes.js';
 
 export const DEFAULT_OPTIONS = {
   size: DEFAULT_CARD, widthMm: 277, heightMm: 190, paper: 'cardstock-250', yawDeg: 0,
-  autoScale: true, scale: 1000, minPatchWidthMm: 2, pitchMm: 0.5, construction: 'auto', vFolds: 'off', colour: true,
+  autoScale: true, scale: 1000, minPatchWidthMm: 2, pitchMm: 0.5, construction: 'auto', vFolds: 'auto', colour: true,
 };
 
 const ENGINE_SUPPORT_WIDTH_MM = 3;  // DesignOptions.supportWidthMm's default (design.h)
