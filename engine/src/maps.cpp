@@ -31,7 +31,6 @@
 #include "popcard/maps.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -39,13 +38,12 @@
 #include <utility>
 #include <vector>
 
+#include "geometry.h"
 #include "numbers.h"
 
 namespace popcard {
 
 namespace {
-
-using Vec3 = std::array<double, 3>;
 
 // s(x, u) on a triangle's plane, relative to its first vertex for accuracy.
 struct PlaneS {
@@ -54,18 +52,12 @@ struct PlaneS {
 };
 
 struct Triangle {
-  Vec3 p[3];
-  Vec3 normal;       ///< unit, geometric, as wound
+  Point3 p[3];
+  Point3 normal;       ///< unit, geometric, as wound
   bool frontFacing;  ///< the winding faces the viewer (N . (0,1,1) > 0), not edge-on
   bool edgeOn;       ///< too steep to cover any area in the view
   PlaneS plane;
 };
-
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 Triangle makeTriangle(const PlacedMesh& mesh, size_t t) {
   Triangle tri{};
@@ -73,19 +65,19 @@ Triangle makeTriangle(const PlacedMesh& mesh, size_t t) {
     const size_t v = mesh.indices[3 * t + k];
     tri.p[k] = {mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
   }
-  const Vec3 n = cross(sub(tri.p[1], tri.p[0]), sub(tri.p[2], tri.p[0]));
-  const double length = std::sqrt(dot(n, n));
-  const double towardViewer = n[1] + n[2];
+  const Point3 n = detail::cross3(detail::sub3(tri.p[1], tri.p[0]), detail::sub3(tri.p[2], tri.p[0]));
+  const double length = detail::norm3(n);
+  const double towardViewer = n.y + n.z;
   // Below this the plane solve amplifies rounding by > 1e6 and the projected area is ~nothing.
   tri.edgeOn = !(std::fabs(towardViewer) > 1e-6 * length);
   tri.frontFacing = !tri.edgeOn && towardViewer > 0;
-  if (length > 0) tri.normal = {n[0] / length, n[1] / length, n[2] / length};
+  if (length > 0) tri.normal = {n.x / length, n.y / length, n.z / length};
   if (!tri.edgeOn) {
-    tri.plane.x0 = tri.p[0][0];
-    tri.plane.u0 = tri.p[0][1] - tri.p[0][2];
-    tri.plane.s0 = tri.p[0][2];
-    tri.plane.ax = -n[0] / towardViewer;
-    tri.plane.au = -n[1] / towardViewer;
+    tri.plane.x0 = tri.p[0].x;
+    tri.plane.u0 = tri.p[0].y - tri.p[0].z;
+    tri.plane.s0 = tri.p[0].z;
+    tri.plane.ax = -n.x / towardViewer;
+    tri.plane.au = -n.y / towardViewer;
   }
   return tri;
 }
@@ -197,8 +189,8 @@ class ContourTracer {
     return false;
   }
 
-  void addEdge(const Vec3& a, const Vec3& b, int64_t keyA, int64_t keyB, PlanPolyline::Kind kind) {
-    const double planLength = std::hypot(b[0] - a[0], (b[1] - b[2]) - (a[1] - a[2]));
+  void addEdge(const Point3& a, const Point3& b, int64_t keyA, int64_t keyB, PlanPolyline::Kind kind) {
+    const double planLength = std::hypot(b.x - a.x, (b.y - b.z) - (a.y - a.z));
     // Half-pitch steps; the cap (half-pitch steps along the whole grid's outline) only binds for
     // edges reaching far off the card, whose stretches there are invisible anyway.
     const double steps = std::min(std::ceil(planLength / (0.5 * maps_.pitchMm)),
@@ -209,8 +201,8 @@ class ContourTracer {
       bool seen = false;
       if (k < samples) {
         const double t = double(k) / double(samples - 1);
-        const Vec3 q{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
-        seen = visible(q[0], q[1] - q[2], q[2]);
+        const Point3 q = detail::lerp3(a, b, t);
+        seen = visible(q.x, q.y - q.z, q.z);
       }
       if (seen && runStart < 0) runStart = k;
       if (!seen && runStart >= 0) {
@@ -264,16 +256,16 @@ class ContourTracer {
   int64_t freshKey() { return --lastFreshKey_; }
 
  private:
-  void emitPiece(const Vec3& a, const Vec3& b, int64_t keyA, int64_t keyB, int first, int last,
+  void emitPiece(const Point3& a, const Point3& b, int64_t keyA, int64_t keyB, int first, int last,
                  int samples, PlanPolyline::Kind kind) {
     Piece piece{};
     piece.kind = kind;
     const int ends[2] = {first, last};
     for (int e = 0; e < 2; ++e) {
       const double t = double(ends[e]) / double(samples - 1);
-      const Vec3 q{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
-      piece.point[e][0] = q[0];
-      piece.point[e][1] = q[1] - q[2];
+      const Point3 q = detail::lerp3(a, b, t);
+      piece.point[e][0] = q.x;
+      piece.point[e][1] = q.y - q.z;
     }
     piece.key[0] = first == 0 ? keyA : freshKey();
     piece.key[1] = last == samples - 1 ? keyB : freshKey();
@@ -330,16 +322,16 @@ std::vector<PlanPolyline> traceContours(const PlacedMesh& mesh, const std::vecto
     } else if (count == 1 && front == 1) {
       isContour = true;  // open boundary of a visible face
     } else if (count == 2 && front == 2) {
-      const Vec3& na = triangles[uses[first].triangle].normal;
-      const Vec3& nb = triangles[uses[first + 1].triangle].normal;
-      isContour = dot(na, nb) < cosCrease;
+      const Point3& na = triangles[uses[first].triangle].normal;
+      const Point3& nb = triangles[uses[first + 1].triangle].normal;
+      isContour = detail::dot3(na, nb) < cosCrease;
       kind = PlanPolyline::Kind::Crease;
     }
     if (isContour) {
       // Both ends come from the first using triangle, in welded-id order.
       const Triangle& tri = triangles[uses[first].triangle];
       const size_t t = uses[first].triangle;
-      Vec3 pa{}, pb{};
+      Point3 pa, pb;
       for (size_t k = 0; k < 3; ++k) {
         if (welded[mesh.indices[3 * t + k]] == uses[first].a) pa = tri.p[k];
         if (welded[mesh.indices[3 * t + k]] == uses[first].b) pb = tri.p[k];
@@ -361,14 +353,14 @@ void renderFront(const std::vector<Triangle>& triangles, const Card& card, Maps4
   for (size_t c = 0; c < cells; ++c) maps.frontNormals[3 * c + 2] = 1;
   std::vector<double> bestZ(cells, 0.0);
   for (const Triangle& tri : triangles) {
-    const Vec3& n = tri.normal;
-    if (!(std::fabs(n[2]) > 1e-6)) continue;  // unit normal: edge-on along z, or degenerate
-    const Vec3* p = tri.p;
-    const double xLo = std::min({p[0][0], p[1][0], p[2][0]}), xHi = std::max({p[0][0], p[1][0], p[2][0]});
-    const double yLo = std::min({p[0][1], p[1][1], p[2][1]}), yHi = std::max({p[0][1], p[1][1], p[2][1]});
-    const double area = edgeFunction(p[0][0], p[0][1], p[1][0], p[1][1], p[2][0], p[2][1]);
+    const Point3& n = tri.normal;
+    if (!(std::fabs(n.z) > 1e-6)) continue;  // unit normal: edge-on along z, or degenerate
+    const Point3* p = tri.p;
+    const double xLo = std::min({p[0].x, p[1].x, p[2].x}), xHi = std::max({p[0].x, p[1].x, p[2].x});
+    const double yLo = std::min({p[0].y, p[1].y, p[2].y}), yHi = std::max({p[0].y, p[1].y, p[2].y});
+    const double area = edgeFunction(p[0].x, p[0].y, p[1].x, p[1].y, p[2].x, p[2].y);
     if (area == 0) continue;
-    const double orientation = area > 0 ? 1 : -1, toward = n[2] > 0 ? 1 : -1;
+    const double orientation = area > 0 ? 1 : -1, toward = n.z > 0 ? 1 : -1;
     const auto [i0, i1] = cellRange(xLo / pitch, xHi / pitch, maps.columns);
     const auto [k0, k1] = cellRange((maps.uTopMm - yHi) / pitch, (maps.uTopMm - yLo) / pitch, maps.frontRows);
     for (int k = k0; k <= k1; ++k) {
@@ -378,17 +370,17 @@ void renderFront(const std::vector<Triangle>& triangles, const Card& card, Maps4
         // Barycentric weights times the area: the edge function of the opposite edge.
         double w[3];
         for (int e = 0; e < 3; ++e) {
-          const Vec3& a = p[(e + 1) % 3];
-          const Vec3& b = p[(e + 2) % 3];
-          w[e] = orientation * edgeFunction(a[0], a[1], b[0], b[1], x, y);
+          const Point3& a = p[(e + 1) % 3];
+          const Point3& b = p[(e + 2) % 3];
+          w[e] = orientation * edgeFunction(a.x, a.y, b.x, b.y, x, y);
         }
         if (w[0] < 0 || w[1] < 0 || w[2] < 0) continue;
-        const double z = (w[0] * p[0][2] + w[1] * p[1][2] + w[2] * p[2][2]) / std::fabs(area);
+        const double z = (w[0] * p[0].z + w[1] * p[1].z + w[2] * p[2].z) / std::fabs(area);
         const size_t c = size_t(k) * size_t(maps.columns) + size_t(i);
         if (!(z > bestZ[c])) continue;
         bestZ[c] = z;
         maps.frontDepthMm[c] = float(z);
-        for (size_t a = 0; a < 3; ++a) maps.frontNormals[3 * c + a] = float(toward * n[a]);
+        for (int a = 0; a < 3; ++a) maps.frontNormals[3 * c + size_t(a)] = float(toward * detail::coordinate(n, a));
       }
     }
   }
@@ -474,8 +466,8 @@ Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptio
     if (tri.edgeOn) continue;
     double px[3], pu[3];
     for (size_t k = 0; k < 3; ++k) {
-      px[k] = tri.p[k][0];
-      pu[k] = tri.p[k][1] - tri.p[k][2];
+      px[k] = tri.p[k].x;
+      pu[k] = tri.p[k].y - tri.p[k].z;
     }
     const double area = edgeFunction(px[0], pu[0], px[1], pu[1], px[2], pu[2]);
     if (area == 0) continue;
@@ -510,21 +502,21 @@ Result<Maps45> render45(const PlacedMesh& mesh, const Card& card, const MapOptio
     for (int i = 0; i < maps.columns; ++i) {
       const size_t c = size_t(j) * size_t(maps.columns) + size_t(i);
       const int32_t t = maps.triangle[c];
-      Vec3 n;
+      Point3 n;
       if (t >= 0) {
         const Triangle& tri = triangles[size_t(t)];
-        const double toward = tri.normal[1] + tri.normal[2] >= 0 ? 1 : -1;
-        n = {toward * tri.normal[0], toward * tri.normal[1], toward * tri.normal[2]};
+        const double toward = tri.normal.y + tri.normal.z >= 0 ? 1 : -1;
+        n = detail::scale3(tri.normal, toward);
         maps.depthMm[c] = float(bestS[c]);
         maps.part[c] = int32_t(mesh.triangleParts[size_t(t)]);
       } else {
         const bool back = u >= 0;
-        n = back ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
+        n = back ? Point3{0, 0, 1} : Point3{0, 1, 0};
         maps.triangle[c] = back ? Maps45::kBack : Maps45::kFloor;
         maps.part[c] = maps.triangle[c];
         maps.depthMm[c] = float(back ? 0.0 : -u);
       }
-      for (size_t a = 0; a < 3; ++a) maps.normals[3 * c + a] = float(n[a]);
+      maps.normals[3 * c] = float(n.x), maps.normals[3 * c + 1] = float(n.y), maps.normals[3 * c + 2] = float(n.z);
     }
   }
   maps.contours = traceContours(mesh, triangles, maps, options.creaseAngleDeg);

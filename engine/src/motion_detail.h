@@ -1,22 +1,15 @@
-// Internal helpers of the motion (motion.cpp) that the checks share: 3D vector arithmetic and
-// the fold-angle rule of the v-folds spec (section 1) on frames.
+// Internal helpers of the motion (motion.cpp) that the checks share: the fold-angle rule of
+// the v-folds spec (section 1) on frames.
 #pragma once
 
 #include <cmath>
 #include <vector>
 
+#include "geometry.h"
 #include "popcard/plan.h"
 
 namespace popcard::detail {
 
-inline Point3 add3(Point3 a, Point3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline Point3 sub3(Point3 a, Point3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline Point3 scale3(Point3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-inline double dot3(Point3 a, Point3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline Point3 cross3(Point3 a, Point3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-inline double norm3(Point3 a) { return std::sqrt(dot3(a, a)); }
 /// The 3D image of a plan direction (the frame's linear part).
 inline Point3 linear(const PlaneFrame& f, PlanPoint d) { return add3(scale3(f.xAxis, d.x), scale3(f.uAxis, d.u)); }
 

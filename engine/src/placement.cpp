@@ -7,13 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "geometry.h"
 #include "numbers.h"
 
 namespace popcard {
 
 namespace {
 
-using Vec3 = std::array<double, 3>;
+using detail::coordinate;
 
 Status badOption(const char* name, double value, const char* range) {
   return Status(ErrorCode::InvalidArgument,
@@ -41,36 +42,36 @@ struct Plane {
   int axis;
   double sign;
   double bound;
-  double distance(const Vec3& p) const { return sign * p[size_t(axis)] - bound; }
+  double distance(const Point3& p) const { return sign * coordinate(p, axis) - bound; }
 };
 
 // Where segment a-b crosses the plane. The endpoints are put in a canonical order first, so the
 // two triangles sharing an edge get bit-identical cut points and stay watertight.
-Vec3 crossing(const Plane& plane, Vec3 a, Vec3 b) {
-  if (b < a) std::swap(a, b);
+Point3 crossing(const Plane& plane, Point3 a, Point3 b) {
+  if (detail::lexLess(b, a)) std::swap(a, b);
   const double da = plane.distance(a);
   const double db = plane.distance(b);
   const double t = da / (da - db);
-  Vec3 p{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+  Point3 p = detail::lerp3(a, b, t);
   // Land exactly on the plane so later stages see y >= 0 etc. without rounding residue.
-  p[size_t(plane.axis)] = plane.bound * plane.sign;
+  coordinate(p, plane.axis) = plane.bound * plane.sign;
   return p;
 }
 
 // Sutherland-Hodgman of a convex polygon against one plane; points within `tolerance` outside
 // count as inside and are snapped onto the plane, which avoids slivers from rounding noise.
-std::vector<Vec3> clipPolygon(const std::vector<Vec3>& polygon, const Plane& plane,
+std::vector<Point3> clipPolygon(const std::vector<Point3>& polygon, const Plane& plane,
                               double tolerance) {
-  std::vector<Vec3> out;
+  std::vector<Point3> out;
   const size_t n = polygon.size();
   for (size_t k = 0; k < n; ++k) {
-    const Vec3& a = polygon[k];
-    const Vec3& b = polygon[(k + 1) % n];
+    const Point3& a = polygon[k];
+    const Point3& b = polygon[(k + 1) % n];
     const double da = plane.distance(a);
     const double db = plane.distance(b);
     if (da >= -tolerance) {
-      Vec3 kept = a;
-      if (da < 0) kept[size_t(plane.axis)] = plane.bound * plane.sign;
+      Point3 kept = a;
+      if (da < 0) coordinate(kept, plane.axis) = plane.bound * plane.sign;
       out.push_back(kept);
     }
     // A point inside only by the tolerance is already on the plane: no separate crossing.
@@ -80,25 +81,20 @@ std::vector<Vec3> clipPolygon(const std::vector<Vec3>& polygon, const Plane& pla
   return out;
 }
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double norm2(const Vec3& a) { return a[0] * a[0] + a[1] * a[1] + a[2] * a[2]; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
 // Fan triangles of zero area (collinear polygon vertices on a clipping plane) carry nothing.
-bool hasArea(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = sub(b, a), ac = sub(c, a);
-  const double longest = std::max({norm2(ab), norm2(ac), norm2(sub(c, b))});
-  return norm2(cross(ab, ac)) > 1e-24 * longest * longest;
+bool hasArea(const Point3& a, const Point3& b, const Point3& c) {
+  using detail::dot3, detail::sub3;
+  const Point3 ab = sub3(b, a), ac = sub3(c, a), bc = sub3(c, b), n = detail::cross3(ab, ac);
+  const double longest = std::max({dot3(ab, ab), dot3(ac, ac), dot3(bc, bc)});
+  return dot3(n, n) > 1e-24 * longest * longest;
 }
 
 
 // The mesh checked and turned (yaw, then tilt), in model units, with the bounds of the
 // vertices its triangles use.
 struct Turned {
-  std::vector<Vec3> points;
-  Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  std::vector<Point3> points;
+  Point3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   double cy = 1, sy = 0, ct = 1, st = 0;  // cos and sin of yaw and tilt
 };
 
@@ -132,9 +128,9 @@ Result<Turned> turn(const Mesh& mesh, const PlacementOptions& options) {
   }
   // Bounds over vertices that triangles use: stray unreferenced vertices must not move the fit.
   for (uint32_t index : mesh.indices) {
-    for (size_t a = 0; a < 3; ++a) {
-      t.lo[a] = std::min(t.lo[a], t.points[index][a]);
-      t.hi[a] = std::max(t.hi[a], t.points[index][a]);
+    for (int a = 0; a < 3; ++a) {
+      coordinate(t.lo, a) = std::min(coordinate(t.lo, a), coordinate(t.points[index], a));
+      coordinate(t.hi, a) = std::max(coordinate(t.hi, a), coordinate(t.points[index], a));
     }
   }
   return t;
@@ -155,12 +151,12 @@ Result<double> autoScale(const Turned& t, const std::vector<uint32_t>& indices, 
                   "limit for auto-fit");
   double worstA = 0;
   for (uint32_t index : indices) {
-    const Vec3& p = t.points[index];
-    worstA = std::max(worstA, (p[1] - (autoY ? t.lo[1] : 0)) + (p[2] - (autoZ ? t.lo[2] : 0)));
+    const Point3& p = t.points[index];
+    worstA = std::max(worstA, (p.y - (autoY ? t.lo.y : 0)) + (p.z - (autoZ ? t.lo.z : 0)));
   }
   double largest = HUGE_VAL;
   if (worstA > 0) largest = limit / worstA;
-  if (t.hi[0] > t.lo[0]) largest = std::min(largest, card.widthMm / (t.hi[0] - t.lo[0]));
+  if (t.hi.x > t.lo.x) largest = std::min(largest, card.widthMm / (t.hi.x - t.lo.x));
   if (!std::isfinite(largest))
     return Status(ErrorCode::InvalidArgument,
                   "auto-fit: the model has no extent that bounds PlacementOptions.scale");
@@ -205,9 +201,9 @@ Result<PlacedMesh> placeOnCard(const Mesh& mesh, const Card& card,
   auto turnedResult = turn(mesh, options);
   if (!turnedResult.isOk()) return turnedResult.status();
   const Turned& turned = turnedResult.value();
-  const std::vector<Vec3>& rotated = turned.points;
-  const Vec3& lo = turned.lo;
-  const Vec3& hi = turned.hi;
+  const std::vector<Point3>& rotated = turned.points;
+  const Point3& lo = turned.lo;
+  const Point3& hi = turned.hi;
   const double cy = turned.cy, sy = turned.sy, ct = turned.ct, st = turned.st;
   const size_t vertexCount = rotated.size();
   const size_t triangleCount = mesh.indices.size() / 3;
@@ -220,16 +216,16 @@ Result<PlacedMesh> placeOnCard(const Mesh& mesh, const Card& card,
     if (!fitted.isOk()) return fitted.status();
     scale = fitted.value();
   }
-  const Vec3 offset{autoX ? card.widthMm / 2 - scale * (lo[0] + hi[0]) / 2 : options.offsetXMm,
-                    autoY ? -scale * lo[1] : options.offsetYMm,
-                    autoZ ? -scale * lo[2] : options.offsetZMm};
+  const Point3 offset{autoX ? card.widthMm / 2 - scale * (lo.x + hi.x) / 2 : options.offsetXMm,
+                      autoY ? -scale * lo.y : options.offsetYMm,
+                      autoZ ? -scale * lo.z : options.offsetZMm};
 
   PlacedMesh placed;
   placed.scale = scale;
   // Rows of scale * tilt * yaw, then the offset column; stored column by column.
-  const double rows[3][4] = {{scale * cy, 0, scale * sy, offset[0]},
-                             {scale * st * sy, scale * ct, -scale * st * cy, offset[1]},
-                             {-scale * ct * sy, scale * st, scale * ct * cy, offset[2]}};
+  const double rows[3][4] = {{scale * cy, 0, scale * sy, offset.x},
+                             {scale * st * sy, scale * ct, -scale * st * cy, offset.y},
+                             {-scale * ct * sy, scale * st, scale * ct * cy, offset.z}};
   for (size_t column = 0; column < 4; ++column) {
     for (size_t row = 0; row < 3; ++row) placed.modelToCardMm[4 * column + row] = rows[row][column] + 0.0;  // no -0
     placed.modelToCardMm[4 * column + 3] = column == 3 ? 1 : 0;
@@ -242,12 +238,12 @@ Result<PlacedMesh> placeOnCard(const Mesh& mesh, const Card& card,
     return std::fabs(value - bound) < tolerance ? bound : value;
   };
   auto cardPoint = [&](uint32_t v) {
-    const Vec3& p = rotated[v];
-    return Vec3{snap(snap(scale * p[0] + offset[0], 0), card.widthMm),
-                snap(scale * p[1] + offset[1], 0), snap(scale * p[2] + offset[2], 0)};
+    const Point3& p = rotated[v];
+    return Point3{snap(snap(scale * p.x + offset.x, 0), card.widthMm), snap(scale * p.y + offset.y, 0),
+                  snap(scale * p.z + offset.z, 0)};
   };
-  auto emit = [&](const Vec3& p) {
-    placed.positions.insert(placed.positions.end(), p.begin(), p.end());
+  auto emit = [&](const Point3& p) {
+    placed.positions.insert(placed.positions.end(), {p.x, p.y, p.z});
     return uint32_t(placed.positions.size() / 3 - 1);
   };
 
@@ -256,10 +252,10 @@ Result<PlacedMesh> placeOnCard(const Mesh& mesh, const Card& card,
   for (size_t t = 0; t < triangleCount; ++t) {
     const uint32_t part = mesh.triangleParts.empty() ? 0 : mesh.triangleParts[t];
     const uint32_t* tri = &mesh.indices[3 * t];
-    std::vector<Vec3> polygon{cardPoint(tri[0]), cardPoint(tri[1]), cardPoint(tri[2])};
+    std::vector<Point3> polygon{cardPoint(tri[0]), cardPoint(tri[1]), cardPoint(tri[2])};
     bool inside = true;
     for (const Plane& plane : planes) {
-      for (const Vec3& p : polygon) inside = inside && plane.distance(p) >= 0;
+      for (const Point3& p : polygon) inside = inside && plane.distance(p) >= 0;
     }
     if (inside) {
       for (size_t k = 0; k < 3; ++k) {
@@ -276,7 +272,7 @@ Result<PlacedMesh> placeOnCard(const Mesh& mesh, const Card& card,
     bool keptAny = false;
     for (size_t k = 1; k + 1 < polygon.size(); ++k) {
       if (!hasArea(polygon[0], polygon[k], polygon[k + 1])) continue;
-      for (const Vec3* p : {&polygon[0], &polygon[k], &polygon[k + 1]}) placed.indices.push_back(emit(*p));
+      for (const Point3* p : {&polygon[0], &polygon[k], &polygon[k + 1]}) placed.indices.push_back(emit(*p));
       placed.triangleParts.push_back(part);
       keptAny = true;
     }

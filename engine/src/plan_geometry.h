@@ -1,5 +1,5 @@
-// Plan-geometry helpers shared by the checks and the builders: 2D vector arithmetic on plan
-// points, oriented rings, segment coverage along a line, and a uniform grid over segments.
+// Plan-geometry helpers shared by the checks and the builders (vector arithmetic is in
+// geometry.h): oriented rings, segment coverage along a line, and a uniform grid over segments.
 #pragma once
 
 #include <cmath>
@@ -10,19 +10,14 @@
 #include <utility>
 #include <vector>
 
+#include "geometry.h"
 #include "popcard/plan.h"
 #include "popcard/status.h"
 
 namespace popcard::detail {
 
-inline PlanPoint sub(PlanPoint a, PlanPoint b) { return {a.x - b.x, a.u - b.u}; }
-inline PlanPoint addScaled(PlanPoint a, PlanPoint d, double s) { return {a.x + d.x * s, a.u + d.u * s}; }
-inline double dot(PlanPoint a, PlanPoint b) { return a.x * b.x + a.u * b.u; }
-inline double cross(PlanPoint a, PlanPoint b) { return a.x * b.u - a.u * b.x; }
-inline double length(PlanPoint a) { return std::hypot(a.x, a.u); }
 /// (min, max) by value (std::minmax returns references, which dangle on temporaries).
 inline std::pair<size_t, size_t> orderedPair(size_t a, size_t b) { return a < b ? std::pair{a, b} : std::pair{b, a}; }
-inline double distance3(Point3 a, Point3 b) { return std::hypot(a.x - b.x, a.y - b.y, a.z - b.z); }
 
 /// "12.345" (3 decimals): for messages.
 inline std::string mm(double v) {
