@@ -173,9 +173,7 @@ bool segmentsTouch(PlanPoint p, PlanPoint q, PlanPoint r, PlanPoint s) {
   if (!pr && !qr && pointSegmentDistance(r, p, q) <= kGraphToleranceMm) return true;
   if (!ps && !qs && pointSegmentDistance(s, p, q) <= kGraphToleranceMm) return true;
   if (pr || ps || qr || qs) return false;
-  const double d1 = cross(sub(q, p), sub(r, p)), d2 = cross(sub(q, p), sub(s, p));
-  const double d3 = cross(sub(s, r), sub(p, r)), d4 = cross(sub(s, r), sub(q, r));
-  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+  return segmentCrossing(p, q, r, s).has_value();
 }
 
 bool crossesRing(const std::vector<PlanPoint>& V, const std::vector<size_t>& ring, PlanPoint p, PlanPoint q) {

@@ -253,13 +253,7 @@ class Checker {
         const Edge& f = edge(other);
         for (PlanPoint v : {f.a, f.b})
           if (detail::pointSegmentDistance(v, e.a, e.b) <= tol_) cutsAt.push_back(detail::dot(t, detail::sub(v, e.a)));
-        const PlanPoint g = detail::sub(f.b, f.a);
-        const double denom = detail::cross(d, g);
-        if (std::fabs(denom) > 1e-12 * len * detail::length(g)) {
-          const double s = detail::cross(detail::sub(f.a, e.a), g) / denom;
-          const double r = detail::cross(detail::sub(f.a, e.a), d) / denom;
-          if (s > 0 && s < 1 && r >= 0 && r <= 1) cutsAt.push_back(s * len);
-        }
+        if (const auto s = detail::segmentCrossing(e.a, e.b, f.a, f.b)) cutsAt.push_back(*s * len);
       }
       std::sort(cutsAt.begin(), cutsAt.end());
       for (size_t i = 0; i + 1 < cutsAt.size(); ++i) {

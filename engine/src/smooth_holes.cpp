@@ -312,14 +312,8 @@ PlanRing fewestEdgeOutline(const PlanRing& points, double pitch) {
   return ring;
 }
 
-bool segmentsCross(PlanPoint a, PlanPoint b, PlanPoint c, PlanPoint d) {
-  const double d1 = cross(sub(b, a), sub(c, a)), d2 = cross(sub(b, a), sub(d, a));
-  const double d3 = cross(sub(d, c), sub(a, c)), d4 = cross(sub(d, c), sub(b, c));
-  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
-}
-
 double segmentDistance(PlanPoint a, PlanPoint b, PlanPoint c, PlanPoint d) {
-  if (segmentsCross(a, b, c, d)) return 0;
+  if (segmentCrossing(a, b, c, d)) return 0;
   return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d), pointSegmentDistance(c, a, b),
                    pointSegmentDistance(d, a, b)});
 }
@@ -463,7 +457,7 @@ bool pathClear(const Plan& plan, const std::vector<PlanPoint>& path, const std::
         if (onPieces(old, midpoint(piece))) continue;
         for (size_t c = 0; c + 1 < path.size(); ++c) {
           const PlanPoint p = path[c], q = path[c + 1];
-          if (segmentsCross(p, q, piece.a, piece.b)) return false;
+          if (segmentCrossing(p, q, piece.a, piece.b)) return false;
           const bool ends = length(sub(p, piece.a)) < kOnTolerance || length(sub(p, piece.b)) < kOnTolerance ||
                             length(sub(q, piece.a)) < kOnTolerance || length(sub(q, piece.b)) < kOnTolerance;
           if (!ends && segmentDistance(p, q, piece.a, piece.b) < kClearancePitches * pitch) return false;
