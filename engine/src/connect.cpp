@@ -127,7 +127,7 @@ void openDown(PlaneGrid& grid, const Maps45& maps, const std::vector<size_t>& op
     while (end + 1 < g.rows && grid.keys[g.cell(i, end + 1)] == v) ++end;
     if (end + 1 >= g.rows) return;
     const int32_t below = grid.keys[g.cell(i, end + 1)];
-    if (below == kHoleKey || isV(below) || levelOf(below) - levelOf(v) != g.topRows - (end + 1)) return;
+    if (!foldsAt(g, v, below, end + 1)) return;
     for (int j = top; j <= end; ++j) {
       const size_t c = g.cell(i, j);
       if (std::fabs(cellDepthMm(g, below, j) - double(maps.depthMm[c])) > gapMm ||

@@ -60,6 +60,19 @@ struct PlaneGrid {
   std::vector<int32_t> keys;  ///< per cell, layout of Maps45; kHoleKey only after cutHoles
 };
 
+/// The row boundary at which a V at depth vLevel pitches and an H at height hLevel pitches
+/// (B is V level 0, F is H level 0) fold onto each other (Lemma D2: hLevel - vLevel ==
+/// topRows - k); it may lie outside the grid.
+inline int foldBoundary(const GridShape& g, int vLevel, int hLevel) { return g.topRows - hLevel + vLevel; }
+
+/// Whether plane keys `upper` (the row above boundary k) and `lower` (below it) are a V and an
+/// H that fold onto each other at row boundary k; no fold where either is a hole.
+inline bool foldsAt(const GridShape& g, int32_t upper, int32_t lower, int k) {
+  if (upper == kHoleKey || lower == kHoleKey || isV(upper) == isV(lower)) return false;
+  const int32_t v = isV(upper) ? upper : lower, h = isV(upper) ? lower : upper;
+  return foldBoundary(g, levelOf(v), levelOf(h)) == k;
+}
+
 /// The depth (z, mm) that plane key shows at the centre of a cell of row j.
 inline double cellDepthMm(const GridShape& g, int32_t key, int j) {
   const double p = g.pitchMm;

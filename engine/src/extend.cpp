@@ -36,13 +36,8 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm) {
   // fold, which may be all that holds a patch.
   const auto onFold = [&](int i, int j) {
     const int32_t here = grid.keys[g.cell(i, j)];
-    const auto folds = [&](int32_t upper, int32_t lower, int boundary) {
-      if (upper == lower || upper == kHoleKey || lower == kHoleKey || isV(upper) == isV(lower)) return false;
-      const int32_t h = isV(upper) ? lower : upper, v = isV(upper) ? upper : lower;
-      return levelOf(h) - levelOf(v) == g.topRows - boundary;
-    };
-    return (j > 0 && folds(grid.keys[g.cell(i, j - 1)], here, j)) ||
-           (j + 1 < g.rows && folds(here, grid.keys[g.cell(i, j + 1)], j + 1));
+    return (j > 0 && foldsAt(g, grid.keys[g.cell(i, j - 1)], here, j)) ||
+           (j + 1 < g.rows && foldsAt(g, here, grid.keys[g.cell(i, j + 1)], j + 1));
   };
   // A cell may join `key` where the model shows there a surface of that plane's orientation and
   // depth, and the plane it has now shows the model badly.

@@ -83,12 +83,12 @@ size_t applyCandidate(PlaneGrid& grid, const Candidate& cand, const LabelGrid& l
       bool ok = false;
       if (cand.wall && isStructureH(band.key)) {
         const int n = levelOf(band.key), m = cand.level;
-        k = g.topRows - n + m;  // H(n) meets V(m) at boundary k (Lemma D2)
-        ok = n >= minW && band.top + minW <= k && k <= band.bottom && g.topRows + m < g.rows;
+        k = foldBoundary(g, m, n);
+        ok = n >= minW && band.top + minW <= k && k <= band.bottom && foldBoundary(g, m, 0) < g.rows;
       } else if (!cand.wall && isStructureV(band.key)) {
         const int m = levelOf(band.key), n = cand.level;
-        k = g.topRows - n + m;
-        ok = m >= minW && band.top < k && k + minW <= band.bottom + 1 && g.topRows - n >= 1;
+        k = foldBoundary(g, m, n);
+        ok = m >= minW && band.top < k && k + minW <= band.bottom + 1 && foldBoundary(g, 0, n) >= 1;
       }
       if (!ok) continue;
       // The target's band if it has one here; else the split that changes least: the lowest
@@ -104,10 +104,10 @@ size_t applyCandidate(PlaneGrid& grid, const Candidate& cand, const LabelGrid& l
       cell = key;
     };
     if (cand.wall) {
-      const int floorRow = g.topRows + cand.level;
+      const int floorRow = foldBoundary(g, cand.level, 0);
       for (int j = split; j < g.rows; ++j) set(j, j < floorRow ? vKey(cand.level) : kFloorKey);
     } else {
-      const int backRow = g.topRows - cand.level;
+      const int backRow = foldBoundary(g, 0, cand.level);
       for (int j = 0; j < split; ++j) set(j, j < backRow ? kBackKey : hKey(cand.level));
     }
   }
@@ -162,7 +162,8 @@ void candidatesFor(int32_t q, const PatchStrength& s, const Patches& p, const st
     if (top < 0) return false;
     // The new fold halves the patch's span here, which divides its bending by up to 16.
     const int k = std::max(top + (bottom + 1 - top) / 2, wall ? top + minW : top + 1);
-    level = wall ? k - g.topRows + levelOf(key) : g.topRows - k + levelOf(key);
+    // The level that folds onto the patch's plane at boundary k.
+    level = wall ? k - foldBoundary(g, 0, levelOf(key)) : foldBoundary(g, levelOf(key), 0) - k;
     return level >= 1;
   };
   const auto add = [&](int first, int last, int centre) {
