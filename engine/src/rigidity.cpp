@@ -8,6 +8,7 @@
 #include <string>
 
 #include "checks_detail.h"
+#include "hinge_graph.h"
 #include "motion_detail.h"
 #include "plan_geometry.h"
 #include "popcard/motion.h"
@@ -69,61 +70,26 @@ struct Outcome {
 
 Outcome rigidityAt(const Plan& plan, const std::vector<Hinge>& hinges, size_t back, size_t floor, double scale, double tol) {
   const size_t n = plan.patches.size();
-  std::vector<std::vector<size_t>> hingesOf(n);
-  for (size_t k = 0; k < hinges.size(); ++k) hingesOf[hinges[k].a].push_back(k), hingesOf[hinges[k].b].push_back(k);
-  const auto other = [&](size_t k, size_t p) { return hinges[k].a == p ? hinges[k].b : hinges[k].a; };
+  HingeGraph<size_t> graph(n);  // a pin is the hinge's index
+  for (size_t k = 0; k < hinges.size(); ++k) graph.join(hinges[k].a, hinges[k].b, k);
   Outcome out;
   std::vector<bool> held(n, false);
   held[back] = held[floor] = true;
-  const auto linesToHeld = [&](size_t p) {
-    std::vector<size_t> lines;
-    for (size_t k : hingesOf[p])
-      if (held[other(k, p)] && std::none_of(lines.begin(), lines.end(), [&](size_t e) { return sameLine(hinges[e], hinges[k], tol); }))
-        lines.push_back(k);
-    return lines;
+  const auto same = [&](size_t e, size_t k) { return sameLine(hinges[e], hinges[k], tol); };
+  const auto rigid = [&](size_t j1, size_t j2, size_t j3) {
+    return independent(hinges[j1], hinges[j2], hinges[j3], scale, tol);
   };
-  for (bool grew = true; grew;) {
-    grew = false;
-    for (size_t p = 0; p < n; ++p) {
-      if (held[p]) continue;
-      const auto toP = linesToHeld(p);
-      if (toP.size() >= 2) {
-        held[p] = grew = true;
-        out.byPaths.push_back(plan.patches[p].id);
-        continue;
-      }
-      if (toP.empty()) continue;
-      for (size_t between : hingesOf[p]) {
-        const size_t q = other(between, p);
-        if (held[q] || held[p]) continue;
-        const auto toQ = linesToHeld(q);
-        bool rigid = false;
-        for (size_t j1 : toP)
-          for (size_t j3 : toQ) rigid = rigid || independent(hinges[j1], hinges[between], hinges[j3], scale, tol);
-        if (!rigid) continue;
-        held[p] = held[q] = grew = true;
-        out.byPaths.push_back(plan.patches[p].id);
-        out.byPaths.push_back(plan.patches[q].id);
-      }
-    }
-  }
-  // The exact test per connected group of what is left (groups meet only through held patches).
-  std::vector<size_t> group(n, SIZE_MAX);
-  for (size_t start = 0; start < n; ++start) {
-    if (held[start] || group[start] != SIZE_MAX) continue;
-    std::vector<size_t> members{start};
-    group[start] = start;
-    for (size_t k = 0; k < members.size(); ++k)
-      for (size_t h : hingesOf[members[k]]) {
-        const size_t q = other(h, members[k]);
-        if (!held[q] && group[q] == SIZE_MAX) group[q] = start, members.push_back(q);
-      }
-    std::sort(members.begin(), members.end());
+  for (size_t p : propagatePaths(graph, held, same, rigid)) out.byPaths.push_back(plan.patches[p].id);
+  // The exact test per connected group of what is left.
+  const FreeGroups groups = freeGroups(graph, held);
+  for (size_t g = 0; g < groups.members.size(); ++g) {
+    const std::vector<size_t>& members = groups.members[g];
+    const std::vector<size_t>& group = groups.groupOf;
     std::map<size_t, Eigen::Index> column;
     for (size_t k = 0; k < members.size(); ++k) column[members[k]] = Eigen::Index(6 * k);
     std::vector<size_t> used;
     for (size_t k = 0; k < hinges.size(); ++k)
-      if (group[hinges[k].a] == start || group[hinges[k].b] == start) used.push_back(k);
+      if (group[hinges[k].a] == g || group[hinges[k].b] == g) used.push_back(k);
     // Velocity of point x of body i: v_i + w_i x x = v_i - [x]_x w_i; each hinge endpoint
     // equates the velocities of its two bodies.
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(std::max<Eigen::Index>(Eigen::Index(6 * used.size()), 1),
@@ -142,21 +108,29 @@ Outcome rigidityAt(const Plan& plan, const std::vector<Hinge>& hinges, size_t ba
         }
         row += 3;
       }
-    const Eigen::BDCSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
-    const auto& sigma = svd.singularValues();
-    const double sigmaMax = sigma.size() > 0 ? sigma(0) : 0;
-    Eigen::Index rank = 0;
-    for (Eigen::Index k = 0; k < sigma.size(); ++k)
-      if (sigma(k) > 1e-9 * sigmaMax) ++rank;
-    const Eigen::MatrixXd null = svd.matrixV().rightCols(a.cols() - rank);
-    out.dof += int(null.cols());
-    for (size_t k = 0; k < members.size(); ++k)
-      if (null.middleRows(Eigen::Index(6 * k), 6).norm() > 1e-7) out.movable.push_back(plan.patches[members[k]].id);
+    const Mobility free = mobility(a, 6);
+    out.dof += free.degreesOfFreedom;
+    for (size_t k : free.moving) out.movable.push_back(plan.patches[members[k]].id);
   }
   return out;
 }
 
 }  // namespace
+
+Mobility mobility(const Eigen::MatrixXd& a, Eigen::Index perBody) {
+  const Eigen::BDCSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
+  const auto& sigma = svd.singularValues();
+  const double sigmaMax = sigma.size() > 0 ? sigma(0) : 0;
+  Eigen::Index rank = 0;
+  for (Eigen::Index k = 0; k < sigma.size(); ++k)
+    if (sigma(k) > 1e-9 * sigmaMax) ++rank;
+  const Eigen::MatrixXd null = svd.matrixV().rightCols(a.cols() - rank);
+  Mobility out;
+  out.degreesOfFreedom = int(null.cols());
+  for (Eigen::Index k = 0; k * perBody < a.cols(); ++k)
+    if (null.middleRows(k * perBody, perBody).norm() > 1e-7) out.moving.push_back(size_t(k));
+  return out;
+}
 
 Result<StabilityReport> checkRigidity(const Plan& plan, const CheckOptions& options) {
   if (Status s = validateAngles(options); !s.isOk()) return s;

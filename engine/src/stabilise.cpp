@@ -15,6 +15,7 @@
 #include <unordered_map>
 
 #include "design_stages.h"
+#include "hinge_graph.h"
 
 namespace popcard::detail {
 
@@ -26,15 +27,12 @@ struct Pin {
   bool operator!=(const Pin& o) const { return !(*this == o); }
 };
 
-struct Edge {
-  int32_t other = 0;
-  Pin pin;
-};
+using FoldGraph = HingeGraph<Pin>;
 
 // Hinges between patches: a pair of patches meets in one line, so one pin per pair; it counts
 // when one of its fold runs (a maximal x-run along one row boundary, as planFromGrid draws the
 // folds) is at least minFoldCells long.
-std::vector<std::vector<Edge>> foldGraph(const Patches& p, int minFoldCells) {
+FoldGraph foldGraph(const Patches& p, int minFoldCells) {
   const GridShape& g = p.shape;
   const auto& labels = p.labels.labels;
   struct Hinge {
@@ -55,7 +53,7 @@ std::vector<std::vector<Edge>> foldGraph(const Patches& p, int minFoldCells) {
           const int32_t ka = p.keyOf[size_t(a)], kb = p.keyOf[size_t(b)];
           if (isV(ka) != isV(kb)) {
             const int32_t m = levelOf(isV(ka) ? ka : kb), h = levelOf(isV(ka) ? kb : ka);
-            if (h - m == g.topRows - j) {
+            if (foldBoundary(g, m, h) == j) {
               key = std::min(a, b) * n + std::max(a, b);
               pin = {h, m};
             }
@@ -75,68 +73,25 @@ std::vector<std::vector<Edge>> foldGraph(const Patches& p, int minFoldCells) {
       if (key >= 0) hinges[key].pin = pin;
     }
   }
-  std::vector<std::vector<Edge>> graph(p.patches.size());
+  FoldGraph graph(p.patches.size());
   // Sorted keys keep the adjacency order, hence the whole design, deterministic.
   std::vector<int64_t> keys;
   for (const auto& [key, hg] : hinges)
     if (hg.longest >= std::max(1, minFoldCells)) keys.push_back(key);
   std::sort(keys.begin(), keys.end());
-  for (int64_t key : keys) {
-    const int32_t a = int32_t(key / n), b = int32_t(key % n);
-    const Pin pin = hinges[key].pin;
-    graph[size_t(a)].push_back({b, pin});
-    graph[size_t(b)].push_back({a, pin});
-  }
+  for (int64_t key : keys) graph.join(size_t(key / n), size_t(key % n), hinges[key].pin);
   return graph;
 }
 
-// The single pin by which a patch hangs from S, or whether it has two distinct ones.
-struct Anchors {
-  int count = 0;  // distinct pins to stable patches, capped at 2
-  Pin first;
-};
-Anchors anchorsOf(const std::vector<Edge>& edges, const std::vector<bool>& rigid) {
-  Anchors a;
-  for (const Edge& e : edges) {
-    if (!rigid[size_t(e.other)]) continue;
-    if (a.count == 0) {
-      a.first = e.pin;
-      a.count = 1;
-    } else if (e.pin != a.first) {
-      a.count = 2;
-      break;
-    }
-  }
-  return a;
-}
+bool samePin(const Pin& a, const Pin& b) { return a == b; }
+// p and q of a 2-path are perpendicular (one V, one H), so its pins are collinear only when
+// two coincide, and J1 = J3 would put p and q in one plane.
+bool rigidPath(const Pin& j1, const Pin& j2, const Pin& j3) { return j1 != j2 && j3 != j2; }
 
-std::vector<bool> propagate(const std::vector<std::vector<Edge>>& graph) {
-  std::vector<bool> rigid(graph.size(), false);
+std::vector<bool> propagate(const FoldGraph& graph) {
+  std::vector<bool> rigid(graph.links.size(), false);
   rigid[0] = rigid[1] = true;
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (size_t p = 2; p < graph.size(); ++p) {
-      if (rigid[p]) continue;
-      const Anchors a = anchorsOf(graph[p], rigid);
-      if (a.count == 2) {  // a 1-path
-        rigid[p] = changed = true;
-        continue;
-      }
-      if (a.count == 0) continue;
-      // A 2-path p - q: J1 (p to S), J2 (p to q), J3 (q to S). p and q are perpendicular, so
-      // the pins are collinear only when two coincide.
-      for (const Edge& e : graph[p]) {
-        if (rigid[size_t(e.other)] || e.pin == a.first) continue;
-        bool found = false;
-        for (const Edge& f : graph[size_t(e.other)])
-          if (rigid[size_t(f.other)] && f.pin != e.pin) found = true;
-        if (found) {
-          rigid[p] = rigid[size_t(e.other)] = changed = true;
-          break;
-        }
-      }
-    }
-  }
+  propagatePaths(graph, rigid, samePin, rigidPath);
   return rigid;
 }
 
@@ -203,10 +158,10 @@ class Supporter {
     for (int c = o.first; c <= o.last; ++c) {
       const auto [top, bottom] = span(o.patch, c);
       if (o.leg) {
-        const int floorRow = g_.topRows + levelOf(key);  // boundary u = -d
+        const int floorRow = foldBoundary(g_, levelOf(key), 0);  // boundary u = -d
         for (int j = bottom + 1; j < g_.rows; ++j) grid_.keys[g_.cell(c, j)] = j < floorRow ? key : kFloorKey;
       } else {
-        const int backRow = g_.topRows - levelOf(key);  // boundary u = h
+        const int backRow = foldBoundary(g_, 0, levelOf(key));  // boundary u = h
         for (int j = 0; j < top; ++j) grid_.keys[g_.cell(c, j)] = j < backRow ? kBackKey : key;
       }
     }
@@ -236,11 +191,11 @@ class Supporter {
     const auto [top, bottom] = span(q, c);
     long d = 0;
     if (leg) {
-      const int floorRow = g_.topRows + levelOf(key);
+      const int floorRow = foldBoundary(g_, levelOf(key), 0);
       d += floorRow - bottom - 1;
       for (int j = floorRow; j < g_.rows; ++j) d += grid_.keys[g_.cell(c, j)] != kFloorKey;
     } else {
-      const int backRow = g_.topRows - levelOf(key);
+      const int backRow = foldBoundary(g_, 0, levelOf(key));
       d += top - backRow;
       for (int j = 0; j < backRow; ++j) d += grid_.keys[g_.cell(c, j)] != kBackKey;
     }
@@ -286,10 +241,10 @@ StabiliseOutcome stabilise(PlaneGrid& grid, const std::vector<Strip>& strips, co
     Supporter supporter(grid, patches, settings);
     // One option per unstable patch hanging from S: support it, or a neighbour (see top).
     std::vector<Option> options;
-    for (size_t p = 2; p < graph.size(); ++p) {
+    for (size_t p = 2; p < graph.links.size(); ++p) {
       if (rigid[p]) continue;
-      const Anchors a = anchorsOf(graph[p], rigid);
-      if (a.count == 0) continue;
+      const std::vector<Pin> anchors = pinsToHeld(graph, p, rigid, samePin, 1);
+      if (anchors.empty()) continue;
       Option bestOption{0, true, 0, 0, -1};
       const auto consider = [&](int32_t q) {
         const bool leg = isV(patches.keyOf[size_t(q)]);
@@ -297,9 +252,9 @@ StabiliseOutcome stabilise(PlaneGrid& grid, const std::vector<Strip>& strips, co
         if (o.damage >= 0 && (bestOption.damage < 0 || o.damage < bestOption.damage)) bestOption = o;
       };
       const bool isVPatch = isV(patches.keyOf[p]);
-      if (isVPatch ? a.first.n != 0 : a.first.m != 0) consider(int32_t(p));
-      for (const Edge& e : graph[p])
-        if (!rigid[size_t(e.other)] && e.pin != a.first) consider(e.other);
+      if (isVPatch ? anchors[0].n != 0 : anchors[0].m != 0) consider(int32_t(p));
+      for (const auto& e : graph.links[p])
+        if (!rigid[e.other] && e.pin != anchors[0]) consider(int32_t(e.other));
       if (bestOption.damage >= 0) options.push_back(bestOption);
     }
     std::stable_sort(options.begin(), options.end(),

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "checks_detail.h"
+#include "hinge_graph.h"
 #include "plan_geometry.h"
 #include "popcard/checks.h"
 
@@ -70,70 +71,35 @@ Result<StabilityReport> checkStability(const Plan& plan, const CheckOptions& opt
     const Point3 p = fa.map(f.a);
     addDistinct(pins[detail::orderedPair(ia->second, ib->second)], {p.y, p.z}, tol);
   }
-  std::vector<std::vector<std::pair<size_t, const std::vector<Pin>*>>> neighbours(n);
-  for (const auto& [pair, list] : pins) {
-    neighbours[pair.first].push_back({pair.second, &list});
-    neighbours[pair.second].push_back({pair.first, &list});
-  }
+  detail::HingeGraph<Pin> graph(n);
+  for (const auto& [pair, list] : pins)
+    for (const Pin& pin : list) graph.join(pair.first, pair.second, pin);
 
   StabilityReport report;
   std::vector<bool> held(n, false);
   held[index.value().back] = held[index.value().floor] = true;
-  const auto pinsToHeld = [&](size_t p) {
-    std::vector<Pin> found;
-    for (const auto& [q, list] : neighbours[p])
-      if (held[q])
-        for (const Pin& pin : *list) addDistinct(found, pin, tol);
-    return found;
-  };
   // 1-/2-path propagation (spec 2.9): cheap, and it shrinks the matrix problem.
-  for (bool grew = true; grew;) {
-    grew = false;
-    for (size_t p = 0; p < n; ++p) {
-      if (held[p]) continue;
-      if (pinsToHeld(p).size() >= 2) {
-        held[p] = grew = true;
-        report.stableByPaths.push_back(plan.patches[p].id);
-        continue;
-      }
-      for (const auto& [q, between] : neighbours[p]) {
-        if (held[q] || held[p]) continue;
-        const auto j1s = pinsToHeld(p), j3s = pinsToHeld(q);
-        bool rigid = false;
-        for (const Pin& j1 : j1s)
-          for (const Pin& j2 : *between)
-            for (const Pin& j3 : j3s) rigid = rigid || nonCollinear(j1, j2, j3, tol);
-        if (rigid) {
-          held[p] = held[q] = grew = true;
-          report.stableByPaths.push_back(plan.patches[p].id);
-          report.stableByPaths.push_back(plan.patches[q].id);
-        }
-      }
-    }
-  }
+  const auto same = [tol](const Pin& a, const Pin& b) { return samePin(a, b, tol); };
+  const auto rigid = [tol](const Pin& j1, const Pin& j2, const Pin& j3) { return nonCollinear(j1, j2, j3, tol); };
+  for (size_t p : detail::propagatePaths(graph, held, same, rigid)) report.stableByPaths.push_back(plan.patches[p].id);
 
-  // Exact test (Theorem D6) on each connected group of the remaining patches: groups only meet
-  // through held patches, whose velocity is zero, so the matrix is block-diagonal by group.
-  std::vector<size_t> group(n, SIZE_MAX);
-  for (size_t start = 0; start < n; ++start) {
-    if (held[start] || group[start] != SIZE_MAX) continue;
-    std::vector<size_t> members{start};
-    group[start] = start;
-    for (size_t k = 0; k < members.size(); ++k)
-      for (const auto& [q, list] : neighbours[members[k]])
-        if (!held[q] && group[q] == SIZE_MAX) group[q] = start, members.push_back(q);
-    std::sort(members.begin(), members.end());
+  // Exact test (Theorem D6) on each connected group of the remaining patches: the matrix is
+  // block-diagonal by group.
+  const detail::FreeGroups groups = detail::freeGroups(graph, held);
+  for (size_t g = 0; g < groups.members.size(); ++g) {
+    const std::vector<size_t>& members = groups.members[g];
+    const std::vector<size_t>& group = groups.groupOf;
     std::map<size_t, Eigen::Index> column;
     for (size_t k = 0; k < members.size(); ++k) column[members[k]] = Eigen::Index(3 * k);
 
     // v_i(P) = (a_i - w_i z, b_i + w_i y); each pin equates the velocities of its two bodies.
     Eigen::Index rowCount = 0;
     for (const auto& [pair, list] : pins)
-      if (group[pair.first] == start || group[pair.second] == start) rowCount += 2 * Eigen::Index(list.size());
+      if (group[pair.first] == g || group[pair.second] == g) rowCount += 2 * Eigen::Index(list.size());
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(std::max<Eigen::Index>(rowCount, 1), Eigen::Index(3 * members.size()));
     Eigen::Index row = 0;
     for (const auto& [pair, list] : pins) {
-      if (group[pair.first] != start && group[pair.second] != start) continue;
+      if (group[pair.first] != g && group[pair.second] != g) continue;
       for (const Pin& pin : list) {
         const double y = pin.y / scaleMm, z = pin.z / scaleMm;
         for (const auto& [body, sign] : {std::pair<size_t, double>{pair.first, 1.0}, {pair.second, -1.0}}) {
@@ -147,16 +113,9 @@ Result<StabilityReport> checkStability(const Plan& plan, const CheckOptions& opt
         row += 2;
       }
     }
-    const Eigen::BDCSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
-    const auto& sigma = svd.singularValues();
-    const double sigmaMax = sigma.size() > 0 ? sigma(0) : 0;
-    Eigen::Index rank = 0;
-    for (Eigen::Index k = 0; k < sigma.size(); ++k)
-      if (sigma(k) > 1e-9 * sigmaMax) ++rank;
-    const Eigen::MatrixXd null = svd.matrixV().rightCols(a.cols() - rank);
-    report.degreesOfFreedom += int(null.cols());
-    for (size_t k = 0; k < members.size(); ++k)
-      if (null.middleRows(Eigen::Index(3 * k), 3).norm() > 1e-7) report.movablePatches.push_back(plan.patches[members[k]].id);
+    const detail::Mobility free = detail::mobility(a, 3);
+    report.degreesOfFreedom += free.degreesOfFreedom;
+    for (size_t k : free.moving) report.movablePatches.push_back(plan.patches[members[k]].id);
   }
   std::sort(report.movablePatches.begin(), report.movablePatches.end());
   report.stable = report.movablePatches.empty();
