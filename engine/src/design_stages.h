@@ -199,6 +199,15 @@ PlaneGrid sliceStrips(const Maps45& maps, const SliceGuides& guides, const GridS
                       const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings,
                       const std::vector<bool>& carryStrip = {});
 
+/// The cost sliceStrips' staircase DP gives `keys` (a plane key per row) as the column of
+/// `strip`, sliced as a box or not, beside a left strip whose column is leftKeys (empty: none,
+/// the strip is the first), summed as the DP sums it; infinite for a column the DP's moves
+/// cannot make (bands narrower than minWidthCells are not checked). For tests that check the
+/// DP against every staircase.
+double staircaseCost(const Maps45& maps, const SliceGuides& guides, const GridShape& shape, const Strip& strip,
+                     bool box, const SliceSettings& settings, const std::vector<int32_t>& leftKeys,
+                     const std::vector<int32_t>& keys);
+
 /// Spec 3.6: patches are the 4-connected components of equal plane keys (B and F are one
 /// each, since row 0 is always back and the last row always floor). Ids: B 0, F 1, then in
 /// order of first cell.

@@ -170,21 +170,51 @@ class StaircaseDp {
   StaircaseDp(const GridShape& shape, bool box, const SliceSettings& settings)
       : g_(shape), box_(box), sides_(box ? kBoxSides : kStaircaseSides), bandRows_(shape.minWidthCells), settings_(settings) {}
 
+  // The cost the DP gives the column `keys` (one key per row), summed as the DP sums it: each
+  // row's plane, each fold's cost, a cut cost where the column leaves the left strip's; infinite
+  // for a column the DP cannot make by its moves (band widths are not checked).
+  double pathCost(const StripProfile& profile, const std::vector<int32_t>& left, const std::vector<int32_t>& keys) {
+    start(profile, left);
+    double c = 0;
+    int st = -1;
+    for (int j = 0; j < g_.rows && c != kInf; ++j) {
+      prepareRow(j, left);
+      const int s = j % bandRows_, to = stateOfKey(j, keys[size_t(j)]);
+      if (to < 0) return kInf;
+      const double row = to == floorState_ ? floorCosts_[size_t(s)] : rowCost(s, to / levels_, to % levels_);
+      if (j == 0) {
+        if (to != index(0, 0)) return kInf;
+        c = row;
+        st = to;
+        continue;
+      }
+      const int mode = st == floorState_ ? 2 : st / levels_, m = st % levels_;
+      if (to == st && mode != 1) {
+        // the same V, or F
+      } else if (mode == 0 && to == floorState_ && m == j - g_.topRows) {
+        c = afterVFold(c, j, m);
+      } else if (mode == 0 && m != j - g_.topRows && to == index(1, m) && (m == 0 || !box_)) {
+        c = afterVFold(c, j, m);
+      } else if (mode == 1 && to == index(1, m + 1)) {
+        // the same H, one level deeper at this row's top
+      } else if (mode == 1 && to == index(0, m + 1)) {
+        c = afterHFold(c, j, m);
+      } else {
+        return kInf;
+      }
+      c += row;
+      if (leftState_[size_t(j - 1)] == st && leftState_[size_t(j)] != to) c += settings_.cutCostMm2;
+      st = to;
+    }
+    return st == floorState_ ? c : kInf;
+  }
+
   // keysOut[j]: the plane key of row j. left[j]: the key of the same row in the strip to the
   // left, or -1. A structure plane much deeper than the strip's deepest model point can only
   // add error, so levels stop a few bands beyond it (this halves the DP on typical models).
   void solve(const StripProfile& profile, const std::vector<int32_t>& left, std::vector<int32_t>& keysOut) {
-    profile_ = &profile;
+    start(profile, left);
     const int rows = g_.rows;
-    levels_ = std::min(g_.closedCells + 1, int(std::ceil(profile.deepestMm / g_.pitchMm)) + 2 * bandRows_ + 2);
-    floorState_ = 2 * levels_;
-    stateCount_ = floorState_ + 1;
-    leftState_.resize(size_t(rows));
-    for (int j = 0; j < rows; ++j) leftState_[size_t(j)] = stateOfKey(j, left[size_t(j)]);
-    // Row costs run w rows ahead of the DP, for the bands entered at the current row.
-    vCosts_.assign(size_t(bandRows_) * size_t(levels_), kInf);
-    hCosts_.assign(size_t(bandRows_) * size_t(levels_), kInf);
-    floorCosts_.assign(size_t(bandRows_), kInf);
     landing_.assign(size_t(bandRows_) * size_t(stateCount_), kInf);
     landingFrom_.assign(size_t(bandRows_) * size_t(stateCount_), 0);
     back_.resize(size_t(rows) * size_t(stateCount_));
@@ -233,6 +263,18 @@ class StaircaseDp {
   }
 
  private:
+  void start(const StripProfile& profile, const std::vector<int32_t>& left) {
+    profile_ = &profile;
+    levels_ = std::min(g_.closedCells + 1, int(std::ceil(profile.deepestMm / g_.pitchMm)) + 2 * bandRows_ + 2);
+    floorState_ = 2 * levels_;
+    stateCount_ = floorState_ + 1;
+    leftState_.resize(size_t(g_.rows));
+    for (int j = 0; j < g_.rows; ++j) leftState_[size_t(j)] = stateOfKey(j, left[size_t(j)]);
+    // Row costs run w rows ahead of the DP, for the bands entered at the current row.
+    vCosts_.assign(size_t(bandRows_) * size_t(levels_), kInf);
+    hCosts_.assign(size_t(bandRows_) * size_t(levels_), kInf);
+    floorCosts_.assign(size_t(bandRows_), kInf);
+  }
   int index(int mode, int level) const { return mode * levels_ + level; }
   // The cost of plane (mode, m) in the row prepared in slot s (row j is in slot j mod w).
   double rowCost(int s, int mode, int m) const {
@@ -353,30 +395,39 @@ class StaircaseDp {
     }
   }
 
+  // Path cost c plus the fold at the boundary above row j, leaving V level m (to an H, or to F
+  // when m == j - topRows: the last V meets the floor at u = -d): a fold is a crease in the
+  // 45-degree view, a false one off the model's contours; leaving B hides the model above
+  // (hiddenAbove); a new H band pays bandCost, F none. Added in this order, which the designs
+  // were tuned with.
+  double afterVFold(double c, int j, int m) const {
+    if (m != j - g_.topRows) c += settings_.bandCostMm2;
+    return c + (m == 0 ? hiddenAbove(j) : 0) + foldCost(j);
+  }
+  // Likewise leaving an H whose level at row j - 1's top is m, for a V band at level m + 1: its
+  // top is a step in the front view too, at front row j - (m + 1).
+  double afterHFold(double c, int j, int m) const {
+    const int k = j - (m + 1);
+    return c + settings_.bandCostMm2 + foldCost(j) +
+           settings_.contourCostMm2 * (1 - (k >= 0 ? profile_->contourFront[size_t(k)] : 0.0));
+  }
+  double foldCost(int j) const { return settings_.contourCostMm2 * (1 - profile_->contour45[size_t(j)]); }
+
   // A box needs no band counter: its structure H is the one after B and its structure V the
   // one after that H, so it only forbids V -> structure H.
   void expand(int j, int st, int mode, int m, double c) {
-    const double bandCost = settings_.bandCostMm2;
     alignedAbove_ = leftState_[size_t(j - 1)] == st;
-    // A fold is a crease in the 45-degree view; off the model's contours it is a false one.
-    const double fold = settings_.contourCostMm2 * (1 - profile_->contour45[size_t(j)]);
     if (mode == 0) {
       relax(j, st, st, rowCost(slot_, 0, m), c);
-      // V -> H at the boundary above row j: the H starts at level m; it is F when it lies on
-      // the floor plane (the last V meets the floor at u = -d).
-      const double leaving = m == 0 ? hiddenAbove(j) : 0;
       if (m == j - g_.topRows)
-        relax(j, st, floorState_, floorCosts_[size_t(slot_)], c + leaving + fold);
+        relax(j, st, floorState_, floorCosts_[size_t(slot_)], afterVFold(c, j, m));
       else if (m == 0 || !box_)
-        enter(j, st, 1, m, c + bandCost + leaving + fold);
+        enter(j, st, 1, m, afterVFold(c, j, m));
       return;
     }
     if (m + 1 >= levels_) return;
     relax(j, st, index(1, m + 1), rowCost(slot_, 1, m + 1), c);
-    // H -> V: the new V's top is a step in the front view too, at front row j - (m + 1).
-    const int k = j - (m + 1);
-    const double step = settings_.contourCostMm2 * (1 - (k >= 0 ? profile_->contourFront[size_t(k)] : 0.0));
-    enter(j, st, 0, m + 1, c + bandCost + fold + step);
+    enter(j, st, 0, m + 1, afterHFold(c, j, m));
   }
 
   const GridShape& g_;
@@ -438,6 +489,20 @@ std::vector<bool> enclosedFrontOpenings(const Maps45& maps) {
   const std::vector<bool> outside = reachedFromBorder(front, open);
   for (size_t c = 0; c < open.size(); ++c) open[c] = open[c] && !outside[c];
   return open;
+}
+
+// What a strip whose column is `keys` shows its right neighbour: s per row, and its V bands
+// tiling the front view.
+void shownBeside(const GridShape& shape, int frontRows, const std::vector<int32_t>& keys, std::vector<double>& view45,
+                 std::vector<double>& front) {
+  view45.assign(size_t(shape.rows), 0.0);
+  front.assign(size_t(frontRows), 0.0);
+  for (int j = 0; j < shape.rows; ++j) {
+    const int32_t key = keys[size_t(j)];
+    view45[size_t(j)] = cellDepthMm(shape, key, j);
+    const int m = isV(key) ? levelOf(key) : 0;
+    if (m > 0 && j >= m && j - m < frontRows) front[size_t(j - m)] = m * shape.pitchMm;
+  }
 }
 
 StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& strip, const SliceGuides& guides,
@@ -558,17 +623,18 @@ PlaneGrid sliceStrips(const Maps45& maps, const SliceGuides& guides, const GridS
     for (int j = 0; j < shape.rows; ++j)
       for (int i = strip.first; i <= strip.last; ++i) grid.keys[shape.cell(i, j)] = keys[size_t(j)];
     left = keys;
-    // What this strip shows, for the next: s per row, and its V bands tiling the front view.
-    left45.assign(size_t(shape.rows), 0.0);
-    leftFront.assign(size_t(maps.frontRows), 0.0);
-    for (int j = 0; j < shape.rows; ++j) {
-      const int32_t key = keys[size_t(j)];
-      left45[size_t(j)] = cellDepthMm(shape, key, j);
-      const int m = isV(key) ? levelOf(key) : 0;
-      if (m > 0 && j >= m && j - m < maps.frontRows) leftFront[size_t(j - m)] = m * shape.pitchMm;
-    }
+    shownBeside(shape, maps.frontRows, keys, left45, leftFront);
   }
   return grid;
+}
+
+double staircaseCost(const Maps45& maps, const SliceGuides& guides, const GridShape& shape, const Strip& strip,
+                     bool box, const SliceSettings& settings, const std::vector<int32_t>& leftKeys,
+                     const std::vector<int32_t>& keys) {
+  StripProfile profile = profileOf(maps, shape, strip, guides, false);
+  if (!leftKeys.empty()) shownBeside(shape, maps.frontRows, leftKeys, profile.left45, profile.leftFront);
+  const std::vector<int32_t> left = leftKeys.empty() ? std::vector<int32_t>(size_t(shape.rows), -1) : leftKeys;
+  return StaircaseDp(shape, box, settings).pathCost(profile, left, keys);
 }
 
 }  // namespace popcard::detail
