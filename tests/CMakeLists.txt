@@ -20,6 +20,7 @@ set(POPCARD_TEST_SUITES
   grade
   colour
   vstage
+  stages
 )
 
 set(test_sources test_main.cpp)
