@@ -285,3 +285,52 @@ TEST_CASE("the staircase DP finds a least-cost staircase of every small strip (b
   CHECK(staircases > 8 * 800);  // the strips have real choices
   CHECK(most >= 50);
 }
+
+TEST_CASE("cutHoles cuts a window of 8 cells out of a wall, and leaves one of 6 solid", "[stages]") {
+  // 8 columns, 10 rows, topRows 7, w_min 1. Every column is B (row 0), H6 (row 1), V1 (rows
+  // 2-7), F (rows 8-9): folds at boundaries 1 (6 - 0 == 7 - 1), 2 (6 - 1 == 7 - 2) and 8. The
+  // model is a wall at depth 1 mm on rows 2-7 under its top (row 1), with a window on rows 4-5,
+  // columns 2-5, through which both views see the back. Those 8 cells are at least w_min inside
+  // V1 (rows 3-6 and columns 1-6 are all V1), below the model's top, 1 mm > gap 0.5 off the
+  // model, and the window is enclosed by the model (no path past it to the card's edge): one
+  // opening of 8 = 2 (2 w_min)^2 cells, cut (kHoleKey). Nothing opens below it: F shows the
+  // wall's rows 6-7 at s = -0.5, 0.5, not within the gap of 1. A window of columns 2-4 (6
+  // cells) is below two 2 w_min squares and stays solid.
+  const auto wall = [](int lastWindowColumn) {
+    Maps45 maps = baseMaps(8, 10, 7);
+    for (int i = 0; i < 8; ++i) {
+      showModel(maps, i, 1, 0.5, 1, 0);
+      for (int j = 2; j <= 7; ++j) {
+        const bool window = i >= 2 && i <= lastWindowColumn && (j == 4 || j == 5);
+        if (!window) showModel(maps, i, j, 1, 0, 1);
+      }
+      for (int k = 1; k <= 6; ++k) {
+        const bool window = i >= 2 && i <= lastWindowColumn && (k == 3 || k == 4);
+        maps.frontDepthMm[size_t(k) * 8 + size_t(i)] = window ? 0.0f : 1.0f;
+      }
+    }
+    return maps;
+  };
+  const std::vector<int32_t> column{B, H(6), V(1), V(1), V(1), V(1), V(1), V(1), F, F};
+  {
+    const Maps45 maps = wall(5);
+    const GridShape g = shapeOf(maps, 7, 10, 1);
+    PlaneGrid grid = uniformGrid(g, column);
+    const std::vector<Hole> holes = cutHoles(grid, maps, openingGuides(maps), 0.5);
+    REQUIRE(holes.size() == 1);
+    CHECK(holes[0].first == 2);
+    CHECK(holes[0].last == 5);
+    CHECK(holes[0].cells == 8);
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 8; ++i) {
+        const bool window = i >= 2 && i <= 5 && (j == 4 || j == 5);
+        INFO("cell " << i << ", " << j);
+        CHECK(grid.keys[g.cell(i, j)] == (window ? kHoleKey : column[size_t(j)]));
+      }
+  }
+  const Maps45 maps = wall(4);
+  PlaneGrid grid = uniformGrid(shapeOf(maps, 7, 10, 1), column);
+  const PlaneGrid before = grid;
+  CHECK(cutHoles(grid, maps, openingGuides(maps), 0.5).empty());
+  CHECK(grid.keys == before.keys);
+}
