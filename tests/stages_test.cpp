@@ -334,3 +334,44 @@ TEST_CASE("cutHoles cuts a window of 8 cells out of a wall, and leaves one of 6 
   CHECK(cutHoles(grid, maps, openingGuides(maps), 0.5).empty());
   CHECK(grid.keys == before.keys);
 }
+
+TEST_CASE("addSills folds a flap out of the V under an opening, held by a post to the H above", "[stages]") {
+  // 6 columns, 11 rows, topRows 6, w_min 1, pitch 1: every column B (row 0), H5 (rows 1-3: the
+  // ring's top, shown exactly: s = j - 0.5), V3 (rows 4-8: its front wall at depth 3), F (rows
+  // 9-10), with an opening cut on rows 4-5 of columns 1-4 (both views see the back there). Under
+  // it, row 6 shows a surface facing up at depth 3, height 3 - 0.5 = 2.5 mm (the ring's inner
+  // bottom), which V3 cannot show. An H within the surface tolerance (1 mm) of 2.5 mm is level
+  // 2 or 3; level 2 comes first. The flap H2 folds onto V3 at boundary 7 (2 - 3 == 6 - 7) and
+  // its back edge is at depth 1 (the contour jump, 2 mm, less a pitch), boundary 5: rows 5-6 of
+  // columns 1-4. The post V1, at the flap's first column (both ends hide the same 2 cells of
+  // H5), rises from row 4 to boundary 2, where H5 is 1 deep (5 - 1 == 6 - 2). The flap shows 4
+  // cells V3 did not, the post hides 2 of H5: kept, 11 cells changed.
+  Maps45 maps = baseMaps(6, 11, 6);
+  const auto opening = [](int i, int j) { return i >= 1 && i <= 4 && (j == 4 || j == 5); };
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 1; j <= 3; ++j) showModel(maps, i, j, j - 0.5, 1, 0);
+    for (int j = 4; j <= 8; ++j)
+      if (!opening(i, j)) showModel(maps, i, j, 3, 0, 1);
+    if (i >= 1 && i <= 4) showModel(maps, i, 6, 3, 1, 0);
+  }
+  const GridShape g = shapeOf(maps, 6, 12, 1);
+  PlaneGrid grid = uniformGrid(g, {B, H(5), H(5), H(5), V(3), V(3), V(3), V(3), V(3), F, F});
+  for (int i = 1; i <= 4; ++i)
+    for (int j = 4; j <= 5; ++j) grid.keys[g.cell(i, j)] = kHoleKey;
+  const PlaneGrid before = grid;
+  const std::vector<Sill> sills = addSills(grid, maps, false);
+  REQUIRE(sills.size() == 1);
+  const Sill& s = sills[0];
+  CHECK(s.first == 1);
+  CHECK(s.last == 4);
+  CHECK(s.postFirst == 1);
+  CHECK(s.postLast == 1);
+  CHECK(s.heightMm == 2);
+  CHECK(s.backDepthMm == 1);
+  CHECK(s.cells == 11);
+  const int32_t O = kHoleKey;
+  CHECK(columnOf(grid, 1) == std::vector<int32_t>{B, H(5), V(1), V(1), V(1), H(2), H(2), V(3), V(3), F, F});
+  for (int i = 2; i <= 4; ++i) CHECK(columnOf(grid, i) == std::vector<int32_t>{B, H(5), H(5), H(5), O, H(2), H(2), V(3), V(3), F, F});
+  CHECK(columnOf(grid, 0) == columnOf(before, 0));
+  CHECK(columnOf(grid, 5) == columnOf(before, 5));
+}
