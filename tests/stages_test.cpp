@@ -12,6 +12,7 @@
 
 #include "contour_image.h"
 #include "design_stages.h"
+#include "plan_geometry.h"
 #include "popcard/fidelity.h"
 
 using namespace popcard;
@@ -374,4 +375,62 @@ TEST_CASE("addSills folds a flap out of the V under an opening, held by a post t
   for (int i = 2; i <= 4; ++i) CHECK(columnOf(grid, i) == std::vector<int32_t>{B, H(5), H(5), H(5), O, H(2), H(2), V(3), V(3), F, F});
   CHECK(columnOf(grid, 0) == columnOf(before, 0));
   CHECK(columnOf(grid, 5) == columnOf(before, 5));
+}
+
+TEST_CASE("smoothHoleOutlines moves a window's outline onto the model's contour half a pitch off it", "[stages]") {
+  // A wall like the cutHoles case's, larger: 14 columns, 24 rows, topRows 12, pitch 1; every
+  // column B (row 0), H11 (row 1), V1 (rows 2-12), F (rows 13-23: the closed card, 12 mm, holds
+  // H11 1 mm deep). The window cut is columns 3-10, rows 4-10: plan x in [3, 11], u in [1, 8]
+  // (u = 12 - j at row j's top edge). The model's outline of it, a rectangle 0.5 mm inside
+  // (x in [3.5, 10.5], u in [1.5, 7.5]), runs within 0.75 pitch of every staircase point, so
+  // they all move onto it. The fewest edges that stay within two pitches of them are 4 (no
+  // triangle comes within 2 mm of all four corners of a 7 x 6 rectangle); chords between the
+  // moved points within 1.75 pitches of them may cut two corners, as here, by up to a pitch:
+  // 4 corners on the rectangle, every point of it within 2 mm of the new ring. It stays 2.5 mm
+  // and more from the V's outer edges, and the card still passes both checks: one hole smoothed.
+  Maps45 maps = baseMaps(14, 24, 12);
+  const auto window = [](int i, int j) { return i >= 3 && i <= 10 && j >= 4 && j <= 10; };
+  for (int i = 0; i < 14; ++i) {
+    showModel(maps, i, 1, 0.5, 1, 0);
+    for (int j = 2; j <= 12; ++j)
+      if (!window(i, j)) showModel(maps, i, j, 1, 0, 1);
+  }
+  PlanPolyline outline;
+  outline.points = {3.5, 1.5, 10.5, 1.5, 10.5, 7.5, 3.5, 7.5, 3.5, 1.5};
+  maps.contours = {outline};
+  const GridShape g = shapeOf(maps, 12, 24, 1);
+  std::vector<int32_t> column(24, F);
+  column[0] = B, column[1] = H(11);
+  for (int j = 2; j <= 12; ++j) column[size_t(j)] = V(1);
+  PlaneGrid grid = uniformGrid(g, column);
+  for (int i = 0; i < 14; ++i)
+    for (int j = 0; j < 24; ++j)
+      if (window(i, j)) grid.keys[g.cell(i, j)] = kHoleKey;
+  auto built = buildChecked(grid, CheckOptions{});
+  REQUIRE(built.isOk());
+  INFO(built.value().why);
+  REQUIRE(built.value().valid);
+  size_t smoothed = 0;
+  const Plan plan = smoothHoleOutlines(built.value().plan, maps, CheckOptions{}, smoothed);
+  CHECK(smoothed == 1);
+  REQUIRE(plan.holes.size() == 1);
+  const PlanRing& ring = plan.holes[0].outer;
+  CHECK(ring.size() == 4);
+  const auto onRectangle = [](PlanPoint p) {
+    const bool side = std::fabs(p.x - 3.5) < 1e-9 || std::fabs(p.x - 10.5) < 1e-9;
+    const bool edge = std::fabs(p.u - 1.5) < 1e-9 || std::fabs(p.u - 7.5) < 1e-9;
+    return (side && p.u > 1.5 - 1e-9 && p.u < 7.5 + 1e-9) || (edge && p.x > 3.5 - 1e-9 && p.x < 10.5 + 1e-9);
+  };
+  for (const PlanPoint& p : ring) {
+    INFO("corner " << p.x << ", " << p.u);
+    CHECK(onRectangle(p));
+  }
+  for (double t = 0; t <= 26; t += 0.5) {  // around the rectangle's perimeter of 26 mm
+    const PlanPoint p = t <= 7 ? PlanPoint{3.5 + t, 1.5} : t <= 13 ? PlanPoint{10.5, 1.5 + (t - 7)}
+                      : t <= 20 ? PlanPoint{10.5 - (t - 13), 7.5} : PlanPoint{3.5, 7.5 - (t - 20)};
+    double nearest = INFINITY;
+    for (size_t k = 0; k < ring.size(); ++k) nearest = std::min(nearest, pointSegmentDistance(p, ring[k], ring[(k + 1) % ring.size()]));
+    INFO("contour point " << p.x << ", " << p.u);
+    CHECK(nearest <= 2.0);
+  }
 }
