@@ -372,7 +372,8 @@ TEST_CASE("addSills folds a flap out of the V under an opening, held by a post t
   CHECK(s.cells == 11);
   const int32_t O = kHoleKey;
   CHECK(columnOf(grid, 1) == std::vector<int32_t>{B, H(5), V(1), V(1), V(1), H(2), H(2), V(3), V(3), F, F});
-  for (int i = 2; i <= 4; ++i) CHECK(columnOf(grid, i) == std::vector<int32_t>{B, H(5), H(5), H(5), O, H(2), H(2), V(3), V(3), F, F});
+  for (int i = 2; i <= 4; ++i)
+    CHECK(columnOf(grid, i) == std::vector<int32_t>{B, H(5), H(5), H(5), O, H(2), H(2), V(3), V(3), F, F});
   CHECK(columnOf(grid, 0) == columnOf(before, 0));
   CHECK(columnOf(grid, 5) == columnOf(before, 5));
 }
@@ -429,7 +430,8 @@ TEST_CASE("smoothHoleOutlines moves a window's outline onto the model's contour 
     const PlanPoint p = t <= 7 ? PlanPoint{3.5 + t, 1.5} : t <= 13 ? PlanPoint{10.5, 1.5 + (t - 7)}
                       : t <= 20 ? PlanPoint{10.5 - (t - 13), 7.5} : PlanPoint{3.5, 7.5 - (t - 20)};
     double nearest = INFINITY;
-    for (size_t k = 0; k < ring.size(); ++k) nearest = std::min(nearest, pointSegmentDistance(p, ring[k], ring[(k + 1) % ring.size()]));
+    for (size_t k = 0; k < ring.size(); ++k)
+      nearest = std::min(nearest, pointSegmentDistance(p, ring[k], ring[(k + 1) % ring.size()]));
     INFO("contour point " << p.x << ", " << p.u);
     CHECK(nearest <= 2.0);
   }

@@ -3,8 +3,8 @@
 // the solvers convert to Eigen at their edges), and the one segment-crossing predicate.
 //
 // The sums are written out in x, y, z order on purpose: the maps, the placement and the motion
-// were tuned and their goldens recorded with exactly these roundings (Eigen's unrolled dot
-// product associates a + (b + c)).
+// were tuned and their goldens recorded with exactly these roundings, which Eigen's unrolled
+// reductions need not reproduce.
 #pragma once
 
 #include <cmath>
@@ -25,7 +25,9 @@ inline Point3 add3(Point3 a, Point3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z
 inline Point3 sub3(Point3 a, Point3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline Point3 scale3(Point3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 /// a + t (b - a), per coordinate.
-inline Point3 lerp3(Point3 a, Point3 b, double t) { return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)}; }
+inline Point3 lerp3(Point3 a, Point3 b, double t) {
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
+}
 inline double dot3(Point3 a, Point3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline Point3 cross3(Point3 a, Point3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};

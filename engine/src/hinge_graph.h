@@ -101,7 +101,10 @@ FreeGroups freeGroups(const HingeGraph<Pin>& graph, const std::vector<bool>& hel
     out.groupOf[start] = k;
     for (size_t m = 0; m < members.size(); ++m)
       for (const auto& link : graph.links[members[m]])
-        if (!held[link.other] && out.groupOf[link.other] == SIZE_MAX) out.groupOf[link.other] = k, members.push_back(link.other);
+        if (!held[link.other] && out.groupOf[link.other] == SIZE_MAX) {
+          out.groupOf[link.other] = k;
+          members.push_back(link.other);
+        }
     std::sort(members.begin(), members.end());
     out.members.push_back(std::move(members));
   }
