@@ -49,6 +49,19 @@ struct PlaneGrid {
   std::vector<int32_t> keys;  ///< per cell, layout of Maps45; kHoleKey only after cutHoles
 };
 
+/// The row boundary at which a V at depth vLevel pitches and an H at height hLevel pitches
+/// (B is V level 0, F is H level 0) fold onto each other (Lemma D2: hLevel - vLevel ==
+/// topRows - k); it may lie outside the grid.
+inline int foldBoundary(const GridShape& g, int vLevel, int hLevel) { return g.topRows - hLevel + vLevel; }
+
+/// Whether plane keys `upper` (the row above boundary k) and `lower` (below it) are a V and an
+/// H that fold onto each other at row boundary k; no fold where either is a hole.
+inline bool foldsAt(const GridShape& g, int32_t upper, int32_t lower, int k) {
+  if (upper == kHoleKey || lower == kHoleKey || isV(upper) == isV(lower)) return false;
+  const int32_t v = isV(upper) ? upper : lower, h = isV(upper) ? lower : upper;
+  return foldBoundary(g, levelOf(v), levelOf(h)) == k;
+}
+
 /// The depth (z, mm) that plane key shows at the centre of a cell of row j.
 inline double cellDepthMm(const GridShape& g, int32_t key, int j) {
   const double p = g.pitchMm;
@@ -174,6 +187,15 @@ SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model);
 PlaneGrid sliceStrips(const Maps45& maps, const SliceGuides& guides, const GridShape& shape,
                       const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings,
                       const std::vector<bool>& carryStrip = {});
+
+/// The cost sliceStrips' staircase DP gives `keys` (a plane key per row) as the column of
+/// `strip`, sliced as a box or not, beside a left strip whose column is leftKeys (empty: none,
+/// the strip is the first), summed as the DP sums it; infinite for a column the DP's moves
+/// cannot make (bands narrower than minWidthCells are not checked). For tests that check the
+/// DP against every staircase.
+double staircaseCost(const Maps45& maps, const SliceGuides& guides, const GridShape& shape, const Strip& strip,
+                     bool box, const SliceSettings& settings, const std::vector<int32_t>& leftKeys,
+                     const std::vector<int32_t>& keys);
 
 /// Spec 3.6: patches are the 4-connected components of equal plane keys (B and F are one
 /// each, since row 0 is always back and the last row always floor). Ids: B 0, F 1, then in
