@@ -41,7 +41,7 @@ struct SillLayout {
 
 std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps, bool centredPost) {
   const GridShape& g = grid.shape;
-  const int w = g.minWidthCells, t = g.topRows;
+  const int w = g.minWidthCells;
   const double p = g.pitchMm, tolerance = kMetrics.surfaceToleranceMm;
   const float normalCos = float(std::cos(kMetrics.surfaceNormalDeg * kPi / 180));
   const auto showsWell = [&](int32_t key, int i, int j) {
@@ -106,11 +106,11 @@ std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps, bool centredPost
       sill.last = std::max(sill.last, k.column);
     }
     // The flap meets its V where that V is flapLevel high: the row boundary at u = flap - front.
-    sill.hingeRow = t - (flapLevel - frontLevel);
+    sill.hingeRow = foldBoundary(g, frontLevel, flapLevel);
     // Its back edge: so near the back that the post shows in neither view as an edge against
     // the back it stands before (a post further forward hides more of the opening's outline).
     const int backLevel = std::max(1, int(std::ceil(kMetrics.contourDepthJumpMm / p)) - 1);
-    sill.topRow = t - (flapLevel - backLevel);
+    sill.topRow = foldBoundary(g, backLevel, flapLevel);
     if (backLevel >= frontLevel || sill.topRow < 0 || sill.hingeRow <= sill.topRow || sill.hingeRow >= g.rows) continue;
     sill.postKey = vKey(backLevel);
     while (sill.last - sill.first + 1 < w) {  // at least w_min wide, inside the opening's columns
@@ -153,13 +153,14 @@ std::vector<Sill> addSills(PlaneGrid& grid, const Maps45& maps, bool centredPost
         for (; j >= 0; --j) {
           const int32_t k = grid.keys[g.cell(i, j)];
           const bool becomesPost = k == kHoleKey || (isV(k) && levelOf(k) > backLevel) ||
-                                   (!isV(k) && j >= t - (levelOf(k) - backLevel));
+                                   (!isV(k) && j >= foldBoundary(g, backLevel, levelOf(k)));
           if (!becomesPost) break;
           ok = ok && structurePlaneFits(g, true, backLevel, j);
           loss += long(showsWell(k, i, j)) - long(showsWell(sill.postKey, i, j));
         }
         const int32_t k = j >= 0 ? grid.keys[g.cell(i, j)] : kBackKey;
-        ok = ok && !isV(k) && j + 1 == t - (levelOf(k) - backLevel) && (top == kHoleKey || (k == top && j + 1 == topRow));
+        ok = ok && !isV(k) && j + 1 == foldBoundary(g, backLevel, levelOf(k)) &&
+             (top == kHoleKey || (k == top && j + 1 == topRow));
         top = k;
         topRow = j + 1;
       }
