@@ -89,6 +89,19 @@ detail::VStage stageOf(const Mesh& mesh, const PlacementOptions& placement = tes
   return detail::findVStructures(s.maps, s.segmentation, Card{}, detail::VStageSettings{});
 }
 
+// The general checks on a plan the v-stage built: foldable along the whole motion with no
+// violation, and rigid (0 DOF) with back and floor held.
+void checkFoldsRigidly(const Plan& plan, const CheckOptions& general) {
+  auto fold = checkFoldability(plan, general);
+  REQUIRE(fold.isOk());
+  for (const Violation& violation : fold.value().violations)
+    FAIL_CHECK(violationKindName(violation.kind) << ": " << violation.message);
+  auto rigid = checkStability(plan, general);
+  REQUIRE(rigid.isOk());
+  CHECK(rigid.value().stable);
+  CHECK(rigid.value().degreesOfFreedom == 0);
+}
+
 }  // namespace
 
 TEST_CASE("v-stage: the corrected averaging meets Prop. 4.1 with the spec's numbers", "[vstage]") {
@@ -570,14 +583,7 @@ TEST_CASE("v-stage: a fan of two levels becomes a v-path with restored ridges (s
     INFO(plan.status().message());
     REQUIRE(plan.isOk());
     REQUIRE(plan.value().patches.size() == 6);
-    auto fold = checkFoldability(plan.value(), general);
-    REQUIRE(fold.isOk());
-    for (const Violation& violation : fold.value().violations)
-      FAIL_CHECK(violationKindName(violation.kind) << ": " << violation.message);
-    auto rigid = checkStability(plan.value(), general);
-    REQUIRE(rigid.isOk());
-    CHECK(rigid.value().stable);
-    CHECK(rigid.value().degreesOfFreedom == 0);
+    checkFoldsRigidly(plan.value(), general);
     // Its 45-degree image covers part of its cut-out; the rest is the exposed hole.
     const Segmented s = segmentedModel(model->mesh, model->placement);
     const detail::VView view = detail::viewVStructure(v, s.maps);
@@ -753,13 +759,7 @@ TEST_CASE("v-stage: the v-path of n = 2 (spec 9.1) folds; without its restored r
   auto plan = detail::insertVPath(bareCard(), path, 0, 77);
   INFO(plan.status().message());
   REQUIRE(plan.isOk());
-  auto fold = checkFoldability(plan.value(), general);
-  REQUIRE(fold.isOk());
-  for (const Violation& violation : fold.value().violations)
-    FAIL_CHECK(violationKindName(violation.kind) << ": " << violation.message);
-  auto rigid = checkStability(plan.value(), general);
-  REQUIRE(rigid.isOk());
-  CHECK(rigid.value().degreesOfFreedom == 0);
+  checkFoldsRigidly(plan.value(), general);
   // The plain 4-path: the restored ridge (the one fold off the central fold that starts off O) cut.
   Plan loose = plan.value();
   const auto ring = std::find_if(loose.folds.begin(), loose.folds.end(),

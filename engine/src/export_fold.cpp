@@ -203,7 +203,7 @@ Result<std::string> exportFold(const Plan& plan, const FoldOptions& options) {
        !std::all_of(options.modelToCardMm.begin(), options.modelToCardMm.end(), [](double v) { return std::isfinite(v); })))
     return Status(ErrorCode::InvalidArgument, "FoldOptions.modelToCardMm must be empty or 16 finite numbers, got " +
                                                   std::to_string(options.modelToCardMm.size()) + " numbers");
-  try {
+  return guarded("the FOLD export", [&]() -> Result<std::string> {
     detail::PlanGraph graph = detail::buildPlanGraph(plan);
     auto triangulated = detail::triangulatePatches(plan, graph);
     if (!triangulated.isOk()) return triangulated.status();
@@ -280,13 +280,7 @@ Result<std::string> exportFold(const Plan& plan, const FoldOptions& options) {
     frames.push_back(std::move(standing));
     fold["file_frames"] = std::move(frames);
     return fold.dump(1) + "\n";
-  } catch (const std::bad_alloc&) {
-    return Status(ErrorCode::TooLarge, "the FOLD export needs more memory than is available");
-  } catch (const std::length_error&) {
-    return Status(ErrorCode::TooLarge, "the FOLD export needs more memory than is available");
-  } catch (const std::exception& e) {
-    return Status(ErrorCode::Internal, std::string("FOLD export failed: ") + e.what());
-  }
+  });
 }
 
 }  // namespace popcard

@@ -57,7 +57,7 @@ Result<std::vector<uint8_t>> exportGlb(const Plan& plan, const GltfOptions& opti
   }
   const auto pose = poseAt(plan, options.angleDeg);
   if (!pose.isOk()) return pose.status();
-  try {
+  return guarded("the glTF export", [&]() -> Result<std::vector<uint8_t>> {
     detail::PlanGraph graph = detail::buildPlanGraph(plan);
     const auto triangles = detail::triangulatePatches(plan, graph);
     if (!triangles.isOk()) return triangles.status();
@@ -199,13 +199,7 @@ Result<std::vector<uint8_t>> exportGlb(const Plan& plan, const GltfOptions& opti
     putU32(glb, kBinChunk);
     glb.insert(glb.end(), bin.begin(), bin.end());
     return glb;
-  } catch (const std::bad_alloc&) {
-    return Status(ErrorCode::TooLarge, "the glTF export needs more memory than is available");
-  } catch (const std::length_error&) {
-    return Status(ErrorCode::TooLarge, "the glTF export needs more memory than is available");
-  } catch (const std::exception& e) {
-    return Status(ErrorCode::Internal, std::string("glTF export failed: ") + e.what());
-  }
+  });
 }
 
 }  // namespace popcard

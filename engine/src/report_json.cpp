@@ -1,9 +1,6 @@
 // The design report's JSON (report_json.h). Keys follow the CLI's historic order, so a report
 // reads top to bottom as before: verdicts and counts, the fit, fidelity, card, grade, colour,
 // changes, v-structures, placement, strength.
-#include <exception>
-#include <new>
-#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -124,16 +121,10 @@ Json reportJson(const DesignReport& r, const Plan& plan, const ReportColour& col
 }  // namespace
 
 Result<std::string> designReportJson(const DesignReport& report, const Plan& plan, const ReportColour& colour) {
-  try {
+  return guarded("the design report", [&]() -> Result<std::string> {
     // Replace, not throw, on invalid UTF-8: a reason quoting a glTF name is the model's text.
     return reportJson(report, plan, colour).dump(1, ' ', false, Json::error_handler_t::replace) + "\n";
-  } catch (const std::bad_alloc&) {
-    return Status(ErrorCode::TooLarge, "the design report does not fit in memory");
-  } catch (const std::length_error&) {
-    return Status(ErrorCode::TooLarge, "the design report does not fit in memory");
-  } catch (const std::exception& e) {
-    return Status(ErrorCode::Internal, std::string("the design report could not be written: ") + e.what());
-  }
+  });
 }
 
 }  // namespace popcard

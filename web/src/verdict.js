@@ -28,6 +28,15 @@ export function verdictOf(report) {
 
 const SYMBOLS = { good: '✓', fair: '◐', poor: '✗' };
 
+// Appends a child element of that tag, class and text, and returns it.
+function line(parent, tag, className, text) {
+  const child = document.createElement(tag);
+  child.className = className;
+  child.textContent = text;
+  parent.append(child);
+  return child;
+}
+
 /**
  * Shows the verdict on `report` in `element` (the page's #verdict): the headline and the checks,
  * then the reasons and what to try under "Why, and what to try", open for a poor card;
@@ -42,13 +51,6 @@ export function renderVerdict(element, report) {
   element.classList.add(verdict.level);
   element.dataset.verdict = verdict.level;
   if (verdict.blank) element.classList.add('blank');
-  const line = (parent, tag, className, text) => {
-    const child = document.createElement(tag);
-    child.className = className;
-    child.textContent = text;
-    parent.append(child);
-    return child;
-  };
   line(element, 'span', 'verdict-headline', `${SYMBOLS[verdict.level]} ${verdict.headline}`);
   line(element, 'span', 'verdict-checks', verdict.checks);
   if (verdict.reasons.length === 0 && verdict.tips.length === 0) return;
@@ -85,13 +87,6 @@ export function renderFoldVerdict(element, verdict, range, motionMessage = '') {
   const works = verdict.foldable && verdict.stable;
   element.classList.add(works ? 'good' : 'poor');
   element.dataset.verdict = works ? 'works' : 'refused';
-  const line = (parent, tag, className, text) => {
-    const child = document.createElement(tag);
-    child.className = className;
-    child.textContent = text;
-    parent.append(child);
-    return child;
-  };
   const problems = [];
   if (!verdict.foldable) problems.push('does not fold');
   if (!verdict.stable) problems.push('does not stand up by itself');
