@@ -15,7 +15,7 @@ add_library(popcard_engine
   src/design/parallel/slice.cpp src/design/parallel/connect_patches.cpp src/design/parallel/cut_holes.cpp src/design/parallel/stabilise.cpp
   src/design/parallel/strengthen.cpp src/design/parallel/smooth_holes.cpp src/design/parallel/sills.cpp
   src/design/parallel/extend.cpp src/design/parallel/widen.cpp src/design/parallel/fit.cpp
-  src/fidelity.cpp src/fidelity_raster.cpp src/baseline.cpp src/grade.cpp src/vstage.cpp
+  src/fidelity.cpp src/fidelity_raster.cpp src/baseline.cpp src/grade.cpp src/design/vfold/vstage.cpp
   src/colour_map.cpp src/image_codec.cpp src/report_json.cpp
 )
 target_include_directories(popcard_engine

@@ -1,4 +1,4 @@
-// The v-stage (engine/src/vstage.h): the averaging and nested reading of v-folds spec 5.3 and
+// The v-stage (engine/src/design/vfold/vstage.h): the averaging and nested reading of v-folds spec 5.3 and
 // 3.4 with the spec's numbers, the 90-degree frames of Theorem V1 against spec 2.2's table, the
 // ray-cast depth of spec 9.3, plan construction, and candidate detection on procedural slanted
 // models (tests/support/slanted_models.h).
@@ -20,7 +20,7 @@
 #include "popcard/strength.h"
 #include "support/slanted_models.h"
 #include "popcard/design.h"
-#include "vstage.h"
+#include "design/vfold/vstage.h"
 
 using namespace popcard;
 using detail::VPathAngles;

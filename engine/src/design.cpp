@@ -20,7 +20,7 @@
 #include "design/parallel/fit.h"
 #include "design/score.h"
 #include "plan_geometry.h"
-#include "vstage.h"
+#include "design/vfold/vstage.h"
 #include "popcard/baseline.h"
 #include "popcard/checks.h"
 #include "popcard/fidelity.h"

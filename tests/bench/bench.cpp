@@ -41,7 +41,7 @@
 #include "popcard/segment.h"
 #include "popcard/strength.h"
 #include "support/slanted_models.h"
-#include "vstage.h"
+#include "design/vfold/vstage.h"
 
 namespace {
 

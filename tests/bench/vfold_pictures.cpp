@@ -21,7 +21,7 @@
 #include "popcard/plan_from_grid.h"
 #include "popcard/segment.h"
 #include "support/slanted_models.h"
-#include "vstage.h"
+#include "design/vfold/vstage.h"
 
 namespace {
 

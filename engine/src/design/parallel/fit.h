@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "design_stages.h"
-#include "vstage.h"
+#include "design/vfold/vstage.h"
 #include "popcard/design.h"
 #include "popcard/fidelity.h"
 
