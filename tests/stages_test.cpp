@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "contour_image.h"
-#include "design_stages.h"
+#include "design/parallel/design_stages.h"
 #include "plan_geometry.h"
 #include "popcard/fidelity.h"
 
