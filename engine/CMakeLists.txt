@@ -12,7 +12,7 @@ add_library(popcard_engine
   src/plan.cpp src/motion.cpp src/plan_geometry.cpp src/foldability.cpp src/stability.cpp src/motion_checks.cpp src/check_plan.cpp src/rigidity.cpp src/plan_from_grid.cpp
   src/export_graph.cpp src/export_fold.cpp src/fold_reader.cpp src/export_svg.cpp src/export_pdf.cpp src/export_dxf.cpp src/export_gltf.cpp
   src/contour_image.cpp src/design.cpp src/design_names.cpp
-  src/design/parallel/slice.cpp src/design/parallel/connect_patches.cpp src/design/parallel/cut_holes.cpp src/design/parallel/stabilise.cpp
+  src/design/parallel/slice.cpp src/design/parallel/segment_slice.cpp src/design/parallel/connect_patches.cpp src/design/parallel/cut_holes.cpp src/design/parallel/stabilise.cpp
   src/design/parallel/strengthen.cpp src/design/parallel/smooth_holes.cpp src/design/parallel/sills.cpp
   src/design/parallel/extend.cpp src/design/parallel/widen.cpp src/design/parallel/fit.cpp
   src/fidelity.cpp src/fidelity_raster.cpp src/baseline.cpp src/grade.cpp src/vstage.cpp

@@ -11,6 +11,7 @@
 #include "popcard/checks.h"
 #include "popcard/design.h"
 #include "popcard/motion.h"
+#include "design/parallel/design_stages.h"
 #include "plan_geometry.h"
 #include "popcard/segment.h"
 #include "support/card_models.h"
@@ -226,6 +227,12 @@ TEST_CASE("Auto keeps the card that gets least wrong", "[design]") {
     const Design chosen = designOk(model);
     const Design& same = cards[best];
     CHECK(chosen.report.construction == expected);
+    requireValid(chosen);
+    CHECK(score(chosen) <= score(same));
+    // The duck's card is the per-segment one (segment_slice.cpp), which none of the four fits
+    // above makes: it scores better than all of them.
+    CHECK(chosen.report.segmentSliced == (file == std::string("assimp/duck.glb")));
+    if (chosen.report.segmentSliced) continue;
     CHECK(chosen.report.construction == same.report.construction);
     CHECK(chosen.report.surfaceMissCostMm == same.report.surfaceMissCostMm);
     CHECK(chosen.report.frontWeight == same.report.frontWeight);
@@ -576,6 +583,96 @@ TEST_CASE("a colonnade shows every gap between its columns open down to the step
   CHECK(d.report.fidelity.contourDifferenceFrontPercent < 5);
 }
 
+// Issue 27: a colonnade whose columns stand set back on a thin step, as in a portico: the roof's
+// front and the step's lie in one plane in front of the columns, so the card's wall in front of
+// each gap runs from the roof down to the floor, and no plane of that wall's column shows the
+// step's top seen between the columns. Each gap must open from under the roof down to the step's
+// front, not only where the back shows through (u 4..22 mm; the step's top shows at u -26..4).
+TEST_CASE("a colonnade set back on a thin step opens each gap down to the step's front", "[design]") {
+  std::vector<std::array<float, 6>> boxes{{100, 174, 0, 4, 0, 30}, {100, 174, 52, 58, 0, 30}};
+  for (float x = 102; x < 170; x += 13) boxes.push_back({x, x + 5, 4, 52, 12, 17});
+  const Design d = designAsIs(boxesMesh(boxes));
+  requireValid(d);
+  for (int k = 0; k < 5; ++k) {
+    const double gap = 102 + 13 * k + 9;  // the middle of the gap after column k
+    INFO("gap at x = " << gap);
+    for (double u = -22; u <= 18; u += 4) {
+      INFO("u = " << u);
+      CHECK(!shownAt(d.plan, {gap, u}));
+    }
+    // The step's front below the opening and the roof's front above it stay.
+    const std::optional<Point3> step = shownAt(d.plan, {gap, -28});
+    CHECK((step && std::fabs(step->z - 30) < 0.6));
+    const std::optional<Point3> roof = shownAt(d.plan, {gap, 25});
+    CHECK((roof && std::fabs(roof->z - 30) < 0.6));
+  }
+}
+
+// Issue 27: a rail lower than the minimum patch width (0.5 mm high, 1 mm deep; 1.5 mm in the
+// plan) between two posts, 20 mm over the floor, flush with their fronts: too thin for a
+// minimum-width square, the rail could not join the posts' plane and was reported dropped.
+// Widened across every column it crosses to w_min (2 mm) in the maps the fit reads, it joins
+// the posts' V and the card shows it.
+TEST_CASE("a rail lower than the minimum patch width is widened across its columns and kept", "[design]") {
+  const Design d = designAsIs(boxesMesh({{120, 124, 0, 30, 10, 14}, {150, 154, 0, 30, 10, 14}, {124, 150, 20, 20.5f, 13, 14}}));
+  requireValid(d);
+  for (const double x : {128.0, 137.0, 146.0}) {
+    INFO("x = " << x);
+    const std::optional<Point3> shown = shownAt(d.plan, {x, 20.25 - 14});
+    CHECK((shown && std::fabs(shown->z - 14) < 0.6 && std::fabs(shown->y - 20.25) < 0.6));
+  }
+  CHECK(std::none_of(d.report.changes.begin(), d.report.changes.end(), [](const DesignChange& c) {
+    return c.kind == DesignChange::Kind::Dropped && c.xMinMm < 150 && c.xMaxMm > 124;
+  }));
+}
+
+// Per-segment slicing (segment_slice.cpp, thesis Ch. 3): a beak 3 mm wide and 2 mm high
+// jutting 1.5 mm out of a block's front is smaller than the segments at whose edges the strip
+// fit slices (4 minimum-width squares), and its columns differ from the block's on too few rows
+// for a slice of their own, so chooseStrips runs one strip across it, whose median rows are the
+// block's. Per segment, each of its faces holds a minimum-width square, and the strips are
+// sliced at its edges; its rows aim at its own depth.
+TEST_CASE("per-segment slicing gives a small protrusion strips and targets of its own", "[design]") {
+  const Card card;
+  PlacementOptions asIs;
+  asIs.scale = 1;
+  asIs.offsetXMm = asIs.offsetYMm = asIs.offsetZMm = 0;
+  auto placed = placeOnCard(boxesMesh({{110, 150, 0, 30, 0, 20}, {128, 131, 14, 16, 20, 21.5f}}), card, asIs);
+  REQUIRE(placed.isOk());
+  MapOptions mapOptions;  // the designer's default pitch, 0.5 mm
+  auto maps = render45(placed.value(), card, mapOptions);
+  REQUIRE(maps.isOk());
+  auto segments = segment(maps.value());
+  REQUIRE(segments.isOk());
+  const Maps45& m = maps.value();
+  const DesignOptions o;
+  detail::GridShape shape;
+  shape.columns = m.columns;
+  shape.rows = m.rows;
+  shape.pitchMm = m.pitchMm;
+  shape.topRows = int(std::lround(card.backHeightMm / m.pitchMm));
+  shape.closedCells = int(std::floor(card.closedLimitMm() / m.pitchMm + 1e-9));
+  shape.minWidthCells = int(std::ceil(o.minPatchWidthMm / m.pitchMm - 1e-9));
+  detail::SliceSettings settings;
+  settings.gapMm = o.gapMm;
+  settings.stripGapMm = o.tuning.stripGapMm;
+  const auto slicedAt = [](const std::vector<detail::Strip>& strips, int column) {
+    return std::any_of(strips.begin(), strips.end(), [column](const detail::Strip& s) { return s.first == column; });
+  };
+  const int left = 256, right = 262;  // the beak's columns: x 128..131 mm at 0.5 mm
+  const std::vector<detail::Strip> byStrip = detail::chooseStrips(m, segments.value(), shape, settings);
+  CHECK(!(slicedAt(byStrip, left) && slicedAt(byStrip, right)));
+  const std::vector<detail::Strip> bySegment = detail::segmentStrips(m, segments.value(), shape, settings);
+  CHECK(slicedAt(bySegment, left));
+  CHECK(slicedAt(bySegment, right));
+  // The beak's front (z 21.5) at u = 15 - 21.5: its strip aims there.
+  const auto targets = detail::segmentTargets(m, segments.value(), shape, bySegment);
+  const auto strip = std::find_if(bySegment.begin(), bySegment.end(), [&](const detail::Strip& s) { return s.first == left; });
+  REQUIRE(strip != bySegment.end());
+  const int row = int((m.uTopMm - (15 - 21.5)) / m.pitchMm);
+  CHECK(std::fabs(targets[size_t(strip - bySegment.begin())][size_t(row)] - 21.5) < 0.01);
+}
+
 // Issue 27: posts thinner than the minimum patch width (1 and 0.5 mm square, 30 mm high,
 // standing on the floor 14 mm in front of the back) beside a block. Each is drawn w_min (2 mm)
 // wide, centred on it to within half a pitch, since it collides with nothing there, and the
@@ -816,6 +913,21 @@ TEST_CASE("designFromMesh runs the whole pipeline", "[design]") {
   bad.widthMm = -1;
   CHECK(designFromMesh(test::loadSharedModel("stairs.glb"), bad, options).status().code() ==
         ErrorCode::InvalidArgument);
+}
+
+// Issue 27, the largest placement the card allows (designFromMesh): the auto-fit also places
+// the model at 0.95 of the closed card's bound and keeps that card where it gets less wrong.
+// The spider's does (its legs gain more than its body loses); the duck's rounded body loses its
+// best planes there (the corners of its boxes would stand past the bound), so it stays at 0.9.
+TEST_CASE("the auto-fit keeps the larger placement where its card gets less wrong", "[design]") {
+  for (const auto& [file, bound] : {std::pair{"assimp/spider.glb", 95.0}, std::pair{"assimp/duck.glb", 90.0}}) {
+    INFO(file);
+    auto d = designFromMesh(test::loadSharedModel(file), Card{}, {});
+    REQUIRE(d.isOk());
+    requireValid(d.value());
+    CHECK(std::fabs(d.value().report.boundUsedPercent - bound) < 0.01);
+    CHECK(d.value().report.beatsBaseline);
+  }
 }
 
 // glTF-Asset-Generator's Mesh_PrimitiveMode_04 is one square in the plane z = 0, facing +Z. Placed

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -254,7 +255,7 @@ struct Comparison {
   bool sill = false;           ///< the design has a sill (DesignChange::Sill)
 };
 
-// Popcard's design (designFromMesh, default options) and the baseline of the same placement,
+// Popcard's design (designFromMesh, default options) and the baseline of the placement it kept,
 // both measured at the design pitch; computed once per model, as two cases use them.
 Comparison compareOnSharedModel(const std::string& file) {
   static std::map<std::string, Comparison> done;
@@ -263,9 +264,12 @@ Comparison compareOnSharedModel(const std::string& file) {
   const Mesh mesh = test::loadSharedModel(file);
   auto design = designFromMesh(mesh, card);
   REQUIRE(design.isOk());
-  auto placed = placeOnCard(mesh, card);
-  REQUIRE(placed.isOk());
   const DesignReport& report = design.value().report;
+  // The placement the design kept: the auto-fit at 0.9 or at 0.95 of the bound (designFromMesh).
+  PlacementOptions kept;
+  kept.fitMargin = std::round(report.boundUsedPercent) / 100;
+  auto placed = placeOnCard(mesh, card, kept);
+  REQUIRE(placed.isOk());
   const bool sill = std::any_of(report.changes.begin(), report.changes.end(),
                                 [](const DesignChange& change) { return change.kind == DesignChange::Kind::Sill; });
   return done[file] = {measureOk(design.value().plan, placed.value()), measureOk(baselineOf(placed.value()), placed.value()),

@@ -393,7 +393,8 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
   // Natively two threads make Auto's cards, each one staircase card and one box card, so that
   // they finish together (a staircase fit takes longer): the calling thread the default
   // staircases, then the surface-first boxes; the other the surface-first staircases, then the
-  // default boxes. Without the surface-first fit each makes one default card. Progress is told
+  // default boxes, then the per-segment boxes. Without the surface-first fit each makes one
+  // default card (and the other the per-segment one). Progress is told
   // on the calling thread: its staircases report their stages, its boxes only that they start.
   const double stairsShare = refit ? kStaircaseShare / 2 : kStaircaseShare;
   const DesignProgress refitStarts = [&reached, stairsShare](std::string_view, double) {
@@ -407,6 +408,14 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
     if (refit) candidates.push_back({fit(surfaceFirst, Construction::Staircase, false), Lane::Other, silent});
     candidates.push_back({fit(tuning, Construction::Box, true), Lane::Other, silent});
     if (refit) candidates.push_back({fit(surfaceFirst, Construction::Box, false), Lane::Calling, refitStarts});
+    // The per-segment card (segment_slice.cpp), last, so that a tie keeps a strip-fit card; a
+    // mirror-symmetric model's is mirrored from the start, as the card kept would be. Boxes
+    // only: on the shared and assimp models the per-segment staircases never won (the bunny's
+    // came within 3 points), and without threads (wasm) each took a sixth of the run.
+    Fit segmented = fit(tuning, Construction::Box, false);
+    segmented.perSegment = true;
+    segmented.mirrored = detail::mirrorSymmetric(maps);
+    candidates.push_back({segmented, Lane::Other, silent});
   }
   std::vector<Result<Design>> cards = buildAll(fitter, candidates, [&] {
     if (autoConstruction) reached(designStageName(DesignStage::Compare), refit ? 0.5 : kStaircaseShare);
@@ -444,8 +453,9 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
   // A model that is its own mirror image gets the card kept, fitted again with its right half
   // the left's mirror image (issue 26), unless that gets more than kMirrorAllowance points more
   // wrong or loses the naive card's bar: the sweep from the left places the right half's cuts
-  // and folds unlike the left's, which a visitor sees at once on a symmetric model.
-  if (autoConstruction && detail::mirrorSymmetric(maps)) {
+  // and folds unlike the left's, which a visitor sees at once on a symmetric model. The
+  // per-segment card of such a model is mirrored already.
+  if (autoConstruction && detail::mirrorSymmetric(maps) && !keptFit.mirrored) {
     const DesignReport& b = cards[best].value().report;
     Fit mirrored = keptFit;
     mirrored.mirrored = true;
@@ -477,13 +487,25 @@ Result<CardChoice> chooseCard(const Mesh& mesh, const Card& given, const DesignF
   return CardChoice{preset.value().on(given.paper), preset.value().name};
 }
 
-static Result<Design> designFromMeshUnguarded(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options) {
-  StageReporter reached(options.progress);
-  reached(designStageName(DesignStage::Place), 0);
-  auto chosen = chooseCard(mesh, given, options);
-  if (!chosen.isOk()) return chosen.status();
-  const Card& card = chosen.value().card;
-  auto placed = placeOnCard(mesh, card, options.placement);
+namespace {
+
+// Issue 27, the largest placement the card allows: the auto-fit's second candidate. At 0.95 of
+// the closed card's bound and above, the convex corners of boxes and steps over a rounded top
+// stand past the bound, which V5 forbids, so rounded models lose their best planes (docs/grade.md,
+// "Placement and card"); compact, boxy ones do not. At 0.95 a card is fitted too, with the
+// construction and fit of the first, and kept when it gets less wrong.
+constexpr double kLargerFitMargin = 0.95;
+
+struct PlacedDesign {
+  PlacedMesh placed;
+  Maps45 maps;
+  Design design;
+};
+
+Result<PlacedDesign> designPlaced(const Mesh& mesh, const Card& card, const DesignFromMeshOptions& options,
+                                  const PlacementOptions& placement, const DesignOptions& design,
+                                  StageReporter& reached) {
+  auto placed = placeOnCard(mesh, card, placement);
   if (!placed.isOk()) return placed.status();
   reached(designStageName(DesignStage::Maps), kPlacedShare);
   auto maps = render45(placed.value(), card, options.maps);
@@ -491,22 +513,66 @@ static Result<Design> designFromMeshUnguarded(const Mesh& mesh, const Card& give
   reached(designStageName(DesignStage::Segment), kMappedShare);
   auto segments = segment(maps.value(), options.segment);
   if (!segments.isOk()) return segments.status();
+  auto designed = designParallel(maps.value(), segments.value(), card, design);
+  if (!designed.isOk()) return designed.status();
+  return PlacedDesign{std::move(placed).value(), std::move(maps).value(), std::move(designed).value()};
+}
+
+}  // namespace
+
+static Result<Design> designFromMeshUnguarded(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options) {
+  StageReporter reached(options.progress);
+  reached(designStageName(DesignStage::Place), 0);
+  auto chosen = chooseCard(mesh, given, options);
+  if (!chosen.isOk()) return chosen.status();
+  const Card& card = chosen.value().card;
   DesignOptions design = options.design;
   if (options.progress)
     design.progress = [&reached](std::string_view stage, double fraction) {
       reached(stage, kSegmentedShare + (1 - kSegmentedShare) * fraction);
     };
-  auto designed = designParallel(maps.value(), segments.value(), card, design);
-  if (designed.isOk()) {
-    DesignReport& report = designed.value().report;
-    const auto& matrix = placed.value().modelToCardMm;
-    report.modelToCardMm.assign(matrix.begin(), matrix.end());
-    report.boundUsedPercent = placed.value().boundUsedPercent;
-    report.cardPreset = chosen.value().preset;
-    report.cardPresetAuto = options.cardPreset == "auto";
-    report.grade = gradeDesign(report, measurePlacementFit(mesh, placed.value(), card));
+  auto first = designPlaced(mesh, card, options, options.placement, design, reached);
+  if (!first.isOk()) return first.status();
+  PlacedDesign kept = std::move(first).value();
+  // Only Auto's card, on maps that are not their own mirror image (a fit of one construction
+  // is not mirrored; Auto's card of such a model is).
+  const bool autoFit = options.placement.scale == 0 && options.placement.fitMargin < kLargerFitMargin;
+  if (autoFit && options.design.construction == Construction::Auto && !detail::mirrorSymmetric(kept.maps)) {
+    const DesignReport& b = kept.design.report;
+    PlacementOptions larger = options.placement;
+    larger.fitMargin = kLargerFitMargin;
+    DesignOptions fit = options.design;
+    fit.progress = {};
+    fit.construction = b.construction;
+    fit.tuning.surfaceMissCostMm = b.surfaceMissCostMm;
+    fit.tuning.frontWeight = b.frontWeight;
+    fit.tuning.stripGapMm = b.stripGapMm;
+    const DesignProgress none;
+    StageReporter silent(none);
+    auto second = designPlaced(mesh, card, options, larger, fit, silent);
+    if (!second.isOk()) return second.status();
+    DesignReport& r = second.value().design.report;
+    if (options.design.tuning.beatBaselineStripGapMm > 0) {
+      auto naive = designBaseline(second.value().maps, card);
+      if (!naive.isOk()) return naive.status();
+      FidelityOptions metrics;
+      metrics.pitchMm = second.value().maps.pitchMm;
+      const detail::ModelContours model =
+          detail::modelContours(second.value().maps, metrics.contourDepthJumpMm, metrics.contourCreaseDeg);
+      auto naiveFidelity = detail::measureFidelity(naive.value(), second.value().maps, card, metrics, model);
+      if (!naiveFidelity.isOk()) return naiveFidelity.status();
+      r.beatsBaseline = NaiveBar{naiveFidelity.value()}.clearedBy(r);
+    }
+    if ((r.beatsBaseline || !b.beatsBaseline) && mismatchScore(r) < mismatchScore(b)) kept = std::move(second).value();
   }
-  return designed;
+  DesignReport& report = kept.design.report;
+  const auto& matrix = kept.placed.modelToCardMm;
+  report.modelToCardMm.assign(matrix.begin(), matrix.end());
+  report.boundUsedPercent = kept.placed.boundUsedPercent;
+  report.cardPreset = chosen.value().preset;
+  report.cardPresetAuto = options.cardPreset == "auto";
+  report.grade = gradeDesign(report, measurePlacementFit(mesh, kept.placed, card));
+  return std::move(kept.design);
 }
 
 // Allocation failure on a huge card or model is an answer (TooLarge), not an exception.

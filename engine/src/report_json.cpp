@@ -98,6 +98,7 @@ Json reportJson(const DesignReport& r, const Plan& plan, const ReportColour& col
               {"specksNotShown", r.specksNotShown},
               {"specksNotShownMm2", r.specksNotShownMm2},
               {"construction", constructionName(r.construction)},
+              {"segmentSliced", r.segmentSliced},
               {"surfaceMissCostMm", r.surfaceMissCostMm},
               {"frontWeight", r.frontWeight},
               {"stripGapMm", r.stripGapMm},

@@ -10,15 +10,18 @@
 // features no column's staircase reaches but that lie in the plane of a patch beside them (the
 // arms of a cross on a roof, a fence's bar between its posts) join that patch, cut free around
 // them, when at least minPatchWidthMm thick (thinner ones are reported as Dropped); parts
-// narrower than minPatchWidthMm with only the back or floor beside them are drawn that wide,
-// centred on them, in a second fit of the default staircase and box cards, kept when it gets
-// less wrong (so a thin post is kept, not dropped); a part
+// narrower (along a row) or lower (along a column) than minPatchWidthMm with only the back or
+// floor beside them are drawn that wide, centred on them, in a second fit of the default
+// staircase and box cards, kept when it gets less wrong (so a thin post is kept, not dropped;
+// one that cannot be widened without touching another part is reported as Dropped); a part
 // that floats or juts out of the back stands on a wall down to the floor; openings through
 // which the model shows the back or floor are cut out where that leaves every fold in place
 // (under an overhang, in such a wall, only where the volume they give back pays for their
 // cuts), and open down to a surface facing up that the H below them shows (a colonnade's step). Strips that still fail fall back to boxes B - H - V - F (always stable).
 // By default the designer also builds the card from boxes alone, fits both constructions a
-// second time with the surface metric first, measures the four cards against the model
+// second time with the surface metric first, the boxes once more sliced per surface segment
+// (thesis Ch. 3: strips sliced where a segment's outline or depth moves, each row fitted to the
+// segment it shows; DesignReport::segmentSliced), measures the five cards against the model
 // (fidelity.h) and keeps the one that gets least wrong (DesignOptions::construction).
 // Whatever happens, a returned Design has passed checkFoldability and checkStability.
 #pragma once
@@ -310,6 +313,9 @@ struct DesignReport {
   size_t specksNotShown = 0;
   double specksNotShownMm2 = 0;
   Construction construction = Construction::Staircase;  ///< the one kept (never Auto)
+  /// Whether its strips and their profiles are per surface segment (Auto's per-segment boxes:
+  /// thesis Ch. 3 slice positioning, segment_slice.cpp) rather than chooseStrips' medians.
+  bool segmentSliced = false;
   /// The DesignTuning::surfaceMissCostMm and frontWeight its fit used: under Auto,
   /// surfaceFirstMissCostMm and surfaceFirstFrontWeight when the surface-first card was kept.
   double surfaceMissCostMm = 0;
@@ -389,10 +395,11 @@ double mismatchScore(const DesignReport& report);
 /// Time: about rows x that state count per strip, plus the checks and a fidelity measure, per
 /// construction and fit; for the bunny at the default 0.5 mm pitch natively ~70 ms (staircases)
 /// and ~50 ms (boxes). Auto fits each construction twice (the surface-first fit: see
-/// surfaceFirstMissCostMm): the native build makes two of the four cards on a second thread,
-/// one staircase and one box card on each (~130 ms in all), the wasm build, which has no
-/// threads, all four one after the other (~280 ms). Auto also designs and measures the naive
-/// card, and when no card beats it fits two more (beatBaselineStripGapMm).
+/// surfaceFirstMissCostMm) and the boxes once more per segment: the native build makes the
+/// per-segment card and two of the four others on a second thread (~130 ms in all before the
+/// per-segment card), the wasm build, which has no threads, all five one after the other (~280
+/// ms before it). Auto also designs and measures the naive card, and when no card beats it fits
+/// two more (beatBaselineStripGapMm).
 Result<Design> designParallel(const Maps45& maps, const Segmentation& segmentation, const Card& card,
                               const DesignOptions& options = {});
 
@@ -426,7 +433,13 @@ struct CardChoice {
 Result<CardChoice> chooseCard(const Mesh& mesh, const Card& given, const DesignFromMeshOptions& options);
 
 /// (the card: chooseCard) -> placeOnCard -> render45 -> segment -> designParallel,
-/// returning the first failing stage's Status.
+/// returning the first failing stage's Status. With the auto-fit (placement.scale 0) at a
+/// fitMargin under 0.95 and Construction::Auto, on a model whose maps are not their own mirror
+/// image, the model is also placed at fitMargin 0.95 and fitted with the construction and fit
+/// of the card kept; that card is kept instead when it scores better by the designer's measure
+/// and loses no naive card's bar the first cleared (report.boundUsedPercent says which). At
+/// 0.95 the rounded models (sphere, torus, duck, teapots) get more wrong, the boxy and thin
+/// ones (stairs, bunny, spider) less: docs/grade.md.
 Result<Design> designFromMesh(const Mesh& mesh, const Card& card, const DesignFromMeshOptions& options = {});
 
 }  // namespace popcard

@@ -22,6 +22,8 @@ OpeningGuides openingGuides(const Maps45& maps) {
   std::vector<bool> pastModel(maps.triangle.size());
   for (size_t c = 0; c < pastModel.size(); ++c) pastModel[c] = maps.triangle[c] < 0;
   guides.pastModelToEdge = reachedFromBorder(g, pastModel);
+  guides.seenThrough = enclosedOpenings45(maps);
+  for (size_t c = 0; c < pastModel.size(); ++c) guides.seenThrough[c] = guides.seenThrough[c] && !pastModel[c];
   for (int j = 0; j < g.rows; ++j)
     for (int i = 0; i < g.columns; ++i) guides.modelVolume += double(maps.depthMm[g.cell(i, j)]) - maps.baseDepthMm(j);
   return guides;
@@ -35,7 +37,12 @@ namespace {
 // every column of the opening, the cells join the H: the opening then shows what the model
 // shows through it, down to that surface, and the V keeps its folds beside the opening. Undone
 // if the V would fall apart.
-void openDown(PlaneGrid& grid, const Maps45& maps, const std::vector<size_t>& opening, double gapMm) {
+// Where the V runs on down to the floor instead (a wall that is also the front of a thin step,
+// the columns standing back on it), no plane of that column shows the surface: the cells of
+// it the V hides by more than gapMm are cut out with the opening, down to minWidthCells rows
+// above the floor, so the gap opens down to the step's front.
+void openDown(PlaneGrid& grid, const Maps45& maps, const std::vector<size_t>& opening, const std::vector<bool>& seenThrough,
+              double gapMm) {
   const GridShape& g = grid.shape;
   std::vector<int> lowest(size_t(g.columns), -1);
   int first = g.columns, last = -1;
@@ -57,6 +64,14 @@ void openDown(PlaneGrid& grid, const Maps45& maps, const std::vector<size_t>& op
     if (end + 1 >= g.rows) return;
     const int32_t below = grid.keys[g.cell(i, end + 1)];
     if (!foldsAt(g, v, below, end + 1)) return;
+    const auto hidden = [&](int j) {
+      const size_t c = g.cell(i, j);
+      return seenThrough[c] && std::fabs(cellDepthMm(g, v, j) - double(maps.depthMm[c])) > gapMm;
+    };
+    if (below == kFloorKey && hidden(top)) {
+      for (int j = top; j + g.minWidthCells <= end && hidden(j); ++j) taken.emplace_back(g.cell(i, j), kHoleKey);
+      continue;
+    }
     for (int j = top; j <= end; ++j) {
       const size_t c = g.cell(i, j);
       if (std::fabs(cellDepthMm(g, below, j) - double(maps.depthMm[c])) > gapMm ||
@@ -184,7 +199,7 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGui
       continue;
     }
     made.push_back(holes[h]);
-    openDown(grid, maps, cellsOf[h], gapMm);
+    openDown(grid, maps, cellsOf[h], guides.seenThrough, gapMm);
   }
   return made;
 }

@@ -172,6 +172,8 @@ struct SliceGuides {
   std::vector<bool> enclosed45;
 };
 SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model);
+/// SliceGuides::enclosed45 of the maps.
+std::vector<bool> enclosedOpenings45(const Maps45& maps);
 
 /// Spec 3.4 (i): each strip's median depth profile becomes the least-cost descending staircase
 /// (1D DP over rows x depth level x V/H x band length). Besides the 45-degree depth error, a
@@ -184,9 +186,26 @@ SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model);
 /// crease. In a strip with carryStrip[s] (empty: none), the rows below the model, in both
 /// views, weigh less still: a wall down to the floor there costs next to nothing, so a
 /// floating part the fit would drop is carried (cutHoles then opens the wall if that pays).
+/// targets (empty: none), per strip and row, replaces the median depth the strip's staircase is
+/// fitted to (segmentTargets).
 PlaneGrid sliceStrips(const Maps45& maps, const SliceGuides& guides, const GridShape& shape,
                       const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings,
-                      const std::vector<bool>& carryStrip = {});
+                      const std::vector<bool>& carryStrip = {},
+                      const std::vector<std::vector<float>>& targets = {});
+
+/// Per-segment slicing (segment_slice.cpp, thesis Ch. 3, spec 4.3), the x-slices: every model
+/// segment of at least one w_min square is sliced on its own, at its x-extent and wherever its
+/// outline (its first or last row in a column) moves by more than max(w_min, stripGapMm) rows or
+/// its depth by more than stripGapMm on more than w_min rows, from the strip's first column; the
+/// slices of all segments, at least minWidthCells apart, make the strips.
+std::vector<Strip> segmentStrips(const Maps45& maps, const Segmentation& segmentation, const GridShape& shape,
+                                 const SliceSettings& settings);
+
+/// Per-segment slicing, the profiles: per strip and row, the median depth of the segment most
+/// of the row's model cells belong to, where the model shows in at least a third of the strip's
+/// columns; else the median over the row (the strip fit's target). For sliceStrips' targets.
+std::vector<std::vector<float>> segmentTargets(const Maps45& maps, const Segmentation& segmentation,
+                                               const GridShape& shape, const std::vector<Strip>& strips);
 
 /// The cost sliceStrips' staircase DP gives `keys` (a plane key per row) as the column of
 /// `strip`, sliced as a box or not, beside a left strip whose column is leftKeys (empty: none,
@@ -233,10 +252,18 @@ Extension extendCoplanar(PlaneGrid& grid, const Maps45& maps, double gapMm);
 /// the cell beyond each end does too (the widened part touches nothing). The segments' cell
 /// counts and column extents grow with their cells. The designer fits and cuts these maps and
 /// measures the card against the model's own.
+/// The same across every column of both views: a bar or a leg lying across, lower than
+/// minWidthCells rows, is drawn minWidthCells rows high; in the 45-degree maps every cell of it
+/// then takes the plane of its most front-facing cell (its front's depth, or its top's height),
+/// since across a column it shows only slivers of its faces. Runs of such thin parts that cannot
+/// be widened without touching another part or the card's edge are `blocked`.
 struct Widened {
   Maps45 maps;                ///< empty when no 45-degree cell was added
   Segmentation segmentation;  ///< likewise
   size_t cells = 0;           ///< 45-degree cells added
+  /// The 45-degree view's thin runs left as they were, as the columns they span (overlapping
+  /// ones merged) and their model cells.
+  std::vector<CellRegion> blocked;
 };
 Widened widenThinParts(const Maps45& maps, const Segmentation& segmentation, int minWidthCells);
 
@@ -248,6 +275,10 @@ struct OpeningGuides {
   /// cells that see past it too: the space around the model, under its overhangs included.
   std::vector<bool> pastModelToEdge;
   double modelVolume = 0;  ///< the volume metric's denominator: sum of (s - base) over cells, mm
+  /// Model cells facing up that the 45-degree view sees through an opening the model encloses
+  /// (a step between a colonnade's columns, a ring's inner bottom): SliceGuides::enclosed45's
+  /// model cells.
+  std::vector<bool> seenThrough;
 };
 OpeningGuides openingGuides(const Maps45& maps);
 

@@ -186,6 +186,7 @@ struct Ladder {
   const SupportSettings& support;
   const CheckOptions& checks;
   const std::vector<Strip>& strips;
+  const std::vector<std::vector<float>>& targets;  ///< sliceStrips' targets (empty: the medians)
   const std::vector<bool>& carry;
   const Reservation& reserved;
   bool mirror = false;
@@ -203,7 +204,7 @@ struct Ladder {
   // The strips sliced (box[s]: as a box), their reserved columns plain back and floor, and
   // supports added until propagation proves every patch rigid or the rounds run out.
   void sliceAndStabilise(const std::vector<bool>& box, Climbed& out, const DesignProgress& reached) const {
-    out.grid = sliceStrips(maps, guides, shape, strips, box, slice, carry);
+    out.grid = sliceStrips(maps, guides, shape, strips, box, slice, carry, targets);
     // A mirror-symmetric model's right half is its left half mirrored, supports included while
     // they still prove every patch rigid.
     if (mirror) mirrorLeftHalf(out.grid);
@@ -276,10 +277,11 @@ struct Ladder {
 // go to `reached` with fractions of its own run. The strips over any of carryColumns (empty: none) carry floating
 // parts (sliceStrips). withSills adds sills (addSills) to the openings. The columns of
 // reserved.columns (empty: none) are plain back and floor, for v-structures (vstage.h), whose
-// paper shows reserved.shownDepthMm to the report's segment losses.
+// paper shows reserved.shownDepthMm to the report's segment losses. perSegment slices per
+// segment (segmentStrips, segmentTargets) instead of chooseStrips and the rows' medians.
 Result<Design> designConstruction(const FitInputs& inputs, const SliceGuides& guides,
                                   const OpeningGuides& openingGuides, const Card& card, const DesignOptions& options,
-                                  const DesignTuning& costs, Construction construction, bool withSills,
+                                  const DesignTuning& costs, Construction construction, bool withSills, bool perSegment,
                                   const DesignProgress& reached, const std::vector<bool>& carryColumns = {},
                                   const Reservation& reserved = {}) {
   const Maps45& maps = inputs.maps;
@@ -302,9 +304,12 @@ Result<Design> designConstruction(const FitInputs& inputs, const SliceGuides& gu
                                   options.minFoldLengthMm > 0 ? cellsFor(options.minFoldLengthMm, p) : 0,
                                   options.maxSupportRounds};
   const bool mirror = inputs.mirror;
-  std::vector<Strip> chosen = chooseStrips(maps, segmentation, shape, slice);
+  std::vector<Strip> chosen = perSegment ? segmentStrips(maps, segmentation, shape, slice)
+                                         : chooseStrips(maps, segmentation, shape, slice);
   if (mirror) chosen = mirroredStrips(chosen, shape.columns);
   const std::vector<Strip> strips = splitAtReservations(std::move(chosen), reserved.columns);
+  const std::vector<std::vector<float>> targets =
+      perSegment ? segmentTargets(maps, segmentation, shape, strips) : std::vector<std::vector<float>>{};
   const bool boxesChosen = construction == Construction::Box;
   std::vector<bool> carry;
   if (!carryColumns.empty())
@@ -315,8 +320,8 @@ Result<Design> designConstruction(const FitInputs& inputs, const SliceGuides& gu
   checks.minHingeLengthMm = options.minFoldLengthMm;
 
   std::vector<bool> box(strips.size(), boxesChosen);
-  const Ladder ladder{maps,   guides, openingGuides, shape,    slice,  support,
-                      checks, strips, carry,         reserved, mirror, options.gapMm};
+  const Ladder ladder{maps,   guides,  openingGuides, shape,  slice,       support, checks,
+                      strips, targets, carry,         reserved, mirror, options.gapMm};
   auto climbed = ladder.climb(box, reached);
   if (!climbed.isOk()) return climbed.status();
   PlaneGrid& grid = climbed.value().grid;
@@ -374,6 +379,24 @@ Result<Design> designConstruction(const FitInputs& inputs, const SliceGuides& gu
   describe(plan, grid, patches, r);
   segmentLosses(inputs.modelMaps, inputs.modelSegmentation, grid, options.gapMm, size_t(shape.minWidthCells) * size_t(shape.minWidthCells), r,
                 reserved.shownDepthMm);
+  if (inputs.blocked)
+    for (const CellRegion& b : *inputs.blocked) {
+      // Shown when a patch shows most of the part's columns' model cells within the gap.
+      size_t cells = 0, shown = 0;
+      for (int i = b.first; i <= b.last; ++i)
+        for (int j = 0; j < shape.rows; ++j) {
+          const size_t c = shape.cell(i, j);
+          if (!inputs.modelMaps.hitsModel(i, j) || grid.keys[c] == kHoleKey) continue;
+          ++cells;
+          shown += std::fabs(cellDepthMm(shape, grid.keys[c], j) - double(inputs.modelMaps.depthMm[c])) <= options.gapMm;
+        }
+      if (2 * shown >= cells) continue;
+      r.changes.push_back(changeOverColumns(
+          DesignChange::Kind::Dropped, b.first, b.last, p,
+          "a part thinner than the minimum patch width (" + mm(shape.minWidthCells * p) +
+              " mm) that cannot be drawn that wide without touching another part or the card's edge (" +
+              std::to_string(b.cells) + " cells)"));
+    }
   for (const CellRegion& t : thin)
     r.changes.push_back(changeOverColumns(
         DesignChange::Kind::Dropped, t.first, t.last, p,
@@ -426,6 +449,7 @@ Result<Design> designConstruction(const FitInputs& inputs, const SliceGuides& gu
     return a.kind != b.kind ? a.kind < b.kind : a.xMinMm < b.xMinMm;
   });
   r.construction = construction;
+  r.segmentSliced = perSegment;
   r.surfaceMissCostMm = costs.surfaceMissCostMm;
   r.frontWeight = costs.frontWeight;
   r.stripGapMm = costs.stripGapMm;
@@ -510,7 +534,7 @@ Result<Design> Fitter::fitted(const FitInputs& inputs, const Fit& fit, const Des
   const SliceGuides& slicing = thin ? thickGuides_ : guides_;
   const OpeningGuides& holeGuides = thin ? thickOpeningGuides_ : openingGuides_;
   auto design = designConstruction(inputs, slicing, holeGuides, card_, options_, fit.costs, fit.construction, fit.sills,
-                                   progress, {}, fit.reserved);
+                                   fit.perSegment, progress, {}, fit.reserved);
   if (!design.isOk()) return design;
   if (Status s = measure(design.value(), maps_, model_, card_, metrics_); !s.isOk()) return s;
   // A part the fit dropped whole may float (or jut out of the back): it can stand on a wall
@@ -519,7 +543,7 @@ Result<Design> Fitter::fitted(const FitInputs& inputs, const Fit& fit, const Des
   const std::vector<bool> carried = droppedColumns(design.value().report, segmentation_, maps_);
   if (carried.empty()) return design;
   auto again = designConstruction(inputs, slicing, holeGuides, card_, options_, fit.costs, fit.construction, fit.sills,
-                                  [](std::string_view, double) {}, carried, fit.reserved);
+                                  fit.perSegment, [](std::string_view, double) {}, carried, fit.reserved);
   if (!again.isOk()) return again.status();
   if (Status s = measure(again.value(), maps_, model_, card_, metrics_); !s.isOk()) return s;
   if (mismatchScore(again.value().report) < mismatchScore(design.value().report)) return again;

@@ -31,6 +31,9 @@ struct Fit {
   /// widened one is kept only when it scores less (mismatchScore).
   bool alsoWidened = false;
   bool mirrored = false;  ///< the right half's strips the left's mirror image (mirrorSymmetric maps)
+  /// Sliced per segment (segment_slice.cpp): strips at the segments' own slices, each row
+  /// fitted to the segment it shows, instead of chooseStrips and the rows' medians.
+  bool perSegment = false;
   /// Columns kept plain back and floor, for v-structures (vstage.h); empty: none.
   Reservation reserved;
 };
@@ -43,6 +46,9 @@ struct FitInputs {
   const Maps45& modelMaps;
   const Segmentation& modelSegmentation;
   bool mirror = false;  ///< mirror the left half's strips onto the right (mirrorSymmetric maps)
+  /// Thin parts of the model that could not be widened (Widened::blocked): reported as dropped
+  /// where the card does not show them.
+  const std::vector<CellRegion>* blocked = nullptr;
 };
 
 /// What the cards of one design share, computed once: the metrics, the model's contours, the
@@ -76,9 +82,9 @@ class Fitter {
   const ModelContours model_;
   const Widened widened_;
   const bool widen_;
-  const FitInputs own_{maps_, segmentation_, maps_, segmentation_};
-  const FitInputs mirroredOwn_{maps_, segmentation_, maps_, segmentation_, true};
-  const FitInputs thick_{widened_.maps, widened_.segmentation, maps_, segmentation_};
+  const FitInputs own_{maps_, segmentation_, maps_, segmentation_, false, &widened_.blocked};
+  const FitInputs mirroredOwn_{maps_, segmentation_, maps_, segmentation_, true, &widened_.blocked};
+  const FitInputs thick_{widened_.maps, widened_.segmentation, maps_, segmentation_, false, &widened_.blocked};
   const SliceGuides guides_;
   const OpeningGuides openingGuides_;
   const SliceGuides thickGuides_;

@@ -587,7 +587,7 @@ StripProfile profileOf(const Maps45& maps, const GridShape& shape, const Strip& 
 
 }  // namespace
 
-SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model) {
+std::vector<bool> enclosedOpenings45(const Maps45& maps) {
   GridShape view;
   view.columns = maps.columns;
   view.rows = maps.rows;
@@ -601,13 +601,17 @@ SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model) {
       const size_t c = view.cell(i, j);
       if (maps.triangle[c] >= 0 && maps.normals[3 * c + 1] >= up && enclosed[view.cell(i, j - 1)]) enclosed[c] = true;
     }
+  return enclosed;
+}
+
+SliceGuides sliceGuides(const Maps45& maps, const ModelContours& model) {
   return {nearContour(model.view45, maps.columns, maps.rows), nearContour(model.front, maps.columns, maps.frontRows),
-          enclosedFrontOpenings(maps), std::move(enclosed)};
+          enclosedFrontOpenings(maps), enclosedOpenings45(maps)};
 }
 
 PlaneGrid sliceStrips(const Maps45& maps, const SliceGuides& guides, const GridShape& shape,
                       const std::vector<Strip>& strips, const std::vector<bool>& boxStrip, const SliceSettings& settings,
-                      const std::vector<bool>& carryStrip) {
+                      const std::vector<bool>& carryStrip, const std::vector<std::vector<float>>& targets) {
   PlaneGrid grid;
   grid.shape = shape;
   grid.keys.assign(size_t(shape.columns) * size_t(shape.rows), kFloorKey);
@@ -619,6 +623,7 @@ PlaneGrid sliceStrips(const Maps45& maps, const SliceGuides& guides, const GridS
     StripProfile profile = profileOf(maps, shape, strip, guides, !carryStrip.empty() && carryStrip[s]);
     profile.left45 = left45;
     profile.leftFront = leftFront;
+    if (!targets.empty()) profile.target = targets[s];
     (boxStrip[s] ? box : open).solve(profile, left, keys);
     for (int j = 0; j < shape.rows; ++j)
       for (int i = strip.first; i <= strip.last; ++i) grid.keys[shape.cell(i, j)] = keys[size_t(j)];
