@@ -68,8 +68,10 @@ for (const model of models) {
     assert.deepEqual([report.placement.cardPreset, report.placement.cardPresetAuto], ['a4', false], model);
     assert.match(stdout, new RegExp(`\ncard a4: ${report.card.widthMm.toFixed(1)} x `));
     assert.ok(Math.abs((card(lo, 0) + card(hi, 0)) / 2 - report.card.widthMm / 2) < 1e-3, `${model} is centred`);
-    // The fit takes the model to 90 % of the closed card's bound (or of its width).
-    assert.ok(Math.abs(report.placement.boundUsedPercent - 90) < 1e-6, `${model}: ${report.placement.boundUsedPercent}`);
+    // The fit takes the model to 90 % of the closed card's bound (or of its width), or to 95 %
+    // where that card gets less wrong (designFromMesh): of these models only the spider's does.
+    const used = model === 'assimp/spider' ? 95 : 90;
+    assert.ok(Math.abs(report.placement.boundUsedPercent - used) < 1e-6, `${model}: ${report.placement.boundUsedPercent}`);
     // The summary prints the report's construction and fidelity.
     assert.match(stdout, new RegExp(`\nconstruction ${report.construction}\n`));
     const f = report.fidelity;
