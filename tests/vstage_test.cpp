@@ -170,6 +170,53 @@ TEST_CASE("v-stage: the nested reading of a path (spec 3.4, 9.3)", "[vstage]") {
   }
 }
 
+TEST_CASE("v-stage: a path's levels adjusted one by one, lowest first (spec 5.4)", "[vstage]") {
+  SECTION("n = 1 is the corrected averaging") {
+    const VPathAngles out = detail::splitVPathLevels({62, 27, {31}, {58}});
+    CHECK(out.omegaAlphaDeg == Approx(60));
+    CHECK(out.omegaBetaDeg == Approx(29));
+    CHECK(out.alphaDeg[0] == Approx(29));
+    CHECK(out.betaDeg[0] == Approx(60));
+  }
+  SECTION("n = 2: level 1 as measured, level 2 by the n = 1 formulas on psi_1") {
+    // By hand: q_1..q_4 = 15, 20, 15, 25. Level 1 (q_1, q_4) from the bases: rho_0 = 50,
+    // rho_1 = 35, rho_4 = -28, rho_3 = -3, psi_1 = rho_0 + rho_4 = 22. Level 2 (q_2, q_3) on
+    // psi_1: base angles 35 - 22 = 13 and 22 + 3 = 25, patch angles 20 and 15; the n = 1
+    // formulas give Delta_alpha = (13 - 15) / 2 = -1, Delta_beta = (25 - 20) / 2 = 2.5: base
+    // angles 14 / 22.5, patches 22.5 / 14. So rho_1 = 36, rho_2 = 13.5, rho_3 = -0.5.
+    const VPathAngles out = detail::splitVPathLevels({50, 28, {15, 15}, {20, 25}});
+    CHECK(out.omegaAlphaDeg == Approx(50));
+    CHECK(out.omegaBetaDeg == Approx(28));
+    CHECK(out.alphaDeg[0] == Approx(14));
+    CHECK(out.betaDeg[0] == Approx(22.5));
+    CHECK(out.alphaDeg[1] == Approx(14));
+    CHECK(out.betaDeg[1] == Approx(27.5));
+    CHECK(out.omegaAlphaDeg == Approx(sum(out.betaDeg)));
+    CHECK(out.omegaBetaDeg == Approx(sum(out.alphaDeg)));
+    const std::vector<double> rays = detail::vPathRaysDeg(out), psi = detail::nestedRidgesDeg(out);
+    CHECK(rays[1] == Approx(36));
+    CHECK(rays[2] == Approx(13.5));
+    CHECK(rays[3] == Approx(-0.5));
+    CHECK(psi[0] == Approx(22));  // level 1's ridge, unchanged
+    CHECK(psi[1] == Approx(rays[2]));  // Kawasaki
+  }
+  SECTION("n = 3: levels 1 and 2 keep their ridges, Prop. 4.1 holds") {
+    const VPathAngles in{60, 40, {10, 12, 9}, {14, 11, 20}};
+    const VPathAngles out = detail::splitVPathLevels(in);
+    CHECK(out.omegaAlphaDeg == Approx(sum(out.betaDeg)));
+    CHECK(out.omegaBetaDeg == Approx(sum(out.alphaDeg)));
+    // q_1 and q_6 (level 1) and the outer rays of level 2 stay as measured.
+    CHECK(out.alphaDeg[0] == Approx(10));
+    CHECK(out.betaDeg[2] == Approx(20));
+    CHECK(out.omegaAlphaDeg == Approx(60));
+    CHECK(out.omegaBetaDeg == Approx(40));
+    const std::vector<double> rays = detail::vPathRaysDeg(out), psi = detail::nestedRidgesDeg(out);
+    CHECK(psi[0] == Approx(20));             // 60 - 40
+    CHECK(psi[1] == Approx(50 + -20 - 20));  // rho_1 + rho_5 - psi_1, rho_5 = -40 + 20
+    CHECK(psi[2] == Approx(rays[3]));
+  }
+}
+
 TEST_CASE("v-stage: 90-degree frames of Theorem V1 (spec 2.2's table)", "[vstage]") {
   struct Row {
     double omegaAlpha, omegaBeta;
@@ -592,6 +639,63 @@ TEST_CASE("v-stage: a fan of two levels becomes a v-path with restored ridges (s
     CHECK(shown > 0);
     CHECK(view.exposedHoleAreaMm2 > 0);
   }
+}
+
+TEST_CASE("v-stage: a path the averaging would leave a sliver is read level by level (spec 5.3, 5.4)", "[vstage]") {
+  // The "split-levels" fan: rays 45, 30, 10, -4, -29 turned at the last ridge by 10 degrees, so
+  // the stage measures (3D angles of its faces; the test support's spherical construction)
+  // omega 45 / 29, alpha (15, 4), beta (22.27, 25). The path's averaging: Delta_alpha =
+  // (45 - 47.27) / 3 = -0.76, Delta_beta = (29 - 19) / 3 = 3.33, so alpha_2 = 4 + 3.33 = 7.33,
+  // below alpha_min = 8: rejected until now. Level by level: level 1 (q_1, q_4) from the bases,
+  // rho_1 = 30, rho_3 = -4, psi_1 = 45 - 29 = 16; level 2 on psi_1 has base angles 14 / 20 and
+  // patches 22.27 / 4: Delta_alpha = (14 - 4) / 2 = 5, Delta_beta = (20 - 22.27) / 2 = -1.13,
+  // so base angles 9 / 21.13 and patches 21.13 / 9: rho_1 = 25, rho_2 = 3.87, rho_3 = -5.13,
+  // omega 45 / 29 kept, alpha (20, 9), beta (21.13, 23.87), the largest change 5 degrees.
+  const auto models = test::slantedModels();
+  const auto model = std::find_if(models.begin(), models.end(), [](const test::SlantedModel& m) { return m.name == "split-levels"; });
+  REQUIRE(model != models.end());
+  const detail::VStage stage = stageOf(model->mesh, model->placement);
+  for (const detail::VRejection& r : stage.rejected) UNSCOPED_INFO("segment " << r.segmentId << ": " << r.reason);
+  REQUIRE(stage.structures.size() == 1);
+  const VStructure& v = stage.structures[0];
+  REQUIRE(v.isPath());
+  CHECK(v.levelsSplit);
+  CHECK(v.xOMm == Approx(138).margin(1));
+  const VPathAngles& a = v.pathAngles;
+  // The fan's faces are exact planes: the hand numbers to their rounding.
+  CHECK(a.omegaAlphaDeg == Approx(45).margin(0.01));
+  CHECK(a.omegaBetaDeg == Approx(29).margin(0.01));
+  CHECK(a.alphaDeg[0] == Approx(20).margin(0.01));
+  CHECK(a.alphaDeg[1] == Approx(9).margin(0.01));
+  CHECK(a.betaDeg[0] == Approx(21.13).margin(0.01));
+  CHECK(a.betaDeg[1] == Approx(23.87).margin(0.01));
+  CHECK(v.largestChangeDeg == Approx(5).margin(0.01));
+  CHECK(a.omegaAlphaDeg == Approx(sum(a.betaDeg)).margin(1e-9));
+  CHECK(a.omegaBetaDeg == Approx(sum(a.alphaDeg)).margin(1e-9));
+  // The whole path's averaging of the same faces would not do: its q_3 stays below alpha_min.
+  const VPathAngles measured{45, 29, {15, 4}, {22.27, 25}};
+  CHECK(detail::averageVPath(measured).alphaDeg[1] < 8);
+  CHECK(detail::splitVPathLevels(measured).alphaDeg[1] > 8);
+  // On the bare card: foldable along the whole motion, 0 DOF with its restored ridge.
+  CheckOptions general;
+  general.allowNonParallel = true;
+  auto plan = detail::insertFound(bareCard(), v);
+  INFO(plan.status().message());
+  REQUIRE(plan.isOk());
+  checkFoldsRigidly(plan.value(), general);
+  // The designer's report says the levels were adjusted one by one, kept or not.
+  DesignFromMeshOptions options;
+  options.placement = model->placement;
+  auto on = designFromMesh(model->mesh, Card{}, options);
+  REQUIRE(on.isOk());
+  const DesignReport& r = on.value().report;
+  size_t said = 0;
+  for (const auto* list : {&r.changes, &r.vCandidates})
+    for (const DesignChange& ch : *list) {
+      UNSCOPED_INFO(ch.reason);
+      said += ch.reason.find("v-path of 2 v-structures (its levels adjusted one by one, spec 5.4)") != std::string::npos;
+    }
+  CHECK(said >= 1);
 }
 
 TEST_CASE("v-stage: every slanted face of the turned house says why it is no v-structure (spec 9.3)", "[vstage]") {

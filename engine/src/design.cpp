@@ -278,6 +278,7 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
     for (const detail::VStructure& v : stage.structures) {
       const std::string where = (v.isPath() ? "v-path of " + std::to_string(v.pathAngles.alphaDeg.size()) + " v-structures"
                                              : std::string("v-structure")) +
+                                (v.levelsSplit ? " (its levels adjusted one by one, spec 5.4)" : "") +
                                 " at x " + detail::mm(v.xOMm) + " mm (base angles " + detail::mm(v.omegaAlphaDeg) +
                                 "/" + detail::mm(v.omegaBetaDeg) + " deg, heading " + (v.heading > 0 ? "+x" : "-x") + ")";
       detail::Reservation trial = reserved;

@@ -247,6 +247,39 @@ VPathAngles averageVPath(const VPathAngles& measured) {
   return out;
 }
 
+VPathAngles splitVPathLevels(const VPathAngles& measured) {
+  const size_t n = measured.alphaDeg.size();
+  // Patch q_j's angle (j from 1, back to floor): alpha_1, beta_1, alpha_2, ...
+  const auto patch = [&](const VPathAngles& p, size_t j) -> double {
+    return j % 2 == 1 ? p.alphaDeg[(j - 1) / 2] : p.betaDeg[j / 2 - 1];
+  };
+  // The lower levels' rays as measured, from each base inwards: rho_0..rho_(n-1) from the back,
+  // rho_(n+1)..rho_2n from the floor (a measured path need not tile; the last level absorbs it).
+  std::vector<double> rho(2 * n + 1, 0);
+  rho[0] = measured.omegaAlphaDeg;
+  for (size_t k = 1; k < n; ++k) rho[k] = rho[k - 1] - patch(measured, k);
+  rho[2 * n] = -measured.omegaBetaDeg;
+  for (size_t k = 2 * n - 1; k > n; --k) rho[k] = rho[k + 1] + patch(measured, k + 1);
+  double psi = 0;
+  for (size_t k = 1; k < n; ++k) psi = rho[k - 1] + rho[2 * n + 1 - k] - psi;
+  // The last level, a v-structure on the hinge psi_(n-1): the n = 1 formulas in its own angles.
+  VPathAngles level;
+  level.omegaAlphaDeg = rho[n - 1] - psi;
+  level.omegaBetaDeg = psi - rho[n + 1];
+  level.alphaDeg = {patch(measured, n)};
+  level.betaDeg = {patch(measured, n + 1)};
+  const VPathAngles fixed = averageVPath(level);
+  rho[n - 1] = psi + fixed.omegaAlphaDeg;
+  rho[n] = rho[n - 1] - fixed.alphaDeg[0];
+  rho[n + 1] = psi - fixed.omegaBetaDeg;
+  VPathAngles out = measured;
+  out.omegaAlphaDeg = rho[0];
+  out.omegaBetaDeg = -rho[2 * n];
+  for (size_t j = 1; j <= 2 * n; ++j)
+    (j % 2 == 1 ? out.alphaDeg[(j - 1) / 2] : out.betaDeg[j / 2 - 1]) = rho[j - 1] - rho[j];
+  return out;
+}
+
 std::vector<double> vPathRaysDeg(const VPathAngles& path) {
   std::vector<double> rays{path.omegaAlphaDeg};
   for (size_t k = 0; k < path.alphaDeg.size(); ++k) {
@@ -794,37 +827,48 @@ VStage findVStructures(const Maps45& maps, const Segmentation& segmentation, con
       measured.omegaBetaDeg = angleBetweenDeg(ahead, db);
       for (size_t k = 0; k < m; ++k)
         (k % 2 == 0 ? measured.alphaDeg : measured.betaDeg).push_back(angleBetweenDeg(dirs[k], dirs[k + 1]));
-      const VPathAngles adjusted = averageVPath(measured);
-      double change = std::max(std::fabs(adjusted.omegaAlphaDeg - measured.omegaAlphaDeg),
-                               std::fabs(adjusted.omegaBetaDeg - measured.omegaBetaDeg));
-      for (size_t k = 0; k < n; ++k)
-        change = std::max({change, std::fabs(adjusted.alphaDeg[k] - measured.alphaDeg[k]),
-                           std::fabs(adjusted.betaDeg[k] - measured.betaDeg[k])});
       chainName += " (x_O " + mm(xO) + " mm)";
-      if (change > settings.maxChangeDeg) {
-        fail("its angles are " + mm(change) + " deg from Prop. 4.1 (at most " + mm(settings.maxChangeDeg) + " allowed)");
-        continue;
-      }
-      std::vector<double> all{adjusted.omegaAlphaDeg, adjusted.omegaBetaDeg};
-      all.insert(all.end(), adjusted.alphaDeg.begin(), adjusted.alphaDeg.end());
-      all.insert(all.end(), adjusted.betaDeg.begin(), adjusted.betaDeg.end());
-      if (*std::min_element(all.begin(), all.end()) < settings.minAngleDeg || *std::max_element(all.begin(), all.end()) >= 90) {
-        fail("after averaging an angle leaves [" + mm(settings.minAngleDeg) + ", 90) deg");
-        continue;
-      }
-      // The nested reading (spec 3.4): every virtual ridge strictly inside its level, by alpha_min,
-      // and every level's base angles below 90 degrees.
-      const std::vector<double> rho = vPathRaysDeg(adjusted), psi = nestedRidgesDeg(adjusted);
-      bool nested = true;
-      for (size_t k = 1; k < n && nested; ++k)
-        nested = psi[k - 1] > rho[2 * n - k] + settings.minAngleDeg && psi[k - 1] < rho[k] - settings.minAngleDeg;
-      for (size_t k = 1; k <= n && nested; ++k) {
-        const double base = k == 1 ? 0 : psi[k - 2];
-        nested = rho[k - 1] - base < 90 && base - rho[2 * n + 1 - k] < 90;
-      }
-      if (!nested) {
-        fail("its nested reading has a virtual ridge outside its level (spec 3.4)");
-        continue;
+      // Spec 5.3's checks of adjusted angles: empty when they pass, else why; `change` the largest.
+      const auto judge = [&](const VPathAngles& adjusted, double& change) -> std::string {
+        change = std::max(std::fabs(adjusted.omegaAlphaDeg - measured.omegaAlphaDeg),
+                          std::fabs(adjusted.omegaBetaDeg - measured.omegaBetaDeg));
+        for (size_t k = 0; k < n; ++k)
+          change = std::max({change, std::fabs(adjusted.alphaDeg[k] - measured.alphaDeg[k]),
+                             std::fabs(adjusted.betaDeg[k] - measured.betaDeg[k])});
+        if (change > settings.maxChangeDeg)
+          return "its angles are " + mm(change) + " deg from Prop. 4.1 (at most " + mm(settings.maxChangeDeg) + " allowed)";
+        std::vector<double> all{adjusted.omegaAlphaDeg, adjusted.omegaBetaDeg};
+        all.insert(all.end(), adjusted.alphaDeg.begin(), adjusted.alphaDeg.end());
+        all.insert(all.end(), adjusted.betaDeg.begin(), adjusted.betaDeg.end());
+        if (*std::min_element(all.begin(), all.end()) < settings.minAngleDeg || *std::max_element(all.begin(), all.end()) >= 90)
+          return "after averaging an angle leaves [" + mm(settings.minAngleDeg) + ", 90) deg";
+        // The nested reading (spec 3.4): every virtual ridge strictly inside its level, by alpha_min,
+        // and every level's base angles below 90 degrees.
+        const std::vector<double> rho = vPathRaysDeg(adjusted), psi = nestedRidgesDeg(adjusted);
+        bool nested = true;
+        for (size_t k = 1; k < n && nested; ++k)
+          nested = psi[k - 1] > rho[2 * n - k] + settings.minAngleDeg && psi[k - 1] < rho[k] - settings.minAngleDeg;
+        for (size_t k = 1; k <= n && nested; ++k) {
+          const double base = k == 1 ? 0 : psi[k - 2];
+          nested = rho[k - 1] - base < 90 && base - rho[2 * n + 1 - k] < 90;
+        }
+        return nested ? std::string() : "its nested reading has a virtual ridge outside its level (spec 3.4)";
+      };
+      // Spec 5.3: "reject the path (or split it, 5.4)": where the whole path's averaging fails,
+      // its levels adjusted one by one may still pass.
+      VPathAngles adjusted = averageVPath(measured);
+      double change = 0;
+      const std::string averaged = judge(adjusted, change);
+      bool levelsSplit = false;
+      if (!averaged.empty()) {
+        const VPathAngles levels = splitVPathLevels(measured);
+        double levelsChange = 0;
+        const std::string byLevels = judge(levels, levelsChange);
+        if (!byLevels.empty()) {
+          fail(averaged + "; read level by level (spec 5.4), " + byLevels);
+          continue;
+        }
+        adjusted = levels, change = levelsChange, levelsSplit = true;
       }
       bool standing = false;
       for (int32_t f : c)
@@ -865,6 +909,7 @@ VStage findVStructures(const Maps45& maps, const Segmentation& segmentation, con
       v.reservedMinMm = std::max(0.0, xO - rOut - settings.minPatchWidthMm);
       v.reservedMaxMm = std::min(card.widthMm, xO + rOut + settings.minPatchWidthMm);
       v.pathAngles = adjusted;
+      v.levelsSplit = levelsSplit;
       for (size_t k = 0; k < n; ++k) v.pathRadiiMm.push_back(rOut - double(n - 1 - k) * ring);
       v.pathSegments.clear();
       for (int32_t f : c) v.pathSegments.push_back(faces.faces[size_t(f)].segment);

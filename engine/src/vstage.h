@@ -6,8 +6,9 @@
 // stabilisation; a concurrent pair on B and F is rigid) and paths of n = 2 or 3 structures at
 // one vertex (chains of 2n faces from the back to the floor whose lines all meet at one point
 // of the central fold, spec 3.4), which it stabilises with restored ridges (spec 4.4). Where
-// candidates overlap, the larger keeps its place (spec 5.2.4); the split of overlapping paths
-// into shorter ones (spec 5.4) is not done: the smaller is reported with the reason.
+// candidates overlap, the larger keeps its place (spec 5.2.4). A path whose corrected averaging
+// fails is read level by level instead (spec 5.4, splitVPathLevels); the split of two paths
+// sharing patches into shorter ones is not done: the smaller is reported with the reason.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +37,18 @@ struct VPathAngles {
 /// by the same amount. Keeps the tiling whatever the input. alphaDeg and betaDeg must have the
 /// same, non-zero length.
 VPathAngles averageVPath(const VPathAngles& measured);
+
+/// Spec 5.4, a path read as its levels (3.4), each adjusted on its own: level k (patches q_k and
+/// q_(2n+1-k)) stands on the virtual ridge psi_(k-1) of the level below, and for k < n that
+/// ridge is whatever the level's rays make it, so its own n = 1 equations hold as measured. Lowest
+/// level first, then: levels 1..n-1 keep their measured angles (rays from both bases), and the
+/// last level, the real v-structure on base psi_(n-1), is adjusted with the n = 1 formulas of
+/// averageVPath; that moves the rays rho_(n-1), rho_n, rho_(n+1) but no base below. The result
+/// meets Prop. 4.1 (Kawasaki at the vertex) whatever the input; for n = 1 it is averageVPath.
+/// Where the plain averaging spreads a mismatch over all 2n + 2 angles, this keeps the lower
+/// levels as measured (a larger change, at most on the last level's four angles). Same
+/// preconditions as averageVPath.
+VPathAngles splitVPathLevels(const VPathAngles& measured);
 
 /// The plan rays rho_0 = omega_alpha > rho_1 > ... > rho_2n = -omega_beta of a path (degrees
 /// from the base direction): rho_k = omega_alpha - (sum of the first k patch angles in the
@@ -70,6 +83,9 @@ struct VStructure {
   VPathAngles pathAngles;
   std::vector<double> pathRadiiMm;
   std::vector<int32_t> pathSegments;
+  /// Its angles come from splitVPathLevels (the levels adjusted one by one, spec 5.4) because
+  /// the corrected averaging of the whole path failed a check; false: averageVPath.
+  bool levelsSplit = false;
   bool isPath() const { return pathAngles.alphaDeg.size() > 1; }
 };
 

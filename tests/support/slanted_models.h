@@ -83,12 +83,16 @@ inline Mesh triangularBlocksMesh(const std::vector<TriangularBlock>& blocks) {
 /// independently of the engine: level k's ridge is its base direction turned half about the
 /// bisector of its side folds (Theorem V1 on a hinge), and the next level's side folds turn from
 /// this level's in the planes of its two patches. The angles must meet Prop. 4.1.
+/// lastRidgeTurnDeg turns the last (real) ridge towards the next ray, in the plane of the two,
+/// after that: the fan then breaks Prop. 4.1 by about that much (q_n+1 narrower, q_n wider),
+/// as a model's faces would, for the v-stage to adjust.
 struct VPathFan {
   double xOMm = 138;
   int heading = 1;
   double omegaAlphaDeg = 45;
   std::vector<double> alphaDeg{15, 15}, betaDeg{20, 25};
   double radiusMm = 45;
+  double lastRidgeTurnDeg = 0;
 };
 
 inline Mesh vPathFanMesh(const VPathFan& fan) {
@@ -120,6 +124,7 @@ inline Mesh vPathFanMesh(const VPathFan& fan) {
     }
     base = ridge;
   }
+  if (fan.lastRidgeTurnDeg != 0) d[n] = turn(d[n], d[n + 1], fan.lastRidgeTurnDeg);
   Mesh mesh;
   const V3 o{fan.xOMm, 0, 0};
   const V3 viewer{0, 1, 1};
@@ -188,6 +193,9 @@ inline std::vector<SlantedModel> slantedModels() {
   // Paths of two v-structures at one vertex (spec 9.1's n = 2 angles), either heading.
   out.push_back({"v-path-2", vPathFanMesh({138, 1, 45, {15, 15}, {20, 25}, 45}), asIs()});
   out.push_back({"v-path-2-left", vPathFanMesh({150, -1, 40, {14, 12}, {16, 24}, 50}), asIs()});
+  // A fan whose last ridge is turned 10 degrees off Prop. 4.1, leaving q_3 a 4-degree sliver: the
+  // path's averaging leaves it below alpha_min, its levels adjusted one by one (spec 5.4) do not.
+  out.push_back({"split-levels", vPathFanMesh({138, 1, 45, {15, 14}, {20, 25}, 50, 10}), asIs()});
   PlacementOptions turned;
   turned.yawDeg = 30;
   out.push_back({"house-turned-30", gableHouseMesh(), turned});
