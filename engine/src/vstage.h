@@ -139,7 +139,10 @@ struct VStage {
 /// back without such a partner starts chains of 4 or 6 faces to the floor (inner faces meeting
 /// neither base): one whose lines all pass within G + 2 pitches of one point O of the central
 /// fold, whose averaged angles stay in [alpha_min, 90) and whose nested reading holds (3.4)
-/// becomes a v-path, the one changed least by the averaging when several do; its levels share
+/// becomes a v-path, the one changed least by the averaging when several do; a chain whose
+/// averaging (averageVPath) fails these checks is tried once more with its levels adjusted one
+/// by one (splitVPathLevels, spec 5.4; VStructure::levelsSplit), under the same checks and the
+/// same 10-degree bound on any change. Its levels share
 /// the radius R of the shorter side fold, in rings of max(w_min, R/6) (4.4), and it reserves
 /// the ball about O (3.6). Candidates whose reservations overlap keep the larger (5.2.4).
 /// Every slanted face not used gets a reason. Deterministic.
