@@ -89,6 +89,21 @@ detail::VStage stageOf(const Mesh& mesh, const PlacementOptions& placement = tes
   return detail::findVStructures(s.maps, s.segmentation, Card{}, detail::VStageSettings{});
 }
 
+// The procedural slanted model of that name (tests/support/slanted_models.h).
+const test::SlantedModel* slantedModelNamed(const std::string& name) {
+  static const std::vector<test::SlantedModel> models = test::slantedModels();
+  const auto model = std::find_if(models.begin(), models.end(), [&](const test::SlantedModel& m) { return m.name == name; });
+  REQUIRE(model != models.end());
+  return &*model;
+}
+
+// The v-stage's answer on a slanted model, its rejections logged.
+detail::VStage stageOfSlanted(const test::SlantedModel* model) {
+  detail::VStage stage = stageOf(model->mesh, model->placement);
+  for (const detail::VRejection& r : stage.rejected) UNSCOPED_INFO("segment " << r.segmentId << ": " << r.reason);
+  return stage;
+}
+
 // The general checks on a plan the v-stage built: foldable along the whole motion with no
 // violation, and rigid (0 DOF) with back and floor held.
 void checkFoldsRigidly(const Plan& plan, const CheckOptions& general) {
@@ -599,11 +614,8 @@ TEST_CASE("v-stage: a fan of two levels becomes a v-path with restored ridges (s
   const Expected cases[] = {{"v-path-2", 138, 1, {45, 30, 10, -5, -30}}, {"v-path-2-left", 150, -1, {40, 26, 10, -2, -26}}};
   for (const Expected& e : cases) {
     INFO(e.name);
-    const auto models = test::slantedModels();
-    const auto model = std::find_if(models.begin(), models.end(), [&](const test::SlantedModel& m) { return m.name == e.name; });
-    REQUIRE(model != models.end());
-    const detail::VStage stage = stageOf(model->mesh, model->placement);
-    for (const detail::VRejection& r : stage.rejected) UNSCOPED_INFO("segment " << r.segmentId << ": " << r.reason);
+    const test::SlantedModel* model = slantedModelNamed(e.name);
+    const detail::VStage stage = stageOfSlanted(model);
     REQUIRE(stage.structures.size() == 1);
     const VStructure& v = stage.structures[0];
     REQUIRE(v.isPath());
@@ -651,11 +663,8 @@ TEST_CASE("v-stage: a path the averaging would leave a sliver is read level by l
   // patches 22.27 / 4: Delta_alpha = (14 - 4) / 2 = 5, Delta_beta = (20 - 22.27) / 2 = -1.13,
   // so base angles 9 / 21.13 and patches 21.13 / 9: rho_1 = 25, rho_2 = 3.87, rho_3 = -5.13,
   // omega 45 / 29 kept, alpha (20, 9), beta (21.13, 23.87), the largest change 5 degrees.
-  const auto models = test::slantedModels();
-  const auto model = std::find_if(models.begin(), models.end(), [](const test::SlantedModel& m) { return m.name == "split-levels"; });
-  REQUIRE(model != models.end());
-  const detail::VStage stage = stageOf(model->mesh, model->placement);
-  for (const detail::VRejection& r : stage.rejected) UNSCOPED_INFO("segment " << r.segmentId << ": " << r.reason);
+  const test::SlantedModel* model = slantedModelNamed("split-levels");
+  const detail::VStage stage = stageOfSlanted(model);
   REQUIRE(stage.structures.size() == 1);
   const VStructure& v = stage.structures[0];
   REQUIRE(v.isPath());
