@@ -121,7 +121,10 @@ std::vector<Hole> cutHoles(PlaneGrid& grid, const Maps45& maps, const OpeningGui
     for (int i = 0; i < g.columns; ++i) {
       const size_t c = g.cell(i, j);
       const int32_t key = grid.keys[c];
-      if (key == kBackKey || key == kFloorKey || maps.triangle[c] >= 0 || j < topModelRow[size_t(i)]) continue;
+      // Cells already cut (extendCoplanar frees an arm from the wall around it) are no paper to
+      // open, and no patch to attribute an opening to.
+      if (key == kBackKey || key == kFloorKey || key == kHoleKey || maps.triangle[c] >= 0 || j < topModelRow[size_t(i)])
+        continue;
       // A V cell is seen from in front too, at front row j - level: cut it only where that
       // view also looks through to the back, or the hole would open the model's front.
       if (isV(key) && j >= levelOf(key) &&
