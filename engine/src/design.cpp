@@ -199,6 +199,28 @@ std::vector<Result<Design>> buildAll(const Fitter& fitter, const std::vector<Can
   return cards;
 }
 
+// Drops the cards that could not be made, with their candidates (in step); the first failure
+// when none was made.
+Status keepMade(std::vector<Result<Design>>& cards, std::vector<Candidate>& candidates) {
+  Status first = Status::ok();
+  size_t kept = 0;
+  for (size_t k = 0; k < cards.size(); ++k) {
+    if (!cards[k].isOk()) {
+      if (first.isOk()) first = cards[k].status();
+      continue;
+    }
+    if (kept != k) {
+      cards[kept] = std::move(cards[k]);
+      candidates[kept] = std::move(candidates[k]);
+    }
+    ++kept;
+  }
+  if (kept == 0) return first;
+  cards.erase(cards.begin() + std::ptrdiff_t(kept), cards.end());
+  candidates.erase(candidates.begin() + std::ptrdiff_t(kept), candidates.end());
+  return Status::ok();
+}
+
 // The card kept: the closest (mismatchScore), of those that clear the naive card's bar when any
 // does; a tie keeps the earlier card.
 size_t choose(const std::vector<Result<Design>>& cards) {
@@ -421,8 +443,9 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
   std::vector<Result<Design>> cards = buildAll(fitter, candidates, [&] {
     if (autoConstruction) reached(designStageName(DesignStage::Compare), refit ? 0.5 : kStaircaseShare);
   });
-  for (const Result<Design>& made : cards)
-    if (!made.isOk()) return made.status();
+  // A candidate whose every rung fails the checks (a rare combination of widened or per-segment
+  // strips) is left out; the design fails only when no card is left.
+  if (Status s = keepMade(cards, candidates); !s.isOk()) return s;
   std::optional<NaiveBar> bar;
   if (autoConstruction && tuning.beatBaselineStripGapMm > 0) {
     // When no card clears the naive card's bar, two more are fitted with coarser strips (fewer
@@ -441,11 +464,11 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
       const std::vector<Candidate> rescue{{fit(coarse, Construction::Staircase, false, true), Lane::Other, silent},
                                           {fit(coarse, Construction::Box, false, true), Lane::Calling, silent}};
       std::vector<Result<Design>> extra = buildAll(fitter, rescue);
-      for (size_t k = 0; k < extra.size(); ++k) {
-        if (!extra[k].isOk()) return extra[k].status();
-        cards.push_back(std::move(extra[k]));
-        candidates.push_back(rescue[k]);
-      }
+      for (size_t k = 0; k < extra.size(); ++k)
+        if (extra[k].isOk()) {
+          cards.push_back(std::move(extra[k]));
+          candidates.push_back(rescue[k]);
+        }
     }
     for (Result<Design>& candidate : cards) candidate.value().report.beatsBaseline = clears(candidate);
   }
@@ -462,10 +485,9 @@ static Result<Design> designParallelUnguarded(const Maps45& maps, const Segmenta
     mirrored.mirrored = true;
     mirrored.alsoWidened = false;
     auto symmetric = fitter.build(mirrored, silent);
-    if (!symmetric.isOk()) return symmetric.status();
-    DesignReport& r = symmetric.value().report;
-    r.beatsBaseline = bar && bar->clearedBy(r);
-    if ((r.beatsBaseline || !b.beatsBaseline) && mismatchScore(r) <= mismatchScore(b) + kMirrorAllowance) {
+    DesignReport* r = symmetric.isOk() ? &symmetric.value().report : nullptr;
+    if (r) r->beatsBaseline = bar && bar->clearedBy(*r);
+    if (r && (r->beatsBaseline || !b.beatsBaseline) && mismatchScore(*r) <= mismatchScore(b) + kMirrorAllowance) {
       cards[best] = std::move(symmetric);
       keptFit = std::move(mirrored);
     }
