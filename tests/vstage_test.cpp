@@ -339,14 +339,7 @@ TEST_CASE("v-stage: a structure inserted into the bare card", "[vstage]") {
       // The general checks (any fold direction): foldable along the whole motion, and rigid.
       CheckOptions general;
       general.allowNonParallel = true;
-      auto exact = checkFoldability(p, general);
-      REQUIRE(exact.isOk());
-      for (const Violation& violation : exact.value().violations)
-        FAIL_CHECK(violationKindName(violation.kind) << ": " << violation.message);
-      auto rigid = checkStability(p, general);
-      REQUIRE(rigid.isOk());
-      CHECK(rigid.value().stable);
-      CHECK(rigid.value().degreesOfFreedom == 0);
+      checkFoldsRigidly(p, general);
     }
   VStructure inTheWay = structure(10, 60, 30, 40);
   inTheWay.reservedMinMm = 0, inTheWay.reservedMaxMm = 60;
@@ -555,14 +548,7 @@ TEST_CASE("v-stage: nested paths stabilised by restored ridges (spec 4.4, 9.1)",
     REQUIRE(plan.isOk());
     const Plan& p = plan.value();
     REQUIRE(p.patches.size() == 8);
-    auto fold = checkFoldability(p, general);
-    REQUIRE(fold.isOk());
-    for (const Violation& violation : fold.value().violations)
-      FAIL_CHECK(violationKindName(violation.kind) << ": " << violation.message);
-    auto rigid = checkStability(p, general);
-    REQUIRE(rigid.isOk());
-    CHECK(rigid.value().stable);
-    CHECK(rigid.value().degreesOfFreedom == 0);
+    checkFoldsRigidly(p, general);
     // Fold angles at 90 degrees: the side folds of levels 1-3, the ridges -+90 (spec 9.1).
     auto pose = poseAt(p, 90);
     REQUIRE(pose.isOk());
